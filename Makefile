@@ -1,0 +1,32 @@
+# Front door over the CMake presets. Every target first installs what is
+# missing (deploy/bootstrap.sh) and rebuilds incrementally.
+PRESET ?= release
+BUILD := build/$(PRESET)
+SWARMRL := $(BUILD)/bin/swarmrl
+
+.PHONY: all bootstrap build train test test-asan clean
+
+all: build
+
+bootstrap:
+	@bash deploy/bootstrap.sh
+
+build: bootstrap
+	@test -f $(BUILD)/build.ninja || cmake --preset $(PRESET)
+	cmake --build --preset $(PRESET)
+
+# The main job: for now the command line; training is added by the learner issue.
+train: build
+	$(SWARMRL) --version
+
+test: build
+	ctest --preset $(PRESET)
+
+# Unit tests under AddressSanitizer + UndefinedBehaviorSanitizer.
+test-asan: bootstrap
+	@test -f build/asan/build.ninja || cmake --preset asan
+	cmake --build --preset asan
+	ctest --preset asan
+
+clean:
+	rm -rf build

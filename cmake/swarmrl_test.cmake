@@ -1,0 +1,19 @@
+# swarmrl_add_test(NAME SOURCES a.cpp b.cpp LIBS lib... LABELS unit|integration|system|slow
+#                  [TIMEOUT seconds])
+# One GoogleTest binary; every TEST in it becomes a ctest test with the labels.
+function(swarmrl_add_test name)
+  cmake_parse_arguments(T "" "TIMEOUT" "SOURCES;LIBS;LABELS" ${ARGN})
+  if(NOT T_TIMEOUT)
+    set(T_TIMEOUT 120)
+  endif()
+  add_executable(${name} ${T_SOURCES})
+  target_link_libraries(${name} PRIVATE ${T_LIBS} GTest::gtest GTest::gmock GTest::gtest_main
+    swarmrl_warnings)
+  set_target_properties(${name} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/tests)
+  target_compile_definitions(${name} PRIVATE
+    SWARMRL_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+    SWARMRL_BINARY_DIR="${CMAKE_BINARY_DIR}")
+  gtest_discover_tests(${name}
+    DISCOVERY_TIMEOUT 60
+    PROPERTIES LABELS "${T_LABELS}" TIMEOUT ${T_TIMEOUT})
+endfunction()

@@ -1,0 +1,39 @@
+#!/usr/bin/env bash
+# Installs exactly the Debian 12 packages swarmrl needs that are missing.
+# Idempotent: with everything present it changes nothing and exits 0.
+# As a non-root user with packages missing it prints the one command to run.
+set -euo pipefail
+
+packages=(
+  # toolchain
+  g++ cmake ninja-build make pkg-config git
+  # DDS: Fast DDS (primary) and Cyclone DDS (alternate), their code generators and tools
+  libfastrtps-dev fastddsgen fastdds-tools cyclonedds-dev cyclonedds-tools
+  # numerics, schema, command line, logs, JSON, figures
+  libeigen3-dev libprotobuf-dev protobuf-compiler libcli11-dev libspdlog-dev nlohmann-json3-dev
+  gnuplot-nox
+  # tests and benchmarks; iproute2 for the multi-host tests in network namespaces
+  libgtest-dev libgmock-dev libbenchmark-dev iproute2
+)
+
+missing=()
+for p in "${packages[@]}"; do
+  if ! dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed"; then
+    missing+=("$p")
+  fi
+done
+
+if [ ${#missing[@]} -eq 0 ]; then
+  exit 0
+fi
+
+if [ "$(id -u)" -ne 0 ]; then
+  echo "swarmrl bootstrap: missing Debian packages: ${missing[*]}" >&2
+  echo "run as root:  sudo apt-get update && sudo apt-get install -y ${missing[*]}" >&2
+  exit 1
+fi
+
+echo "swarmrl bootstrap: installing ${missing[*]}"
+export DEBIAN_FRONTEND=noninteractive
+apt-get update -qq
+apt-get install -y -qq --no-install-recommends "${missing[@]}"

@@ -1,0 +1,21 @@
+# The `swarmrl` command line and (from the runtime issue on) the transport
+# interface, its DDS backends and the learner / actor processes.
+add_library(swarmrl_cli_core STATIC
+  cli/config_options.cpp
+  cli/version.cpp
+  cli/version_command.cpp
+)
+target_include_directories(swarmrl_cli_core PUBLIC cli)
+target_link_libraries(swarmrl_cli_core PUBLIC CLI11::CLI11 swarmrl_config PRIVATE swarmrl_warnings)
+target_compile_definitions(swarmrl_cli_core PRIVATE SWARMRL_VERSION="${PROJECT_VERSION}")
+if(SWARMRL_WITH_FASTDDS)
+  target_compile_definitions(swarmrl_cli_core PRIVATE SWARMRL_HAVE_FASTDDS
+    SWARMRL_FASTDDS_VERSION="${fastrtps_VERSION}")
+endif()
+if(SWARMRL_WITH_CYCLONEDDS)
+  target_compile_definitions(swarmrl_cli_core PRIVATE SWARMRL_HAVE_CYCLONEDDS
+    SWARMRL_CYCLONEDDS_VERSION="${CycloneDDS_VERSION}")
+endif()
+
+add_executable(swarmrl cli/main.cpp)
+target_link_libraries(swarmrl PRIVATE swarmrl_cli_core swarmrl_warnings)

@@ -1,0 +1,10 @@
+// Every subcommand of `swarmrl`, one file each.
+#pragma once
+
+#include "command.h"
+
+namespace swarmrl::cli {
+
+Command add_version_command(CLI::App& parent);
+
+}  // namespace swarmrl::cli

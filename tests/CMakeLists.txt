@@ -1,0 +1,2 @@
+add_subdirectory(idl)
+add_subdirectory(cli)
