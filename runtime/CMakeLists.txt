@@ -1,5 +1,17 @@
 # The `swarmrl` command line and (from the runtime issue on) the transport
 # interface, its DDS backends and the learner / actor processes.
+
+# Transport interface, one folder per DDS backend, then the factory over the
+# backends that were added (runtime/transport/CMakeLists.txt).
+add_subdirectory(transport)
+if(SWARMRL_WITH_FASTDDS AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/fastdds/CMakeLists.txt)
+  add_subdirectory(fastdds)
+endif()
+if(SWARMRL_WITH_CYCLONEDDS AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/cyclonedds/CMakeLists.txt)
+  add_subdirectory(cyclonedds)
+endif()
+swarmrl_add_transport_factory()
+
 add_library(swarmrl_cli_core STATIC
   cli/config_options.cpp
   cli/version.cpp

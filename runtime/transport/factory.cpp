@@ -1,0 +1,32 @@
+#include <sstream>
+
+#include "backend.h"
+#include "transport.h"
+
+namespace swarmrl::transport {
+
+std::vector<std::string> available_vendors() {
+  std::vector<std::string> names;
+  for (const auto& entry : compiled_backends()) names.emplace_back(entry.vendor);
+  return names;
+}
+
+std::unique_ptr<Transport> make_transport(const TransportOptions& options) {
+  if (options.partition.empty()) {
+    throw TransportError("transport: empty partition; expected the run name");
+  }
+  if (options.domain < 0 || options.domain > 232) {
+    throw TransportError("transport: domain id " + std::to_string(options.domain) +
+                         " out of range; expected 0..232");
+  }
+  for (const auto& entry : compiled_backends()) {
+    if (options.vendor == entry.vendor) return entry.make(options);
+  }
+  std::ostringstream msg;
+  msg << "transport: vendor '" << options.vendor << "' is not built in; expected one of:";
+  for (const auto& name : available_vendors()) msg << " " << name;
+  if (compiled_backends().empty()) msg << " (none: configure with SWARMRL_WITH_FASTDDS=ON)";
+  throw TransportError(msg.str());
+}
+
+}  // namespace swarmrl::transport
