@@ -1,1 +1,9 @@
-# env: see DESIGN.md
+# The coverage environment of ENV_SPEC.md, its batch, baselines, episode logs
+# and evaluation metrics. Depends on nothing of the project but the config schema.
+add_library(swarmrl_env STATIC
+  coverage_env.cpp
+  layout.cpp
+  scenario.cpp
+)
+target_include_directories(swarmrl_env PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(swarmrl_env PUBLIC swarmrl_proto PRIVATE swarmrl_warnings swarmrl_optimize)

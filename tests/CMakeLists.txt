@@ -1,2 +1,4 @@
 add_subdirectory(idl)
 add_subdirectory(cli)
+add_subdirectory(learner)
+add_subdirectory(env)

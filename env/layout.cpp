@@ -1,0 +1,96 @@
+#include "layout.h"
+
+#include <algorithm>
+
+namespace swarmrl::env {
+
+LayoutSampler::LayoutSampler(int width, int height, int num_uavs, int num_obstacles)
+    : width_(width),
+      height_(height),
+      num_uavs_(num_uavs),
+      num_obstacles_(num_obstacles),
+      obstacle_(static_cast<std::size_t>(width) * height),
+      queue_(obstacle_.size()),
+      seen_(obstacle_.size()) {
+  candidates_.reserve(static_cast<std::size_t>(std::max(width, height)));
+}
+
+bool LayoutSampler::draw(Rng& rng, int max_attempts) {
+  for (int attempt = 0; attempt < max_attempts; ++attempt) {
+    if (draw_obstacles(rng) && draw_starts(rng)) return true;
+  }
+  return false;
+}
+
+// Rule 1: num_obstacles distinct cells (a uniform subset, by rejection of
+// repeats); the free cells must be one 4-connected region.
+bool LayoutSampler::draw_obstacles(Rng& rng) {
+  std::fill(obstacle_.begin(), obstacle_.end(), 0);
+  const auto cells = static_cast<std::uint64_t>(obstacle_.size());
+  for (int placed = 0; placed < num_obstacles_;) {
+    const auto c = rng.uniform_int(cells);
+    if (!obstacle_[c]) {
+      obstacle_[c] = 1;
+      ++placed;
+    }
+  }
+  return free_space_connected();
+}
+
+bool LayoutSampler::free_space_connected() {
+  const int cells = width_ * height_;
+  const int free_cells = cells - num_obstacles_;
+  if (free_cells <= 0) return false;
+  std::fill(seen_.begin(), seen_.end(), 0);
+  int first = 0;
+  while (obstacle_[first]) ++first;
+  int head = 0, tail = 0;
+  queue_[tail++] = first;
+  seen_[first] = 1;
+  while (head < tail) {
+    const int c = queue_[head++];
+    const int x = c % width_, y = c / width_;
+    const int neighbours[4] = {y + 1 < height_ ? c + width_ : -1, x + 1 < width_ ? c + 1 : -1,
+                               y > 0 ? c - width_ : -1, x > 0 ? c - 1 : -1};
+    for (int n : neighbours) {
+      if (n >= 0 && !obstacle_[n] && !seen_[n]) {
+        seen_[n] = 1;
+        queue_[tail++] = n;
+      }
+    }
+  }
+  return tail == free_cells;
+}
+
+// Rule 2: a random order of the sides N, E, S, W (UAV i gets the i-th); each
+// start cell uniform among its side's free cells not taken by an earlier UAV
+// (the same distribution as redrawing an obstacle or taken cell).
+bool LayoutSampler::draw_starts(Rng& rng) {
+  std::array<int, 4> sides = {kSideN, kSideE, kSideS, kSideW};
+  for (int i = 3; i > 0; --i) {
+    const auto j = static_cast<int>(rng.uniform_int(static_cast<std::uint64_t>(i) + 1));
+    std::swap(sides[i], sides[j]);
+  }
+  for (int u = 0; u < num_uavs_; ++u) {
+    side_[u] = sides[u];
+    candidates_.clear();
+    const int length = (sides[u] == kSideN || sides[u] == kSideS) ? width_ : height_;
+    for (int k = 0; k < length; ++k) {
+      int c = 0;
+      switch (sides[u]) {
+        case kSideN: c = (height_ - 1) * width_ + k; break;
+        case kSideE: c = k * width_ + (width_ - 1); break;
+        case kSideS: c = k; break;
+        default: c = k * width_; break;
+      }
+      if (obstacle_[c]) continue;
+      if (std::find(start_.begin(), start_.begin() + u, c) != start_.begin() + u) continue;
+      candidates_.push_back(c);
+    }
+    if (candidates_.empty()) return false;
+    start_[u] = candidates_[rng.uniform_int(candidates_.size())];
+  }
+  return true;
+}
+
+}  // namespace swarmrl::env

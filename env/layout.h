@@ -1,0 +1,52 @@
+// Reset rules 1 and 2 of ENV_SPEC.md: obstacles whose free cells form one
+// 4-connected region, and start cells on distinct, randomly ordered sides.
+// Used by CoverageEnv::reset and by Scenario validation (a layout must exist).
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <vector>
+
+#include "rng.h"
+
+namespace swarmrl::env {
+
+// Attempts Scenario validation makes to find one layout: enough that a
+// scenario whose layouts are merely rare passes, bounded in work on big grids.
+// Reset allows kResetAttemptFactor times as many before it gives up.
+inline int layout_probe_attempts(int cells) {
+  const int attempts = 10'000'000 / (cells > 0 ? cells : 1);
+  return attempts < 50 ? 50 : (attempts > 20'000 ? 20'000 : attempts);
+}
+constexpr int kResetAttemptFactor = 100;
+
+enum Side { kSideN = 0, kSideE = 1, kSideS = 2, kSideW = 3 };
+
+class LayoutSampler {
+ public:
+  LayoutSampler(int width, int height, int num_uavs, int num_obstacles);
+
+  // Draws a layout; an attempt whose obstacles disconnect the free space or
+  // leave some UAV no free, unused cell on its side is redrawn, up to
+  // `max_attempts` attempts. Returns false if none succeeded.
+  bool draw(Rng& rng, int max_attempts);
+
+  const std::vector<std::uint8_t>& obstacle() const { return obstacle_; }
+  const std::array<int, 4>& start() const { return start_; }  // cell index per UAV
+  const std::array<int, 4>& side() const { return side_; }    // Side per UAV
+
+ private:
+  bool draw_obstacles(Rng& rng);
+  bool free_space_connected();
+  bool draw_starts(Rng& rng);
+
+  int width_, height_, num_uavs_, num_obstacles_;
+  std::vector<std::uint8_t> obstacle_;
+  std::vector<int> queue_;
+  std::vector<std::uint8_t> seen_;
+  std::vector<int> candidates_;
+  std::array<int, 4> start_{};
+  std::array<int, 4> side_{};
+};
+
+}  // namespace swarmrl::env

@@ -1,0 +1,127 @@
+#include "scenario.h"
+
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+
+#include "layout.h"
+
+namespace swarmrl::env {
+namespace {
+
+constexpr int kMaxSide = 1000;
+
+template <typename T>
+std::string field_value(const char* field, T value) {
+  std::ostringstream out;
+  out << "env." << field << "=" << value;
+  return out.str();
+}
+
+void require_int(const char* field, int value, int lo, int hi) {
+  if (value < lo || value > hi) {
+    throw ScenarioError(field_value(field, value) + ": expected an integer from " +
+                        std::to_string(lo) + " to " + std::to_string(hi));
+  }
+}
+
+void require_finite(const char* field, double value) {
+  if (!std::isfinite(value)) {
+    throw ScenarioError(field_value(field, value) + ": expected a finite number");
+  }
+}
+
+}  // namespace
+
+const char* wind_mode_name(WindMode mode) {
+  return mode == WindMode::Cardinal ? "CARDINAL" : "CONTINUOUS";
+}
+
+Scenario Scenario::from_config(const pb::EnvConfig& config) {
+  Scenario s;
+  require_int("width", config.width(), 1, kMaxSide);
+  require_int("height", config.height(), 1, kMaxSide);
+  s.width = config.width();
+  s.height = config.height();
+  require_int("num_uavs", config.num_uavs(), 1, kMaxUavs);
+  s.num_uavs = config.num_uavs();
+  const int cells = s.width * s.height;
+  if (cells < s.num_uavs) {
+    throw ScenarioError(field_value("num_uavs", s.num_uavs) + ": a " + std::to_string(s.width) +
+                        "x" + std::to_string(s.height) + " grid has only " +
+                        std::to_string(cells) + " cells; expected at most one UAV per cell");
+  }
+  require_int("num_obstacles", config.num_obstacles(), 0, cells - s.num_uavs);
+  s.num_obstacles = config.num_obstacles();
+  require_int("max_visits", config.max_visits(), 1, 1'000'000);
+  s.max_visits = config.max_visits();
+  require_int("max_steps", config.max_steps(), 0, 1'000'000'000);
+  s.max_steps = config.max_steps() == 0 ? 2 * cells : config.max_steps();
+
+  require_finite("condition_min", config.condition_min());
+  require_finite("condition_max", config.condition_max());
+  if (config.condition_min() < 0 || config.condition_min() > 1) {
+    throw ScenarioError(field_value("condition_min", config.condition_min()) +
+                        ": expected a condition from 0 to 1");
+  }
+  if (config.condition_max() < 0 || config.condition_max() > 1) {
+    throw ScenarioError(field_value("condition_max", config.condition_max()) +
+                        ": expected a condition from 0 to 1");
+  }
+  if (config.condition_min() > config.condition_max()) {
+    throw ScenarioError(field_value("condition_min", config.condition_min()) +
+                        ": expected condition_min <= condition_max (" +
+                        field_value("condition_max", config.condition_max()) + ")");
+  }
+  s.condition_min = config.condition_min();
+  s.condition_max = config.condition_max();
+  require_finite("good_condition", config.good_condition());
+  s.good_condition = config.good_condition();
+
+  switch (config.wind()) {
+    case pb::CARDINAL: s.wind = WindMode::Cardinal; break;
+    case pb::CONTINUOUS: s.wind = WindMode::Continuous; break;
+    default:
+      throw ScenarioError(field_value("wind", static_cast<int>(config.wind())) +
+                          ": expected CARDINAL or CONTINUOUS");
+  }
+
+  const std::pair<const char*, double> rewards[] = {
+      {"r_new", config.r_new()},
+      {"r_revisit", config.r_revisit()},
+      {"r_coop", config.r_coop()},
+      {"r_usage_good_aligned", config.r_usage_good_aligned()},
+      {"r_usage_good_cross", config.r_usage_good_cross()},
+      {"r_usage_bad_aligned", config.r_usage_bad_aligned()},
+      {"r_usage_bad_cross", config.r_usage_bad_cross()},
+      {"r_fail_base", config.r_fail_base()},
+      {"r_complete", config.r_complete()},
+  };
+  for (const auto& [name, value] : rewards) require_finite(name, value);
+  s.r_new = config.r_new();
+  s.r_revisit = config.r_revisit();
+  s.r_coop = config.r_coop();
+  s.r_usage_good_aligned = config.r_usage_good_aligned();
+  s.r_usage_good_cross = config.r_usage_good_cross();
+  s.r_usage_bad_aligned = config.r_usage_bad_aligned();
+  s.r_usage_bad_cross = config.r_usage_bad_cross();
+  s.r_fail_base = config.r_fail_base();
+  s.r_complete = config.r_complete();
+
+  // A layout must exist: try a bounded number of draws with a fixed seed.
+  LayoutSampler sampler(s.width, s.height, s.num_uavs, s.num_obstacles);
+  Rng rng(0x5eed);
+  if (!sampler.draw(rng, layout_probe_attempts(cells))) {
+    throw ScenarioError(field_value("num_obstacles", s.num_obstacles) + ": on a " +
+                        std::to_string(s.width) + "x" + std::to_string(s.height) + " grid with " +
+                        std::to_string(s.num_uavs) +
+                        " UAVs no layout was found whose free cells form one connected region "
+                        "with a free start cell on a distinct side for every UAV; expected fewer "
+                        "obstacles");
+  }
+  return s;
+}
+
+Scenario Scenario::paper() { return from_config(pb::EnvConfig{}); }
+
+}  // namespace swarmrl::env

@@ -1,0 +1,1 @@
+swarmrl_add_test(rng_test SOURCES rng_test.cpp LIBS swarmrl_env LABELS unit)
