@@ -20,34 +20,31 @@ struct PolicyWeights {
   std::vector<float> params;
 };
 
-// actors -> learner, swarmrl/trajectories. Arrays are step-major:
-// index ((t * num_envs + e) * num_agents + a); obs has obs_size floats per
-// entry. bootstrap_* hold, per (env, agent), the observation and value after
-// the last step (truncation bootstrap). episode_* list the episodes that ended
-// inside the fragment.
+// actors -> learner, swarmrl/trajectories. Mirrors learner/fragment.h
+// (transitions agent by agent, each agent's in time order), plus the run's
+// identity; episode_* list the episodes that ended inside the fragment.
 struct TrajectoryFragment {
   std::string run_id;
   std::uint64_t config_hash = 0;
   std::uint64_t policy_version = 0;
   std::int32_t actor_id = 0;
   std::uint64_t fragment_seq = 0;
-  std::int32_t num_envs = 0;
-  std::int32_t length = 0;
-  std::int32_t num_agents = 0;
   std::int32_t obs_size = 0;
-  std::int32_t action_count = 0;
-  std::vector<float> obs;
+  std::int32_t num_actions = 0;
+  std::uint64_t env_steps = 0;
+  std::vector<float> obs;  // obs_size per transition
   std::vector<std::int32_t> actions;
-  std::vector<float> logp;
-  std::vector<float> values;
   std::vector<float> rewards;
-  std::vector<std::uint8_t> dones;
+  std::vector<float> logp;
+  std::vector<float> logits;  // num_actions per transition
+  std::vector<float> values;
+  std::vector<std::uint8_t> terminated;
   std::vector<std::uint8_t> truncated;
-  std::vector<float> bootstrap_obs;
   std::vector<float> bootstrap_values;
-  std::vector<float> episode_returns;
+  std::vector<double> episode_returns;
   std::vector<std::int32_t> episode_lengths;
-  std::vector<float> episode_coverage;
+  std::vector<std::uint8_t> episode_complete;
+  std::vector<double> episode_coverage;
 };
 
 enum class ActorState : std::uint8_t {

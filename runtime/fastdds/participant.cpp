@@ -1,0 +1,126 @@
+#include "participant.h"
+
+#include <cstdlib>
+#include <memory>
+
+#include <fastdds/dds/domain/DomainParticipantFactory.hpp>
+#include <fastdds/rtps/attributes/ServerAttributes.h>
+#include <fastdds/rtps/transport/UDPv4TransportDescriptor.h>
+#include <fastdds/rtps/transport/shared_mem/SharedMemTransportDescriptor.h>
+
+namespace swarmrl::fastdds {
+
+using transport::TransportError;
+
+namespace {
+
+constexpr std::uint32_t kSocketBufferBytes = 4 * 1024 * 1024;
+
+std::string profiles_file(const transport::TransportOptions& options) {
+  if (!options.profile_file.empty()) return options.profile_file;
+  const char* env = std::getenv("FASTDDS_DEFAULT_PROFILES_FILE");
+  return env ? std::string(env) : std::string();
+}
+
+}  // namespace
+
+dds::DomainParticipantQos participant_qos(const transport::TransportOptions& options) {
+  auto* factory = dds::DomainParticipantFactory::get_instance();
+  dds::DomainParticipantQos qos = dds::PARTICIPANT_QOS_DEFAULT;
+  const std::string profile = profiles_file(options);
+  if (!profile.empty()) {
+    // FASTDDS_DEFAULT_PROFILES_FILE is loaded by the factory itself; loading
+    // it again is harmless. The profile's default participant wins.
+    if (factory->load_XML_profiles_file(profile) != ReturnCode_t::RETCODE_OK) {
+      throw TransportError("fastdds: cannot load XML profiles file '" + profile +
+                           "'; expected a Fast DDS <profiles> document");
+    }
+    qos = factory->get_default_participant_qos();
+  } else {
+    if (!options.shared_memory && !options.udp) {
+      throw TransportError("fastdds: shared_memory and udp both off; expected at least one transport");
+    }
+    qos.transport().use_builtin_transports = false;
+    if (options.shared_memory) {
+      if (options.shm_segment_bytes < 1024 * 1024 || options.shm_segment_bytes > (1LL << 31)) {
+        throw TransportError("fastdds: shm_segment_bytes " + std::to_string(options.shm_segment_bytes) +
+                             " out of range; expected 1 MiB .. 2 GiB, larger than the largest sample");
+      }
+      auto shm = std::make_shared<eprosima::fastdds::rtps::SharedMemTransportDescriptor>();
+      // Bigger than the largest sample (8 MB weights); the 512 KiB default drops them.
+      shm->segment_size(static_cast<std::uint32_t>(options.shm_segment_bytes));
+      qos.transport().user_transports.push_back(shm);
+    }
+    if (options.udp) {
+      auto udp = std::make_shared<eprosima::fastdds::rtps::UDPv4TransportDescriptor>();
+      // Large samples arrive as bursts of 64 KB fragments: big socket buffers
+      // avoid losses (and NACK round trips) on the receiving side.
+      udp->sendBufferSize = kSocketBufferBytes;
+      udp->receiveBufferSize = kSocketBufferBytes;
+      qos.transport().user_transports.push_back(udp);
+    }
+    auto& discovery = qos.wire_protocol().builtin.discovery_config;
+    // A killed participant is forgotten after about two leases.
+    const double lease = std::max(1.0, 2.0 * options.liveliness_lease_s);
+    discovery.leaseDuration = eprosima::fastrtps::Duration_t(lease);
+    discovery.leaseDuration_announcementperiod = eprosima::fastrtps::Duration_t(lease / 4.0);
+  }
+  if (!options.discovery_server.empty()) {
+    if (profile.empty() && !options.udp) {
+      throw TransportError("fastdds: discovery server '" + options.discovery_server +
+                           "' needs the UDPv4 transport; expected udp on");
+    }
+    auto& discovery = qos.wire_protocol().builtin.discovery_config;
+    eprosima::fastdds::rtps::RemoteServerList_t servers;
+    if (!eprosima::fastdds::rtps::load_environment_server_info(options.discovery_server, servers)) {
+      throw TransportError("fastdds: bad discovery server '" + options.discovery_server +
+                           "'; expected HOST:PORT[;HOST:PORT...]");
+    }
+    discovery.discoveryProtocol = eprosima::fastrtps::rtps::DiscoveryProtocol_t::CLIENT;
+    discovery.m_DiscoveryServers = servers;
+  }
+  qos.name(options.participant_name);
+  return qos;
+}
+
+Participant::Participant(const transport::TransportOptions& options) {
+  auto* factory = dds::DomainParticipantFactory::get_instance();
+  participant_ = factory->create_participant(options.domain, participant_qos(options));
+  if (participant_ == nullptr) {
+    throw TransportError("fastdds: cannot create a participant on domain " +
+                         std::to_string(options.domain));
+  }
+  dds::PublisherQos pub_qos = dds::PUBLISHER_QOS_DEFAULT;
+  pub_qos.partition().push_back(options.partition.c_str());
+  dds::SubscriberQos sub_qos = dds::SUBSCRIBER_QOS_DEFAULT;
+  sub_qos.partition().push_back(options.partition.c_str());
+  publisher_ = participant_->create_publisher(pub_qos);
+  subscriber_ = participant_->create_subscriber(sub_qos);
+  if (publisher_ == nullptr || subscriber_ == nullptr) {
+    participant_->delete_contained_entities();
+    factory->delete_participant(participant_);
+    throw TransportError("fastdds: cannot create publisher/subscriber for partition '" +
+                         options.partition + "'");
+  }
+}
+
+Participant::~Participant() {
+  participant_->delete_contained_entities();
+  dds::DomainParticipantFactory::get_instance()->delete_participant(participant_);
+}
+
+dds::Topic* Participant::topic(const std::string& name, dds::TypeSupport type) {
+  std::lock_guard lock(mutex_);
+  auto it = topics_.find(name);
+  if (it != topics_.end()) return it->second;
+  if (type.register_type(participant_) != ReturnCode_t::RETCODE_OK &&
+      participant_->find_type(type.get_type_name()).empty()) {
+    throw TransportError("fastdds: cannot register type " + type.get_type_name());
+  }
+  dds::Topic* topic = participant_->create_topic(name, type.get_type_name(), dds::TOPIC_QOS_DEFAULT);
+  if (topic == nullptr) throw TransportError("fastdds: cannot create topic " + name);
+  topics_.emplace(name, topic);
+  return topic;
+}
+
+}  // namespace swarmrl::fastdds

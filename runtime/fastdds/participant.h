@@ -1,0 +1,50 @@
+// One Fast DDS DomainParticipant with the run's publisher and subscriber
+// (partition = run name) and the registered topics: the RAII owner every
+// writer and reader of a FastddsTransport shares (they hold a shared_ptr, so
+// nothing is deleted while an endpoint still lives).
+#pragma once
+
+#include <map>
+#include <mutex>
+#include <string>
+
+#include <fastdds/dds/domain/DomainParticipant.hpp>
+#include <fastdds/dds/domain/qos/DomainParticipantQos.hpp>
+#include <fastdds/dds/publisher/Publisher.hpp>
+#include <fastdds/dds/subscriber/Subscriber.hpp>
+#include <fastdds/dds/topic/Topic.hpp>
+#include <fastdds/dds/topic/TypeSupport.hpp>
+
+#include "transport.h"
+
+namespace swarmrl::fastdds {
+
+namespace dds = eprosima::fastdds::dds;
+
+// The participant QoS for `options`: an XML profile (options.profile_file or
+// FASTDDS_DEFAULT_PROFILES_FILE) wins; otherwise SHM and/or UDPv4 transports
+// sized for large samples, and Discovery Server client mode when
+// options.discovery_server is set. Throws TransportError on bad settings.
+dds::DomainParticipantQos participant_qos(const transport::TransportOptions& options);
+
+class Participant {
+ public:
+  explicit Participant(const transport::TransportOptions& options);
+  ~Participant();
+  Participant(const Participant&) = delete;
+  Participant& operator=(const Participant&) = delete;
+
+  dds::Publisher* publisher() const { return publisher_; }
+  dds::Subscriber* subscriber() const { return subscriber_; }
+  // The topic `name` of `type` (registering the type on first use).
+  dds::Topic* topic(const std::string& name, dds::TypeSupport type);
+
+ private:
+  dds::DomainParticipant* participant_ = nullptr;
+  dds::Publisher* publisher_ = nullptr;
+  dds::Subscriber* subscriber_ = nullptr;
+  std::mutex mutex_;
+  std::map<std::string, dds::Topic*> topics_;
+};
+
+}  // namespace swarmrl::fastdds
