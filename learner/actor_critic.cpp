@@ -1,0 +1,70 @@
+#include "actor_critic.h"
+
+#include <stdexcept>
+#include <string>
+
+#include "random.h"
+#include "swarmrl.pb.h"
+
+namespace swarmrl::learner {
+
+ModelSpec ModelSpec::from_config(const pb::ModelConfig& model, int obs_size, int num_actions) {
+  ModelSpec spec;
+  spec.obs_size = obs_size;
+  spec.num_actions = num_actions;
+  if (model.hidden_sizes_size() > 0) {
+    spec.hidden_sizes.assign(model.hidden_sizes().begin(), model.hidden_sizes().end());
+  }
+  for (int h : spec.hidden_sizes) {
+    if (h <= 0 || h > 8192) {
+      throw std::invalid_argument("model.hidden_sizes: " + std::to_string(h) +
+                                  " is not a layer size; expected 1 to 8192");
+    }
+  }
+  spec.activation = model.activation() == pb::RELU ? Activation::kRelu : Activation::kTanh;
+  return spec;
+}
+
+ActorCritic::ActorCritic(const ModelSpec& spec)
+    : spec_(spec),
+      policy_(spec.obs_size, spec.hidden_sizes, spec.num_actions, spec.activation),
+      value_(spec.obs_size, spec.hidden_sizes, 1, spec.activation) {}
+
+std::vector<float> ActorCritic::initial_params(std::uint64_t seed) const {
+  std::vector<float> params(static_cast<std::size_t>(num_params()));
+  Rng rng(derive_seed(seed, 0x1417));
+  policy_.init(params.data(), rng, 1.0f, 0.01f);
+  value_.init(params.data() + value_offset(), rng, 1.0f, 1.0f);
+  return params;
+}
+
+InferenceModel::InferenceModel(const ModelSpec& spec, int max_batch)
+    : model_(spec),
+      weights_(static_cast<std::size_t>(model_.num_params()), 0.0f),
+      policy_ws_(model_.policy(), max_batch),
+      value_ws_(model_.value(), max_batch) {}
+
+void InferenceModel::set_weights(const std::vector<float>& weights, std::int64_t version) {
+  set_weights(weights.data(), static_cast<std::int64_t>(weights.size()), version);
+}
+
+void InferenceModel::set_weights(const float* weights, std::int64_t count, std::int64_t version) {
+  if (count != model_.num_params()) {
+    throw std::invalid_argument("policy weights: got " + std::to_string(count) +
+                                " parameters, the model has " +
+                                std::to_string(model_.num_params()));
+  }
+  weights_.assign(weights, weights + count);
+  version_ = version;
+}
+
+void InferenceModel::evaluate_policy(const float* obs, int n) {
+  mlp_forward(model_.policy(), weights_.data(), obs, n, policy_ws_);
+}
+
+void InferenceModel::evaluate(const float* obs, int n) {
+  mlp_forward(model_.policy(), weights_.data(), obs, n, policy_ws_);
+  mlp_forward(model_.value(), weights_.data() + model_.value_offset(), obs, n, value_ws_);
+}
+
+}  // namespace swarmrl::learner

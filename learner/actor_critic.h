@@ -1,0 +1,76 @@
+// The shared model of every UAV: a policy MLP (observation -> action logits)
+// and a separate value MLP (observation -> V), both in ONE flat parameter
+// vector [policy | value] so the weights travel as one message.
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+#include "mlp.h"
+
+namespace swarmrl::pb {
+class ModelConfig;
+}
+
+namespace swarmrl::learner {
+
+struct ModelSpec {
+  int obs_size = 0;
+  int num_actions = 4;
+  std::vector<int> hidden_sizes{256, 256};
+  Activation activation = Activation::kTanh;
+
+  // hidden sizes and activation from a resolved config.model.
+  static ModelSpec from_config(const pb::ModelConfig& model, int obs_size, int num_actions);
+};
+
+class ActorCritic {
+ public:
+  ActorCritic() = default;
+  explicit ActorCritic(const ModelSpec& spec);
+
+  const ModelSpec& spec() const { return spec_; }
+  const Mlp& policy() const { return policy_; }
+  const Mlp& value() const { return value_; }
+  std::int64_t num_params() const { return policy_.num_params() + value_.num_params(); }
+  std::int64_t value_offset() const { return policy_.num_params(); }
+
+  // Fresh parameters, RLlib-style normc: hidden 1.0, policy output 0.01,
+  // value output 1.0.
+  std::vector<float> initial_params(std::uint64_t seed) const;
+
+ private:
+  ModelSpec spec_;
+  Mlp policy_;
+  Mlp value_;
+};
+
+// A copy of the policy for acting: weights, version, and the buffers of one
+// batched forward pass of both heads.
+class InferenceModel {
+ public:
+  InferenceModel(const ModelSpec& spec, int max_batch);
+
+  const ActorCritic& model() const { return model_; }
+  void set_weights(const std::vector<float>& weights, std::int64_t version);
+  void set_weights(const float* weights, std::int64_t count, std::int64_t version);
+  const std::vector<float>& weights() const { return weights_; }
+  std::int64_t version() const { return version_; }
+
+  // Forward pass of `n` observations (n x obs_size, row per sample); results
+  // stay valid until the next call: logits (num_actions x n, column per
+  // sample) and values (n).
+  void evaluate(const float* obs, int n);
+  void evaluate_policy(const float* obs, int n);  // logits only
+  const float* logits() const { return policy_ws_.output(); }
+  const float* values() const { return value_ws_.output(); }
+
+ private:
+  ActorCritic model_;
+  std::vector<float> weights_;
+  std::int64_t version_ = 0;
+  MlpWorkspace<float> policy_ws_;
+  MlpWorkspace<float> value_ws_;
+};
+
+}  // namespace swarmrl::learner

@@ -1,0 +1,58 @@
+#include "categorical.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "random.h"
+
+namespace swarmrl::learner {
+
+template <typename Scalar>
+void log_softmax(const Scalar* logits, int n, Scalar* log_probs) {
+  const Scalar max = *std::max_element(logits, logits + n);
+  Scalar sum = 0;
+  for (int i = 0; i < n; ++i) sum += std::exp(logits[i] - max);
+  const Scalar log_z = max + std::log(sum);
+  for (int i = 0; i < n; ++i) log_probs[i] = logits[i] - log_z;
+}
+
+template <typename Scalar>
+Scalar entropy(const Scalar* log_probs, int n) {
+  Scalar h = 0;
+  for (int i = 0; i < n; ++i) h -= std::exp(log_probs[i]) * log_probs[i];
+  return h;
+}
+
+template <typename Scalar>
+Scalar kl_divergence(const Scalar* log_p, const Scalar* log_q, int n) {
+  Scalar kl = 0;
+  for (int i = 0; i < n; ++i) kl += std::exp(log_p[i]) * (log_p[i] - log_q[i]);
+  return kl;
+}
+
+int sample_action(const float* log_probs, int n, Rng& rng) {
+  const float u = rng.uniform_float();
+  float cdf = 0.0f;
+  for (int i = 0; i < n; ++i) {
+    cdf += std::exp(log_probs[i]);
+    if (u < cdf) return i;
+  }
+  // Rounding left the CDF just below 1: the last action with probability > 0.
+  for (int i = n - 1; i > 0; --i) {
+    if (std::exp(log_probs[i]) > 0.0f) return i;
+  }
+  return 0;
+}
+
+int greedy_action(const float* logits, int n) {
+  return static_cast<int>(std::max_element(logits, logits + n) - logits);
+}
+
+template void log_softmax<float>(const float*, int, float*);
+template void log_softmax<double>(const double*, int, double*);
+template float entropy<float>(const float*, int);
+template double entropy<double>(const double*, int);
+template float kl_divergence<float>(const float*, const float*, int);
+template double kl_divergence<double>(const double*, const double*, int);
+
+}  // namespace swarmrl::learner

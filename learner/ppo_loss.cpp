@@ -1,0 +1,94 @@
+#include "ppo_loss.h"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+#include <vector>
+
+#include "categorical.h"
+
+namespace swarmrl::learner {
+
+template <typename Scalar>
+PpoLossStats ppo_loss(const PpoMinibatch<Scalar>& batch, const Scalar* logits,
+                      const Scalar* values, const PpoLossParams& params, Scalar* d_logits,
+                      Scalar* d_values) {
+  constexpr int kMaxActions = 64;
+  const int n = batch.num_actions;
+  if (n <= 0 || n > kMaxActions) throw std::invalid_argument("ppo_loss: bad num_actions");
+  const Scalar eps = static_cast<Scalar>(params.clip_param);
+  const Scalar inv_m = Scalar(1) / static_cast<Scalar>(batch.size);
+  const Scalar beta = static_cast<Scalar>(params.kl_coeff);
+  const Scalar c_vf = static_cast<Scalar>(params.vf_loss_coeff);
+  const Scalar c_ent = static_cast<Scalar>(params.entropy_coeff);
+  const Scalar vf_clip = static_cast<Scalar>(params.vf_clip_param);
+
+  Scalar log_p[kMaxActions];
+  Scalar old_log_p[kMaxActions];
+  double sum_surrogate = 0, sum_vf = 0, sum_kl = 0, sum_entropy = 0;
+  int clipped = 0;
+  for (int t = 0; t < batch.size; ++t) {
+    const Scalar* z = logits + static_cast<std::ptrdiff_t>(t) * n;
+    Scalar* dz = d_logits + static_cast<std::ptrdiff_t>(t) * n;
+    const int a = batch.actions[t];
+    log_softmax(z, n, log_p);
+    log_softmax(batch.old_logits + static_cast<std::ptrdiff_t>(t) * n, n, old_log_p);
+
+    // Clipped surrogate. d(min)/d(log pi(a)) = r A on the unclipped branch, 0 on the clipped.
+    const Scalar adv = batch.advantages[t];
+    const Scalar ratio = std::exp(log_p[a] - batch.old_logp[t]);
+    const Scalar clipped_ratio = std::clamp(ratio, Scalar(1) - eps, Scalar(1) + eps);
+    const Scalar unclipped_obj = ratio * adv;
+    const Scalar clipped_obj = clipped_ratio * adv;
+    const bool take_unclipped = unclipped_obj <= clipped_obj;
+    const Scalar surrogate = take_unclipped ? unclipped_obj : clipped_obj;
+    const Scalar d_surrogate_d_logp = take_unclipped ? unclipped_obj : Scalar(0);
+    if (!take_unclipped) ++clipped;
+
+    const Scalar kl = kl_divergence(old_log_p, log_p, n);
+    const Scalar h = entropy(log_p, n);
+
+    // dLoss/dz_j = (1/M) [ -dS/dlogp (1[j=a] - p_j) + beta (p_j - p_old_j) + c_ent p_j (log p_j + H) ]
+    for (int j = 0; j < n; ++j) {
+      const Scalar p = std::exp(log_p[j]);
+      const Scalar p_old = std::exp(old_log_p[j]);
+      const Scalar d_logp_a = (j == a ? Scalar(1) : Scalar(0)) - p;
+      dz[j] = inv_m * (-d_surrogate_d_logp * d_logp_a + beta * (p - p_old) +
+                       c_ent * p * (log_p[j] + h));
+    }
+
+    // Value loss, RLlib's clip of the squared error: no gradient once clipped.
+    const Scalar err = values[t] - batch.value_targets[t];
+    const Scalar sq = err * err;
+    const Scalar vf = std::min(sq, vf_clip);
+    d_values[t] = sq < vf_clip ? inv_m * c_vf * Scalar(2) * err : Scalar(0);
+
+    sum_surrogate += surrogate;
+    sum_vf += vf;
+    sum_kl += kl;
+    sum_entropy += h;
+  }
+  PpoLossStats stats;
+  const double m = batch.size;
+  stats.policy_loss = -sum_surrogate / m;
+  stats.vf_loss = sum_vf / m;
+  stats.kl = sum_kl / m;
+  stats.entropy = sum_entropy / m;
+  stats.clip_fraction = clipped / m;
+  stats.total_loss = stats.policy_loss + params.vf_loss_coeff * stats.vf_loss +
+                     params.kl_coeff * stats.kl - params.entropy_coeff * stats.entropy;
+  return stats;
+}
+
+double adapt_kl_coeff(double kl_coeff, double kl, double kl_target) {
+  if (kl > 2.0 * kl_target) return kl_coeff * 1.5;
+  if (kl < 0.5 * kl_target) return kl_coeff * 0.5;
+  return kl_coeff;
+}
+
+template PpoLossStats ppo_loss<float>(const PpoMinibatch<float>&, const float*, const float*,
+                                      const PpoLossParams&, float*, float*);
+template PpoLossStats ppo_loss<double>(const PpoMinibatch<double>&, const double*, const double*,
+                                       const PpoLossParams&, double*, double*);
+
+}  // namespace swarmrl::learner

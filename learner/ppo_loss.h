@@ -1,0 +1,57 @@
+// The PPO loss of one minibatch (Schulman et al. 2017, with RLlib's terms),
+// its value and its gradient with respect to the network outputs:
+//
+//   r_t      = exp(log pi(a_t|s_t) - log pi_old(a_t|s_t))
+//   L_clip   = mean_t min(r_t A_t, clip(r_t, 1 - eps, 1 + eps) A_t)
+//   L_vf     = mean_t min((V(s_t) - R_t)^2, vf_clip_param)      (RLlib's clip)
+//   L_kl     = mean_t KL(pi_old(.|s_t) || pi(.|s_t))
+//   H        = mean_t entropy(pi(.|s_t))
+//   loss     = -L_clip + vf_loss_coeff * L_vf + kl_coeff * L_kl - entropy_coeff * H
+//
+// Templated on the scalar so the gradient checks run in double.
+#pragma once
+
+#include <cstdint>
+
+namespace swarmrl::learner {
+
+struct PpoLossParams {
+  double clip_param = 0.3;
+  double vf_clip_param = 10.0;
+  double vf_loss_coeff = 1.0;
+  double entropy_coeff = 0.0;
+  double kl_coeff = 0.2;
+};
+
+template <typename Scalar>
+struct PpoMinibatch {
+  int size = 0;
+  int num_actions = 0;
+  const std::int32_t* actions = nullptr;
+  const Scalar* old_logp = nullptr;       // size
+  const Scalar* old_logits = nullptr;     // num_actions x size, column per sample
+  const Scalar* advantages = nullptr;     // size (already standardised)
+  const Scalar* value_targets = nullptr;  // size
+};
+
+struct PpoLossStats {
+  double total_loss = 0.0;
+  double policy_loss = 0.0;  // -L_clip
+  double vf_loss = 0.0;      // L_vf
+  double kl = 0.0;           // L_kl
+  double entropy = 0.0;      // H
+  double clip_fraction = 0.0;
+};
+
+// logits: num_actions x size (column per sample), values: size. Writes
+// dLoss/dlogits and dLoss/dvalues (same shapes), overwriting them.
+template <typename Scalar>
+PpoLossStats ppo_loss(const PpoMinibatch<Scalar>& batch, const Scalar* logits,
+                      const Scalar* values, const PpoLossParams& params, Scalar* d_logits,
+                      Scalar* d_values);
+
+// RLlib's adaptive KL coefficient: x1.5 when the iteration's KL exceeds
+// twice the target, x0.5 when it is below half of it.
+double adapt_kl_coeff(double kl_coeff, double kl, double kl_target);
+
+}  // namespace swarmrl::learner

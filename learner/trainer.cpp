@@ -1,0 +1,251 @@
+#include "trainer.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+#include <numeric>
+#include <stdexcept>
+#include <string>
+
+#include "gae.h"
+#include "swarmrl.pb.h"
+
+namespace swarmrl::learner {
+namespace {
+
+void require(bool ok, const std::string& what) {
+  if (!ok) throw std::invalid_argument(what);
+}
+
+}  // namespace
+
+PpoParams PpoParams::from_config(const pb::PpoConfig& ppo) {
+  PpoParams p;
+  p.lr = ppo.lr();
+  p.gamma = ppo.gamma();
+  p.lambda = ppo.lambda();
+  p.clip_param = ppo.clip_param();
+  p.vf_clip_param = ppo.vf_clip_param();
+  p.vf_loss_coeff = ppo.vf_loss_coeff();
+  p.kl_coeff = ppo.kl_coeff();
+  p.kl_target = ppo.kl_target();
+  p.entropy_coeff = ppo.entropy_coeff();
+  p.train_batch_size = ppo.train_batch_size();
+  p.minibatch_size = ppo.minibatch_size();
+  p.num_epochs = ppo.num_epochs();
+  p.standardize_advantages = ppo.standardize_advantages();
+  p.grad_clip = ppo.grad_clip();
+  require(p.lr > 0 && std::isfinite(p.lr), "ppo.lr: expected a positive number, got " + std::to_string(p.lr));
+  require(p.gamma >= 0 && p.gamma <= 1, "ppo.gamma: expected 0 to 1, got " + std::to_string(p.gamma));
+  require(p.lambda >= 0 && p.lambda <= 1, "ppo.lambda: expected 0 to 1, got " + std::to_string(p.lambda));
+  require(p.clip_param > 0, "ppo.clip_param: expected > 0, got " + std::to_string(p.clip_param));
+  require(p.vf_clip_param > 0, "ppo.vf_clip_param: expected > 0, got " + std::to_string(p.vf_clip_param));
+  require(p.vf_loss_coeff >= 0, "ppo.vf_loss_coeff: expected >= 0");
+  require(p.kl_coeff >= 0, "ppo.kl_coeff: expected >= 0");
+  require(p.kl_target > 0, "ppo.kl_target: expected > 0");
+  require(p.entropy_coeff >= 0, "ppo.entropy_coeff: expected >= 0");
+  require(p.train_batch_size > 0, "ppo.train_batch_size: expected > 0, got " + std::to_string(p.train_batch_size));
+  require(p.minibatch_size > 0 && p.minibatch_size <= 1 << 20,
+          "ppo.minibatch_size: expected 1 to 1048576, got " + std::to_string(p.minibatch_size));
+  require(p.num_epochs > 0, "ppo.num_epochs: expected > 0, got " + std::to_string(p.num_epochs));
+  require(p.grad_clip >= 0, "ppo.grad_clip: expected >= 0 (0: off)");
+  return p;
+}
+
+Trainer::Trainer(const ModelSpec& spec, const PpoParams& params, std::uint64_t seed)
+    : model_(spec),
+      params_(params),
+      weights_(model_.initial_params(seed)),
+      grad_(weights_.size(), 0.0f),
+      adam_(weights_.size(), params.lr),
+      rng_(derive_seed(seed, 0x7EA1)),
+      kl_coeff_(params.kl_coeff),
+      policy_ws_(model_.policy(), params.minibatch_size),
+      value_ws_(model_.value(), params.minibatch_size) {
+  const int m = params.minibatch_size;
+  mb_obs_.resize(static_cast<std::size_t>(m) * spec.obs_size);
+  mb_logp_.resize(m);
+  mb_logits_.resize(static_cast<std::size_t>(m) * spec.num_actions);
+  mb_adv_.resize(m);
+  mb_targets_.resize(m);
+  mb_actions_.resize(m);
+  d_logits_.resize(static_cast<std::size_t>(m) * spec.num_actions);
+  d_values_.resize(m);
+}
+
+void Trainer::restore(std::vector<float> weights, std::vector<float> adam_m,
+                      std::vector<float> adam_v, std::int64_t adam_steps, double kl_coeff,
+                      const Rng::State& rng_state, std::int64_t policy_version) {
+  if (static_cast<std::int64_t>(weights.size()) != model_.num_params()) {
+    throw std::invalid_argument("weights: " + std::to_string(weights.size()) +
+                                " parameters, the model has " + std::to_string(model_.num_params()));
+  }
+  adam_.restore(std::move(adam_m), std::move(adam_v), adam_steps);
+  weights_ = std::move(weights);
+  kl_coeff_ = kl_coeff;
+  rng_.set_state(rng_state);
+  policy_version_ = policy_version;
+}
+
+double Trainer::flops_per_update() const {
+  // forward 2*MACs, backward 4*MACs (dW and dX GEMMs), per sample, both nets.
+  const double macs = static_cast<double>(model_.policy().macs_per_sample() + model_.value().macs_per_sample());
+  return 6.0 * macs * params_.minibatch_size;
+}
+
+TrainStats Trainer::train(const std::vector<TrajectoryFragment>& fragments) {
+  const ModelSpec& spec = model_.spec();
+  std::size_t n = 0;
+  for (const auto& f : fragments) {
+    require(f.obs_size == spec.obs_size,
+            "fragment of actor " + std::to_string(f.actor_id) + ": obs_size " +
+                std::to_string(f.obs_size) + ", the model expects " + std::to_string(spec.obs_size));
+    require(f.num_actions == spec.num_actions, "fragment: num_actions does not match the model");
+    const std::size_t k = f.size();
+    require(f.obs.size() == k * spec.obs_size && f.rewards.size() == k && f.logp.size() == k &&
+                f.logits.size() == k * spec.num_actions && f.values.size() == k &&
+                f.terminated.size() == k && f.truncated.size() == k && f.bootstrap_values.size() == k,
+            "fragment of actor " + std::to_string(f.actor_id) + ": array sizes disagree");
+    n += k;
+  }
+  require(n > 0, "train: no transitions in the train batch");
+
+  obs_.resize(n * spec.obs_size);
+  actions_.resize(n);
+  logp_.resize(n);
+  logits_.resize(n * spec.num_actions);
+  values_.resize(n);
+  advantages_.resize(n);
+  targets_.resize(n);
+  std::size_t at = 0;
+  for (const auto& f : fragments) {
+    const std::size_t k = f.size();
+    if (k == 0) continue;
+    for (std::size_t i = 0; i < k; ++i) {
+      require(f.actions[i] >= 0 && f.actions[i] < spec.num_actions,
+              "fragment of actor " + std::to_string(f.actor_id) + ": action " +
+                  std::to_string(f.actions[i]) + " out of range");
+    }
+    require(compute_gae(k, f.rewards.data(), f.values.data(), f.terminated.data(), f.truncated.data(),
+                        f.bootstrap_values.data(), static_cast<float>(params_.gamma),
+                        static_cast<float>(params_.lambda), advantages_.data() + at, targets_.data() + at),
+            "fragment of actor " + std::to_string(f.actor_id) +
+                ": its last transition ends no segment (neither terminated nor truncated)");
+    std::copy(f.obs.begin(), f.obs.end(), obs_.begin() + at * spec.obs_size);
+    std::copy(f.actions.begin(), f.actions.end(), actions_.begin() + at);
+    std::copy(f.logp.begin(), f.logp.end(), logp_.begin() + at);
+    std::copy(f.logits.begin(), f.logits.end(), logits_.begin() + at * spec.num_actions);
+    std::copy(f.values.begin(), f.values.end(), values_.begin() + at);
+    at += k;
+  }
+
+  TrainStats stats;
+  stats.num_samples = static_cast<std::int64_t>(n);
+  {
+    // Explained variance of the behaviour values, and the advantage statistics.
+    double mean_t = 0, mean_r = 0, mean_a = 0;
+    for (std::size_t i = 0; i < n; ++i) {
+      mean_t += targets_[i];
+      mean_r += targets_[i] - values_[i];
+      mean_a += advantages_[i];
+    }
+    mean_t /= n;
+    mean_r /= n;
+    mean_a /= n;
+    double var_t = 0, var_r = 0, var_a = 0;
+    for (std::size_t i = 0; i < n; ++i) {
+      var_t += (targets_[i] - mean_t) * (targets_[i] - mean_t);
+      const double r = targets_[i] - values_[i] - mean_r;
+      var_r += r * r;
+      var_a += (advantages_[i] - mean_a) * (advantages_[i] - mean_a);
+    }
+    stats.vf_explained_var = var_t > 0 ? 1.0 - var_r / var_t : 0.0;
+    stats.advantage_mean = mean_a;
+    if (params_.standardize_advantages) {
+      const double std = std::sqrt(var_a / n);
+      const float inv = static_cast<float>(1.0 / std::max(std, 1e-4));
+      for (auto& a : advantages_) a = (a - static_cast<float>(mean_a)) * inv;
+    }
+  }
+
+  order_.resize(n);
+  std::iota(order_.begin(), order_.end(), 0u);
+  const int m = static_cast<int>(std::min<std::size_t>(params_.minibatch_size, n));
+  const std::size_t num_minibatches = std::max<std::size_t>(1, n / m);
+  for (int epoch = 0; epoch < params_.num_epochs; ++epoch) {
+    rng_.shuffle(order_.data(), order_.size());
+    for (std::size_t b = 0; b < num_minibatches; ++b) {
+      gather_minibatch(order_.data() + b * m, m);
+      const PpoLossStats s = update_minibatch(m);
+      stats.policy_loss += s.policy_loss;
+      stats.vf_loss += s.vf_loss;
+      stats.kl += s.kl;
+      stats.entropy += s.entropy;
+      stats.total_loss += s.total_loss;
+      stats.clip_fraction += s.clip_fraction;
+      stats.grad_norm += last_grad_norm_;
+      ++stats.num_updates;
+    }
+  }
+  const double u = stats.num_updates;
+  stats.policy_loss /= u;
+  stats.vf_loss /= u;
+  stats.kl /= u;
+  stats.entropy /= u;
+  stats.total_loss /= u;
+  stats.clip_fraction /= u;
+  stats.grad_norm /= u;
+  // RLlib updates the coefficient from the mean KL of the iteration.
+  if (kl_coeff_ > 0) kl_coeff_ = adapt_kl_coeff(kl_coeff_, stats.kl, params_.kl_target);
+  stats.kl_coeff = kl_coeff_;
+  ++policy_version_;
+  return stats;
+}
+
+void Trainer::gather_minibatch(const std::uint32_t* indices, int m) {
+  const int d = model_.spec().obs_size;
+  const int k = model_.spec().num_actions;
+  for (int i = 0; i < m; ++i) {
+    const std::size_t j = indices[i];
+    std::memcpy(mb_obs_.data() + static_cast<std::size_t>(i) * d, obs_.data() + j * d, sizeof(float) * d);
+    std::memcpy(mb_logits_.data() + static_cast<std::size_t>(i) * k, logits_.data() + j * k, sizeof(float) * k);
+    mb_actions_[i] = actions_[j];
+    mb_logp_[i] = logp_[j];
+    mb_adv_[i] = advantages_[j];
+    mb_targets_[i] = targets_[j];
+  }
+}
+
+PpoLossStats Trainer::update_minibatch(int m) {
+  const float* policy_params = weights_.data();
+  const float* value_params = weights_.data() + model_.value_offset();
+  mlp_forward(model_.policy(), policy_params, mb_obs_.data(), m, policy_ws_);
+  mlp_forward(model_.value(), value_params, mb_obs_.data(), m, value_ws_);
+
+  PpoMinibatch<float> batch;
+  batch.size = m;
+  batch.num_actions = model_.spec().num_actions;
+  batch.actions = mb_actions_.data();
+  batch.old_logp = mb_logp_.data();
+  batch.old_logits = mb_logits_.data();
+  batch.advantages = mb_adv_.data();
+  batch.value_targets = mb_targets_.data();
+  PpoLossParams loss_params;
+  loss_params.clip_param = params_.clip_param;
+  loss_params.vf_clip_param = params_.vf_clip_param;
+  loss_params.vf_loss_coeff = params_.vf_loss_coeff;
+  loss_params.entropy_coeff = params_.entropy_coeff;
+  loss_params.kl_coeff = kl_coeff_;
+  const PpoLossStats s = ppo_loss(batch, policy_ws_.output(), value_ws_.output(), loss_params,
+                                  d_logits_.data(), d_values_.data());
+
+  std::fill(grad_.begin(), grad_.end(), 0.0f);
+  mlp_backward(model_.policy(), policy_params, mb_obs_.data(), m, d_logits_.data(), policy_ws_, grad_.data());
+  mlp_backward(model_.value(), value_params, mb_obs_.data(), m, d_values_.data(), value_ws_,
+               grad_.data() + model_.value_offset());
+  last_grad_norm_ = clip_grad_norm(grad_.data(), grad_.size(), params_.grad_clip);
+  adam_.step(weights_.data(), grad_.data());
+  return s;
+}
+
+}  // namespace swarmrl::learner

@@ -1,0 +1,64 @@
+#include "categorical.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "random.h"
+
+namespace swarmrl::learner {
+namespace {
+
+TEST(Categorical, LogSoftmaxNormalisesAndIsShiftInvariant) {
+  const double z[4] = {1000.0, 1001.0, 999.0, 1000.5};
+  double lp[4];
+  log_softmax(z, 4, lp);
+  double sum = 0;
+  for (double x : lp) sum += std::exp(x);
+  EXPECT_NEAR(sum, 1.0, 1e-12);
+  EXPECT_NEAR(lp[1] - lp[0], 1.0, 1e-12);
+}
+
+TEST(Categorical, EntropyOfUniformIsLogN) {
+  const double z[4] = {0, 0, 0, 0};
+  double lp[4];
+  log_softmax(z, 4, lp);
+  EXPECT_NEAR(entropy(lp, 4), std::log(4.0), 1e-12);
+  EXPECT_NEAR(kl_divergence(lp, lp, 4), 0.0, 1e-15);
+}
+
+TEST(Categorical, KlIsPositiveForDifferentDistributions) {
+  const double a[2] = {0, 0}, b[2] = {2, 0};
+  double la[2], lb[2];
+  log_softmax(a, 2, la);
+  log_softmax(b, 2, lb);
+  // KL(p||q) = 0.5 log(0.5/q1) + 0.5 log(0.5/q2), q = softmax(2, 0).
+  const double q1 = std::exp(2.0) / (std::exp(2.0) + 1), q2 = 1 - q1;
+  EXPECT_NEAR(kl_divergence(la, lb, 2), 0.5 * std::log(0.5 / q1) + 0.5 * std::log(0.5 / q2), 1e-12);
+}
+
+TEST(Categorical, SamplingFollowsTheProbabilities) {
+  const float z[3] = {0.0f, std::log(2.0f), std::log(7.0f)};  // p = 0.1, 0.2, 0.7
+  float lp[3];
+  log_softmax(z, 3, lp);
+  Rng rng(1);
+  int counts[3] = {0, 0, 0};
+  for (int i = 0; i < 20000; ++i) ++counts[sample_action(lp, 3, rng)];
+  EXPECT_NEAR(counts[0] / 20000.0, 0.1, 0.01);
+  EXPECT_NEAR(counts[1] / 20000.0, 0.2, 0.015);
+  EXPECT_NEAR(counts[2] / 20000.0, 0.7, 0.015);
+  EXPECT_EQ(greedy_action(z, 3), 2);
+}
+
+TEST(Categorical, RngIsReproducibleAndReseedable) {
+  Rng a(42), b(42);
+  for (int i = 0; i < 10; ++i) EXPECT_EQ(a.next_u64(), b.next_u64());
+  const Rng::State s = a.state();
+  const std::uint64_t next = a.next_u64();
+  b.set_state(s);
+  EXPECT_EQ(b.next_u64(), next);
+  for (int i = 0; i < 1000; ++i) EXPECT_LT(a.below(7), 7u);
+}
+
+}  // namespace
+}  // namespace swarmrl::learner
