@@ -1,0 +1,2 @@
+swarmrl_add_test(cyclonedds_domain_config_test SOURCES domain_config_test.cpp
+  LIBS swarmrl_cyclonedds_config LABELS unit)

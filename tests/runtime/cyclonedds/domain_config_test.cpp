@@ -1,0 +1,84 @@
+// The Cyclone configuration string: built-in large-sample settings, the
+// profile layered after them, and clear errors for what cannot work.
+#include "domain_config.h"
+
+#include <gtest/gtest.h>
+
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+
+namespace swarmrl::cyclonedds {
+namespace {
+
+transport::TransportOptions options() {
+  transport::TransportOptions o;
+  o.vendor = "cyclonedds";
+  o.partition = "run";
+  return o;
+}
+
+TEST(CycloneDomainConfig, BuiltinSetsLargeSampleSettings) {
+  const std::string xml = builtin_config_xml(options());
+  EXPECT_NE(xml.find("<MaxMessageSize>65500B</MaxMessageSize>"), std::string::npos) << xml;
+  EXPECT_NE(xml.find("<FragmentSize>62000B</FragmentSize>"), std::string::npos) << xml;
+  EXPECT_NE(xml.find("SocketReceiveBufferSize min=\"default\" max=\"4194304B\""), std::string::npos) << xml;
+  // The writer history holds at least two 8 MB samples.
+  EXPECT_NE(xml.find("<WhcHigh>33554432B</WhcHigh>"), std::string::npos) << xml;
+  // Cyclone splits its configuration list on commas.
+  EXPECT_EQ(xml.find(','), std::string::npos) << xml;
+}
+
+TEST(CycloneDomainConfig, LeaseIsTwiceTheLivelinessLease) {
+  auto o = options();
+  o.liveliness_lease_s = 1.5;
+  EXPECT_NE(builtin_config_xml(o).find("<LeaseDuration>3000ms</LeaseDuration>"), std::string::npos);
+  o.liveliness_lease_s = 0.1;  // never below one second
+  EXPECT_NE(builtin_config_xml(o).find("<LeaseDuration>1000ms</LeaseDuration>"), std::string::npos);
+}
+
+TEST(CycloneDomainConfig, NoProfileNoEnvironmentIsBuiltinOnly) {
+  EXPECT_EQ(domain_config(options(), nullptr), builtin_config_xml(options()));
+  EXPECT_EQ(domain_config(options(), ""), builtin_config_xml(options()));
+}
+
+TEST(CycloneDomainConfig, EnvironmentUriComesAfterBuiltin) {
+  const std::string config = domain_config(options(), "file:///etc/cyclone.xml");
+  EXPECT_EQ(config, builtin_config_xml(options()) + ",file:///etc/cyclone.xml");
+}
+
+TEST(CycloneDomainConfig, ProfileFileWinsOverEnvironment) {
+  const auto path = std::filesystem::temp_directory_path() / "swarmrl_cyclone_profile_test.xml";
+  { std::ofstream(path) << "<CycloneDDS/>\n"; }
+  auto o = options();
+  o.profile_file = path.string();
+  const std::string config = domain_config(o, "file:///etc/other.xml");
+  EXPECT_EQ(config, builtin_config_xml(o) + ",file://" + path.string());
+  std::filesystem::remove(path);
+}
+
+TEST(CycloneDomainConfig, MissingProfileFileIsAClearError) {
+  auto o = options();
+  o.profile_file = "/nonexistent/swarmrl/cyclonedds.xml";
+  try {
+    (void)domain_config(o, nullptr);
+    FAIL() << "expected TransportError";
+  } catch (const transport::TransportError& e) {
+    EXPECT_NE(std::string(e.what()).find("/nonexistent/swarmrl/cyclonedds.xml"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("expected"), std::string::npos) << e.what();
+  }
+}
+
+TEST(CycloneDomainConfig, UdpOffIsRefusedWithTheReason) {
+  auto o = options();
+  o.udp = false;
+  try {
+    (void)domain_config(o, nullptr);
+    FAIL() << "expected TransportError";
+  } catch (const transport::TransportError& e) {
+    EXPECT_NE(std::string(e.what()).find("udp"), std::string::npos) << e.what();
+  }
+}
+
+}  // namespace
+}  // namespace swarmrl::cyclonedds
