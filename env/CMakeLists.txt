@@ -2,7 +2,9 @@
 # and evaluation metrics. Depends on nothing of the project but the config schema.
 add_library(swarmrl_env STATIC
   coverage_env.cpp
+  env_batch.cpp
   layout.cpp
+  random_policy.cpp
   scenario.cpp
 )
 target_include_directories(swarmrl_env PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})

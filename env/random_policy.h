@@ -1,0 +1,18 @@
+// Uniformly random actions from our own deterministic RNG.
+#pragma once
+
+#include "policy.h"
+#include "rng.h"
+
+namespace swarmrl::env {
+
+class RandomPolicy final : public Policy {
+ public:
+  explicit RandomPolicy(std::uint64_t seed) : rng_(mix64(seed ^ 0x7261'6e64'6f6dULL)) {}
+  void act(const CoverageEnv& env, const float* obs, std::int32_t* actions) override;
+
+ private:
+  Rng rng_;
+};
+
+}  // namespace swarmrl::env
