@@ -1,10 +1,13 @@
 # The coverage environment of ENV_SPEC.md, its batch, baselines, episode logs
 # and evaluation metrics. Depends on nothing of the project but the config schema.
 add_library(swarmrl_env STATIC
+  baseline_policy.cpp
   coverage_env.cpp
   env_batch.cpp
+  lane_planner.cpp
   layout.cpp
   random_policy.cpp
+  region_partition.cpp
   scenario.cpp
 )
 target_include_directories(swarmrl_env PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
