@@ -4,7 +4,7 @@ PRESET ?= release
 BUILD := build/$(PRESET)
 SWARMRL := $(BUILD)/bin/swarmrl
 
-.PHONY: all bootstrap build train test test-asan clean
+.PHONY: all bootstrap deploy-tools build train test test-asan clean
 
 all: build
 
@@ -19,7 +19,12 @@ build: bootstrap
 train: build
 	$(SWARMRL) --version
 
-test: build
+# The system tests (tests/system: network namespaces, containers) need podman
+# and a local debian:bookworm base image: deploy/podman-setup.sh.
+deploy-tools:
+	@bash deploy/podman-setup.sh
+
+test: build deploy-tools
 	ctest --preset $(PRESET)
 
 # Unit tests under AddressSanitizer + UndefinedBehaviorSanitizer.

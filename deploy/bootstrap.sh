@@ -2,6 +2,7 @@
 # Installs exactly the Debian 12 packages swarmrl needs that are missing.
 # Idempotent: with everything present it changes nothing and exits 0.
 # As a non-root user with packages missing it prints the one command to run.
+#   --deploy  also the container tools the system tests use (podman and friends)
 set -euo pipefail
 
 packages=(
@@ -15,6 +16,12 @@ packages=(
   # tests and benchmarks; iproute2 for the multi-host tests in network namespaces
   libgtest-dev libgmock-dev libbenchmark-dev iproute2
 )
+
+# Only with --deploy: containers without a Docker engine (deploy/podman-setup.sh).
+deploy_packages=(podman runc debootstrap podman-compose)
+if [ "${1:-}" = "--deploy" ]; then
+  packages+=("${deploy_packages[@]}")
+fi
 
 missing=()
 for p in "${packages[@]}"; do

@@ -1,0 +1,4 @@
+# Multi-host tests in network namespaces and the compose test: they run the
+# scripts beside this file as root (namespaces, podman) and check what the
+# deployments leave behind. Label `system`; each scenario bounds its own time.
+swarmrl_add_test(dds_netns_test SOURCES dds_netns_test.cpp system_run.cpp LABELS system TIMEOUT 90)

@@ -1,0 +1,23 @@
+// DDS across test hosts in network namespaces, below swarmrl
+// (tests/system/dds_netns.sh): multicast discovery works between hosts, is
+// really off on a network without multicast, and static peers replace it.
+#include <gtest/gtest.h>
+
+#include <string>
+
+#include "system_run.h"
+
+namespace swarmrl::system_test {
+namespace {
+
+TEST(DdsNetns, DiscoveryAcrossHostsWithAndWithoutMulticast) {
+  if (!is_root()) GTEST_SKIP() << "network namespaces need root";
+  const ScriptResult r = run_script("dds_netns.sh");
+  EXPECT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_NE(r.output.find("multicast network:"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("no peers: 0 round trips"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("static peers:"), std::string::npos) << r.output;
+}
+
+}  // namespace
+}  // namespace swarmrl::system_test
