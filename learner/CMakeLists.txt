@@ -4,16 +4,20 @@ add_library(swarmrl_learner STATIC
   actor_critic.cpp
   adam.cpp
   categorical.cpp
+  checkpoint.cpp
   fragment.cpp
   gae.cpp
   mlp.cpp
   ppo_loss.cpp
+  progress_line.cpp
+  run_dir.cpp
   trainer.cpp
+  training_session.cpp
 )
 target_include_directories(swarmrl_learner PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 # swarmrl_optimize is PUBLIC: every TU that sees Eigen types of this library
 # must agree on -march (Eigen's alignment and vector width depend on it).
-target_link_libraries(swarmrl_learner PUBLIC Eigen3::Eigen swarmrl_proto swarmrl_optimize
+target_link_libraries(swarmrl_learner PUBLIC Eigen3::Eigen swarmrl_proto swarmrl_config swarmrl_optimize
   PRIVATE swarmrl_warnings)
 # GCC 12's AVX-512 intrinsics trip -Wmaybe-uninitialized inside Eigen's packet
 # code (_mm512_undefined_*; GCC bug 105593), a false positive.

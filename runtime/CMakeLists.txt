@@ -16,9 +16,11 @@ add_library(swarmrl_cli_core STATIC
   cli/config_options.cpp
   cli/version.cpp
   cli/version_command.cpp
+  cli/train_command.cpp
 )
 target_include_directories(swarmrl_cli_core PUBLIC cli)
 target_link_libraries(swarmrl_cli_core PUBLIC CLI11::CLI11 swarmrl_config PRIVATE swarmrl_warnings)
+target_link_libraries(swarmrl_cli_core PRIVATE swarmrl_actor swarmrl_learner)
 target_compile_definitions(swarmrl_cli_core PRIVATE SWARMRL_VERSION="${PROJECT_VERSION}")
 if(SWARMRL_WITH_FASTDDS)
   target_compile_definitions(swarmrl_cli_core PRIVATE SWARMRL_HAVE_FASTDDS

@@ -1,6 +1,7 @@
 add_subdirectory(idl)
 add_subdirectory(cli)
 add_subdirectory(learner)
+add_subdirectory(actor)
 add_subdirectory(env)
 add_subdirectory(runtime)
 add_subdirectory(integration)

@@ -6,5 +6,6 @@
 namespace swarmrl::cli {
 
 Command add_version_command(CLI::App& parent);
+Command add_train_command(CLI::App& parent);
 
 }  // namespace swarmrl::cli

@@ -1,0 +1,77 @@
+// One training run around the trainer core, whatever feeds it fragments
+// (in-process rollout workers for `swarmrl train --local`, DDS actors for the
+// distributed learner): the run directory, resume from latest.ckpt, one
+// metrics row and progress line per iteration, checkpoints (latest, best by
+// episode_reward_mean, the last few), and the stop rule (iterations or wall
+// time budget). The caller samples; the session trains and records.
+#pragma once
+
+#include <chrono>
+#include <cstdint>
+#include <deque>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "fragment.h"
+#include "progress_line.h"
+#include "random.h"
+#include "run_dir.h"
+#include "swarmrl.pb.h"
+#include "trainer.h"
+
+namespace swarmrl::learner {
+
+struct SessionOptions {
+  std::string run_dir;      // runs/NAME
+  bool resume = false;      // continue from run_dir/checkpoints/latest.ckpt
+  bool progress = true;     // print the progress line on stderr
+};
+
+class TrainingSession {
+ public:
+  // `resolved`: the resolved config (iterations, time budget, seed, ppo and
+  // model sections are read from it); `obs_size`, `num_actions`: the spaces
+  // of its env. Throws on a bad config or an unusable checkpoint.
+  TrainingSession(const pb::Config& resolved, int obs_size, int num_actions, const SessionOptions& options);
+
+  Trainer& trainer() { return *trainer_; }
+  const std::vector<float>& weights() const { return trainer_->weights(); }
+  std::int64_t policy_version() const { return trainer_->policy_version(); }
+  int iteration() const { return iteration_; }
+  std::int64_t timesteps_total() const { return timesteps_total_; }
+  int train_batch_size() const { return trainer_->params().train_batch_size; }
+  double elapsed_s() const;
+  bool done() const;  // iteration limit reached or time budget spent
+  const RunDirectory& run_dir() const { return *run_dir_; }
+  // Rollout RNG states stored by the checkpoint resumed from (empty if fresh).
+  const std::vector<Rng::State>& resumed_worker_rngs() const { return resumed_worker_rngs_; }
+
+  // Trains one iteration on `fragments`; `extra` columns are appended to the
+  // row (e.g. the DDS learner's dropped-message counters); `worker_rngs`
+  // go into the checkpoint. Returns the row written.
+  MetricsRow train_iteration(const std::vector<TrajectoryFragment>& fragments, const MetricsRow& extra,
+                             const std::vector<Rng::State>& worker_rngs);
+
+  // Ends the progress line; prints where the run is.
+  void finish();
+
+ private:
+  pb::Checkpoint make_checkpoint(const std::vector<Rng::State>& worker_rngs) const;
+
+  pb::Config config_;
+  std::unique_ptr<Trainer> trainer_;
+  std::unique_ptr<RunDirectory> run_dir_;
+  std::unique_ptr<ProgressLine> progress_;
+  std::chrono::steady_clock::time_point start_, last_iteration_end_;
+  double elapsed_before_ = 0.0;  // from the checkpoint resumed
+  int iteration_ = 0;
+  std::int64_t timesteps_total_ = 0;
+  std::int64_t env_steps_total_ = 0;
+  std::int64_t episodes_total_ = 0;
+  double best_reward_ = -1e300;
+  std::deque<EpisodeStats> window_;  // last 100 episodes (RLlib's smoothing)
+  std::vector<Rng::State> resumed_worker_rngs_;
+};
+
+}  // namespace swarmrl::learner

@@ -1,0 +1,1 @@
+swarmrl_add_test(rollout_worker_test SOURCES rollout_worker_test.cpp LIBS swarmrl_actor LABELS unit)
