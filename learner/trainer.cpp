@@ -88,9 +88,16 @@ void Trainer::restore(std::vector<float> weights, std::vector<float> adam_m,
 }
 
 double Trainer::flops_per_update() const {
-  // forward 2*MACs, backward 4*MACs (dW and dX GEMMs), per sample, both nets.
-  const double macs = static_cast<double>(model_.policy().macs_per_sample() + model_.value().macs_per_sample());
-  return 6.0 * macs * params_.minibatch_size;
+  // Per sample and layer: forward W*A (2 MACs-worth of flops), backward dW
+  // (2) and, except for the first layer, dA = W^T delta (2).
+  double flops = 0.0;
+  for (const Mlp* mlp : {&model_.policy(), &model_.value()}) {
+    for (int l = 0; l < mlp->num_layers(); ++l) {
+      const double macs = static_cast<double>(mlp->layer_in(l)) * mlp->layer_out(l);
+      flops += (l == 0 ? 4.0 : 6.0) * macs;
+    }
+  }
+  return flops * params_.minibatch_size;
 }
 
 TrainStats Trainer::train(const std::vector<TrajectoryFragment>& fragments) {

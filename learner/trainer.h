@@ -79,7 +79,8 @@ class Trainer {
                std::int64_t adam_steps, double kl_coeff, const Rng::State& rng_state,
                std::int64_t policy_version);
 
-  // Multiply-adds of one minibatch update (forward + backward of both nets).
+  // Floating-point operations of the GEMMs of one minibatch update
+  // (forward + backward of both nets).
   double flops_per_update() const;
 
  private:

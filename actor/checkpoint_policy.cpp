@@ -1,0 +1,56 @@
+#include "checkpoint_policy.h"
+
+#include <stdexcept>
+
+#include "categorical.h"
+#include "checkpoint.h"
+#include "coverage_env.h"
+
+namespace swarmrl::actor {
+namespace {
+
+pb::Checkpoint load_for(const std::string& path, const env::Scenario& scenario) {
+  pb::Checkpoint ckpt = learner::read_checkpoint(path);
+  if (ckpt.obs_size() != scenario.obs_size() || ckpt.num_actions() != env::kNumActions) {
+    throw std::invalid_argument("checkpoint '" + path + "' was trained on observations of size " +
+                                std::to_string(ckpt.obs_size()) + "; this scenario's are " +
+                                std::to_string(scenario.obs_size()) +
+                                " (width*height + 31 + 4*(num_uavs-1)): evaluate it with its run's config");
+  }
+  return ckpt;
+}
+
+learner::ModelSpec spec_of(const pb::Checkpoint& ckpt) {
+  return learner::ModelSpec::from_config(ckpt.config().model(), ckpt.obs_size(), ckpt.num_actions());
+}
+
+}  // namespace
+
+CheckpointPolicy::CheckpointPolicy(const std::string& path, const env::Scenario& scenario,
+                                   bool deterministic, std::uint64_t seed)
+    : checkpoint_(load_for(path, scenario)),
+      model_(spec_of(checkpoint_), scenario.num_uavs),
+      deterministic_(deterministic),
+      rng_(learner::derive_seed(seed, 0xC4E7)) {
+  model_.set_weights(checkpoint_.weights().data(), checkpoint_.weights_size(), checkpoint_.policy_version());
+}
+
+void CheckpointPolicy::act(const env::CoverageEnv& env, const float* obs, std::int32_t* actions) {
+  const int n = env.num_uavs();
+  const int k = env::kNumActions;
+  model_.evaluate_policy(obs, n);
+  float log_probs[env::kNumActions];
+  for (int i = 0; i < n; ++i) {
+    const float* logits = model_.logits() + i * k;
+    if (!env.active(i)) {
+      actions[i] = 0;
+    } else if (deterministic_) {
+      actions[i] = learner::greedy_action(logits, k);
+    } else {
+      learner::log_softmax(logits, k, log_probs);
+      actions[i] = learner::sample_action(log_probs, k, rng_);
+    }
+  }
+}
+
+}  // namespace swarmrl::actor
