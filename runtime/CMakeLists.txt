@@ -11,6 +11,7 @@ if(SWARMRL_WITH_CYCLONEDDS AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/cyclonedds/CMa
   add_subdirectory(cyclonedds)
 endif()
 swarmrl_add_transport_factory()
+add_subdirectory(process)
 
 add_library(swarmrl_cli_core STATIC
   cli/config_options.cpp
@@ -30,6 +31,12 @@ if(SWARMRL_WITH_CYCLONEDDS)
   target_compile_definitions(swarmrl_cli_core PRIVATE SWARMRL_HAVE_CYCLONEDDS
     SWARMRL_CYCLONEDDS_VERSION="${CycloneDDS_VERSION}")
 endif()
+
+# DDS commands of the runtime (learner, actor, monitor, bench transport).
+target_sources(swarmrl_cli_core PRIVATE cli/transport_flags.cpp cli/monitor_command.cpp
+  cli/learner_command.cpp cli/actor_command.cpp)
+target_include_directories(swarmrl_cli_core PRIVATE process)
+target_link_libraries(swarmrl_cli_core PRIVATE swarmrl_process)
 
 add_executable(swarmrl cli/main.cpp)
 target_link_libraries(swarmrl PRIVATE swarmrl_cli_core swarmrl_warnings)

@@ -18,6 +18,9 @@ int main(int argc, char** argv) {
 
   std::vector<Command> commands;
   commands.push_back(add_version_command(app));
+  commands.push_back(add_learner_command(app));
+  commands.push_back(add_actor_command(app));
+  commands.push_back(add_monitor_command(app));
   commands.push_back(add_train_command(app));
 
   // CLI11 says only "A subcommand is required" for a misspelt one: name it.

@@ -1,0 +1,20 @@
+# The runtime's processes over the vendor-free transport: the learner and
+# actor loops, fragment validation, batch assembly, the supervisor of
+# `swarmrl train`, the monitor's view.
+add_library(swarmrl_process_core STATIC
+  batch_assembler.cpp
+  distributed_train.cpp
+  fragment_codec.cpp
+  monitor_view.cpp
+  stop_signals.cpp
+  supervisor.cpp
+  transport_config.cpp
+)
+target_include_directories(swarmrl_process_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(swarmrl_process_core
+  PUBLIC swarmrl_transport swarmrl_config swarmrl_learner Threads::Threads
+  PRIVATE swarmrl_warnings)
+
+add_library(swarmrl_process STATIC learner_process.cpp actor_process.cpp)
+target_link_libraries(swarmrl_process PUBLIC swarmrl_process_core swarmrl_actor swarmrl_learner swarmrl_env
+  PRIVATE swarmrl_warnings)

@@ -1,0 +1,163 @@
+#include "actor_process.h"
+
+#include <unistd.h>
+
+#include <chrono>
+#include <cstdio>
+#include <optional>
+#include <thread>
+
+#include "actor_critic.h"
+#include "batch_assembler.h"
+#include "config_io.h"
+#include "fragment_codec.h"
+#include "rollout_worker.h"
+#include "scenario.h"
+
+namespace swarmrl::process {
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+using namespace std::chrono_literals;
+
+std::string host_name() {
+  char buf[256] = {};
+  if (::gethostname(buf, sizeof(buf) - 1) != 0) return "?";
+  return buf;
+}
+
+}  // namespace
+
+int run_actor(const pb::Config& resolved, const ActorSettings& settings, const std::atomic<bool>& stop) {
+  if (settings.actor_id < 0) {
+    throw std::invalid_argument("--actor-id " + std::to_string(settings.actor_id) + ": expected >= 0");
+  }
+  const env::Scenario scenario = env::Scenario::from_config(resolved.env());
+  const auto spec = learner::ModelSpec::from_config(resolved.model(), scenario.obs_size(), env::kNumActions);
+  const std::int64_t num_params = learner::ActorCritic(spec).num_params();
+  actor::RolloutConfig rollout;
+  rollout.num_envs = settings.num_envs > 0 ? settings.num_envs : resolved.actor().num_envs();
+  rollout.fragment_length = resolved.actor().fragment_length();
+  rollout.seed = resolved.trainer().seed();
+  rollout.actor_id = settings.actor_id;
+  actor::RolloutWorker worker(scenario, spec, rollout);
+
+  const RunIdentity identity{settings.run, config::config_hash(resolved)};
+  const bool sync = resolved.trainer().mode() == pb::SYNC;
+  // The learner's quota uses the configured num_envs of every actor.
+  const int quota = fragments_per_actor(resolved.ppo().train_batch_size(), std::max(1, resolved.actor().num_actors()),
+                                        resolved.actor().num_envs(), rollout.fragment_length, scenario.num_uavs);
+
+  auto transport = transport::make_transport(settings.transport);
+  auto weights = transport->make_weights_reader();
+  auto control = transport->make_control_reader();
+  auto status_writer = transport->make_actor_status_writer();
+  auto fragments = transport->make_trajectory_writer();
+
+  transport::ActorStatus status;
+  status.actor_id = settings.actor_id;
+  status.run_id = identity.run_id;
+  status.config_hash = identity.config_hash;
+  status.num_envs = rollout.num_envs;
+  status.pid = static_cast<std::int32_t>(::getpid());
+  status.hostname = host_name();
+  status.state = transport::ActorState::waiting_for_weights;
+  auto last_status = Clock::now() - 10s;
+  auto rate_start = Clock::now();
+  std::uint64_t rate_steps = 0;
+  std::uint64_t dropped_weights = 0;
+  std::uint64_t latest_seen = 0;
+
+  const auto publish_status = [&](bool force) {
+    if (!force && Clock::now() - last_status < 1s) return;
+    const double dt = std::chrono::duration<double>(Clock::now() - rate_start).count();
+    if (dt > 0.5) {
+      status.steps_per_s = static_cast<double>(status.steps_total - rate_steps) / dt;
+      rate_steps = status.steps_total;
+      rate_start = Clock::now();
+    }
+    status.policy_version = static_cast<std::uint64_t>(std::max<std::int64_t>(0, worker.policy_version()));
+    status.policy_lag = static_cast<std::int32_t>(latest_seen - std::min(latest_seen, status.policy_version));
+    status_writer->write(status);
+    last_status = Clock::now();
+  };
+  bool control_stop = false;
+  const auto should_stop = [&] {
+    transport::Control c;
+    while (control->take(c, 0ms)) {
+      if (c.run_id == identity.run_id && c.command == transport::ControlCommand::stop) control_stop = true;
+    }
+    return stop.load() || control_stop;
+  };
+  // The newest valid weights sample, if one arrived within `timeout`.
+  const auto poll_weights = [&](std::chrono::milliseconds timeout) -> std::optional<transport::PolicyWeights> {
+    std::optional<transport::PolicyWeights> newest;
+    transport::PolicyWeights w;
+    auto wait = timeout;
+    while (weights->take(w, wait)) {
+      wait = 0ms;
+      if (w.run_id != identity.run_id || w.config_hash != identity.config_hash ||
+          static_cast<std::int64_t>(w.params.size()) != num_params || weights_checksum(w.params) != w.checksum) {
+        ++dropped_weights;
+        std::fprintf(stderr, "swarmrl actor %d: dropped weights (run '%s', %zu params; expected run '%s', %lld)\n",
+                     settings.actor_id, w.run_id.c_str(), w.params.size(), identity.run_id.c_str(),
+                     static_cast<long long>(num_params));
+        continue;
+      }
+      latest_seen = std::max(latest_seen, w.policy_version);
+      newest = std::move(w);
+    }
+    return newest;
+  };
+
+  publish_status(true);
+  learner::TrajectoryFragment fragment;
+  bool have_weights = false;
+  int remaining = 0;  // sync: fragments left in the current work order
+  while (!should_stop()) {
+    publish_status(false);
+    auto fresh = poll_weights(have_weights && (!sync || remaining > 0) ? 0ms : 100ms);
+    if (fresh) {
+      worker.set_weights(fresh->params, static_cast<std::int64_t>(fresh->policy_version));
+      have_weights = true;
+      remaining = quota;
+      status.state = transport::ActorState::running;
+      publish_status(true);
+    }
+    if (!have_weights || (sync && remaining == 0)) continue;
+    if (fragments->matched() == 0) {  // learner gone: wait, keep nothing
+      std::this_thread::sleep_for(50ms);
+      continue;
+    }
+    worker.sample(fragment);
+    status.steps_total += static_cast<std::uint64_t>(fragment.env_steps);
+    const auto message = to_message(fragment, identity);
+    // Retry a blocked write (back-pressure, learner restarting) until it goes
+    // through, newer weights start a new order (sync), or we are told to stop.
+    bool sent = false;
+    while (!sent && !should_stop()) {
+      sent = fragments->write(message);
+      if (sent) break;
+      publish_status(false);
+      if (sync) {
+        auto newer = poll_weights(0ms);
+        if (newer) {
+          worker.set_weights(newer->params, static_cast<std::int64_t>(newer->policy_version));
+          remaining = quota + 1;  // this fragment is abandoned below
+          break;
+        }
+      }
+    }
+    if (remaining > 0) --remaining;
+  }
+  status.state = transport::ActorState::stopping;
+  publish_status(true);
+  if (dropped_weights) {
+    std::fprintf(stderr, "swarmrl actor %d: dropped %llu weights samples\n", settings.actor_id,
+                 static_cast<unsigned long long>(dropped_weights));
+  }
+  return 0;
+}
+
+}  // namespace swarmrl::process

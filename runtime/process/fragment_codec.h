@@ -1,0 +1,58 @@
+// Converts between the learner's DDS-free fragment (learner/fragment.h) and
+// the transport message, and checks incoming fragments before they can be
+// trained on: a fragment of another run, another config, the wrong
+// observation size, inconsistent arrays or a non-finite number is dropped and
+// counted (DESIGN.md "Errors": expected runtime faults are return values).
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "fragment.h"
+#include "messages.h"
+
+namespace swarmrl::process {
+
+// The identity every message of a run carries.
+struct RunIdentity {
+  std::string run_id;
+  std::uint64_t config_hash = 0;
+};
+
+transport::TrajectoryFragment to_message(const learner::TrajectoryFragment& fragment,
+                                         const RunIdentity& identity);
+// Moves the arrays out of `message`.
+learner::TrajectoryFragment to_learner(transport::TrajectoryFragment&& message);
+
+enum class FragmentFault { none, foreign_run, config_hash, bad_shape, non_finite };
+const char* fault_name(FragmentFault fault);
+
+// Counters of dropped fragments, as written to progress.csv.
+struct DropCounts {
+  std::uint64_t foreign_run = 0;
+  std::uint64_t config_hash = 0;
+  std::uint64_t bad_shape = 0;
+  std::uint64_t non_finite = 0;
+  std::uint64_t stale = 0;  // policy version too old for the mode
+  std::uint64_t total() const { return foreign_run + config_hash + bad_shape + non_finite + stale; }
+  void count(FragmentFault fault);
+};
+
+class FragmentValidator {
+ public:
+  FragmentValidator(RunIdentity identity, int obs_size, int num_actions);
+  // The first fault found, or none.
+  FragmentFault check(const transport::TrajectoryFragment& fragment) const;
+
+ private:
+  RunIdentity identity_;
+  int obs_size_;
+  int num_actions_;
+};
+
+// 64-bit FNV-1a over the bytes of the floats: the weights checksum carried
+// in PolicyWeights and written to progress.csv.
+std::uint64_t weights_checksum(const std::vector<float>& params);
+
+}  // namespace swarmrl::process
