@@ -14,6 +14,9 @@
 #include <vector>
 
 #include "commands.h"
+#include "distributed_train.h"
+#include "stop_signals.h"
+#include "transport_flags.h"
 #include "config_io.h"
 #include "rollout_worker.h"
 #include "scenario.h"
@@ -31,6 +34,8 @@ struct TrainOptions {
   double time_budget_s = -1;
   long long seed = -1;
   bool resume = false;
+  int actors = -1;                  // distributed: actor processes (actor.num_actors)
+  TransportFlagValues transport;    // distributed: --transport/--domain/--discovery-server
 };
 
 std::string default_run_name(const std::string& config_path) {
@@ -140,6 +145,30 @@ int run_local(const TrainOptions& o) {
   return 0;
 }
 
+// One learner and N actor processes of this binary over DDS, supervised.
+int run_distributed(const TrainOptions& o) {
+  process::StopSignals signals;  // before any child or DDS thread exists
+  const pb::Config config = resolved_config(o);  // validate before starting processes
+  process::DistributedTrainRequest r;
+  r.config_path = o.config.config_path;
+  r.overrides = o.config.overrides;
+  r.overrides.push_back("trainer.iterations=" + std::to_string(config.trainer().iterations()));
+  r.overrides.push_back("trainer.time_budget_s=" + std::to_string(config.trainer().time_budget_s()));
+  r.overrides.push_back("trainer.seed=" + std::to_string(config.trainer().seed()));
+  r.run = o.run_name.empty() ? default_run_name(o.config.config_path) : o.run_name;
+  r.runs_dir = o.runs_dir;
+  r.resume = o.resume;
+  r.actors = o.actors > 0 ? o.actors : config.actor().num_actors();
+  r.transport_args = transport_flag_args(o.transport);
+  const int code = process::run_distributed_training(r, signals.flag());
+  if (code != 0) return code == 130 ? 130 : 1;
+  const std::string dir = o.runs_dir + "/" + r.run;
+  std::cerr << "done: run directory " << dir << "\n"
+            << "evaluate: swarmrl eval --config " << dir << "/config.pbtxt --policy checkpoint:" << dir
+            << "/checkpoints/best.ckpt\n";
+  return 0;
+}
+
 }  // namespace
 
 Command add_train_command(CLI::App& parent) {
@@ -158,13 +187,15 @@ Command add_train_command(CLI::App& parent) {
       ->check(CLI::NonNegativeNumber);
   app.add_option("--seed", options->seed, "Seed of the run (trainer.seed)")->check(CLI::NonNegativeNumber);
   app.add_flag("--resume", options->resume, "Continue the run NAME from its checkpoints/latest.ckpt");
+  app.add_option("--actors", options->actors, "Distributed: actor processes to start (actor.num_actors)")
+      ->check(CLI::Range(1, 256));
+  add_transport_flags(app, options->transport);
   command.run = [options] {
     if (options->resume && options->run_name.empty()) {
       throw std::invalid_argument("--resume needs --run NAME (the run to continue)");
     }
     if (options->local) return run_local(*options);
-    throw std::invalid_argument(
-        "distributed training over DDS is not available in this build yet; pass --local to sample in-process");
+    return run_distributed(*options);
   };
   return command;
 }

@@ -97,7 +97,7 @@ int Supervisor::run(std::size_t main_index, const std::atomic<bool>& stop) {
         stop_all();
         return code;
       }
-      if (c.spec.restart) {
+      if (c.spec.restart && code != 0) {  // exit 0: told to stop (Control), not a death
         // A child that ran a while gets a fresh backoff.
         if (Clock::now() - c.started > 30s) c.backoff = 500ms;
         c.restart_at = Clock::now() + c.backoff;
