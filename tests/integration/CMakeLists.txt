@@ -2,3 +2,7 @@
 # test on its own domain id and partition (dds_test_util.h).
 swarmrl_add_test(transport_test SOURCES transport_test.cpp
   LIBS swarmrl_transport LABELS integration TIMEOUT 60)
+# learner / actor / train processes over DDS (domains 160..187).
+swarmrl_add_test(distributed_test SOURCES distributed_test.cpp
+  LIBS swarmrl_transport swarmrl_learner swarmrl_env swarmrl_config LABELS integration TIMEOUT 90)
+add_dependencies(distributed_test swarmrl)

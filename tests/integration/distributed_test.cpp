@@ -1,0 +1,253 @@
+// The distributed learner and actors as real processes over DDS on this
+// host, per vendor: a short run, a late-joining actor, SIGKILL of an actor
+// and of the learner, bad fragments, two runs on one domain, sync
+// reproducibility. Every test has its own domain id and run directory; every
+// wait has a timeout and every child is killed when the test ends.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+#include <memory>
+
+#include "checkpoint.h"
+#include "config_io.h"
+#include "dds_test_util.h"
+#include "process_harness.h"
+#include "scenario.h"
+#include "transport.h"
+
+namespace swarmrl {
+namespace {
+
+using namespace std::chrono_literals;
+using testing::ChildProcess;
+using testing::read_progress;
+using testing::wait_for_rows;
+
+const std::string kConfig = std::string(SWARMRL_SOURCE_DIR) + "/tests/integration/tiny.pbtxt";
+
+class DistributedTest : public ::testing::TestWithParam<std::string> {
+ protected:
+  void SetUp() override {
+    runs_dir_ = std::filesystem::temp_directory_path() /
+                ("swarmrl_it_" + std::to_string(::getpid()) + "_" +
+                 ::testing::UnitTest::GetInstance()->current_test_info()->name());
+    std::filesystem::remove_all(runs_dir_);
+    std::filesystem::create_directories(runs_dir_);
+  }
+  void TearDown() override {
+    if (!HasFailure()) std::filesystem::remove_all(runs_dir_);
+  }
+
+  // Common flags: config, overrides, run, transport, domain.
+  std::vector<std::string> common(const std::string& run, int base, const std::vector<std::string>& sets) const {
+    std::vector<std::string> args{"--config", kConfig, "--run", run, "--transport", GetParam(), "--domain",
+                                  std::to_string(testing::test_domain(base, GetParam()))};
+    for (const auto& s : sets) args.insert(args.end(), {"--set", s});
+    return args;
+  }
+  std::unique_ptr<ChildProcess> learner(const std::string& run, int base, const std::vector<std::string>& sets,
+                                        bool resume = false) {
+    auto args = common(run, base, sets);
+    args.insert(args.begin(), "learner");
+    args.insert(args.end(), {"--runs-dir", runs_dir_.string(), "--quiet"});
+    if (resume) args.push_back("--resume");
+    return std::make_unique<ChildProcess>(args, log_path(run + "_learner" + (resume ? "_resumed" : "")));
+  }
+  std::unique_ptr<ChildProcess> actor(const std::string& run, int base, int id, const std::vector<std::string>& sets) {
+    auto args = common(run, base, sets);
+    args.insert(args.begin(), "actor");
+    args.insert(args.end(), {"--actor-id", std::to_string(id)});
+    return std::make_unique<ChildProcess>(args, log_path(run + "_actor" + std::to_string(id) + "_" +
+                                                         std::to_string(++spawned_)));
+  }
+  std::string log_path(const std::string& name) const { return (runs_dir_ / (name + ".log")).string(); }
+  std::string progress(const std::string& run) const { return (runs_dir_ / run / "progress.csv").string(); }
+
+  std::filesystem::path runs_dir_;
+  int spawned_ = 0;
+};
+
+TEST_P(DistributedTest, LearnerAndTwoActorsTrainThreeIterations) {
+  auto l = learner("basic", 160, {});
+  auto a0 = actor("basic", 160, 0, {});
+  auto a1 = actor("basic", 160, 1, {});
+  ASSERT_EQ(l->wait(30s), 0) << l->log();
+  const auto csv = read_progress(progress("basic"));
+  ASSERT_EQ(csv.rows.size(), 3u);
+  for (std::size_t i = 0; i < 3; ++i) {
+    EXPECT_EQ(csv.at(i, "training_iteration"), i + 1);
+    EXPECT_EQ(csv.at(i, "num_fragments"), 2);  // one per actor (sync quota)
+    EXPECT_EQ(csv.at(i, "alive_actors"), 2);
+    EXPECT_EQ(csv.at(i, "dropped_bad_shape") + csv.at(i, "dropped_non_finite"), 0);
+    EXPECT_EQ(csv.at(i, "version_diff_max"), 0);
+  }
+  EXPECT_GT(csv.at(2, "timesteps_total"), csv.at(0, "timesteps_total"));
+  // The learner's Control stop ends the actors cleanly.
+  EXPECT_EQ(a0->wait(10s), 0) << a0->log();
+  EXPECT_EQ(a1->wait(10s), 0) << a1->log();
+}
+
+TEST_P(DistributedTest, LateJoiningActorGetsWeightsAndContributes) {
+  const std::vector<std::string> sets{"trainer.iterations=200", "actor.num_actors=1"};
+  auto l = learner("late", 164, sets);
+  auto a0 = actor("late", 164, 0, sets);
+  ASSERT_TRUE(wait_for_rows(progress("late"), 2, 30s)) << l->log();
+  auto a1 = actor("late", 164, 1, sets);  // joins a running training
+  ASSERT_EQ(l->wait(60s), 0) << l->log();
+  const auto csv = read_progress(progress("late"));
+  ASSERT_EQ(csv.rows.size(), 200u);
+  EXPECT_EQ(csv.at(0, "alive_actors"), 1);
+  EXPECT_EQ(csv.at(199, "alive_actors"), 2) << a1->log();
+  EXPECT_GT(csv.at(199, "num_fragments"), csv.at(0, "num_fragments"));
+  EXPECT_EQ(a1->wait(10s), 0) << a1->log();
+}
+
+TEST_P(DistributedTest, ActorKilledMidIterationDoesNotStopTraining) {
+  const std::vector<std::string> sets{"trainer.iterations=60"};
+  auto l = learner("kill_actor", 168, sets);
+  auto a0 = actor("kill_actor", 168, 0, sets);
+  auto a1 = actor("kill_actor", 168, 1, sets);
+  ASSERT_TRUE(wait_for_rows(progress("kill_actor"), 2, 30s)) << l->log();
+  a1->kill(SIGKILL);
+  const std::size_t killed_at = read_progress(progress("kill_actor")).rows.size();
+  std::this_thread::sleep_for(1500ms);  // the lease (1 s) runs out; training goes on without it
+  auto a1b = actor("kill_actor", 168, 1, sets);  // restarted: latest weights via TRANSIENT_LOCAL
+  ASSERT_EQ(l->wait(60s), 0) << l->log();
+  const auto csv = read_progress(progress("kill_actor"));
+  ASSERT_EQ(csv.rows.size(), 60u);
+  bool alone = false;
+  std::size_t rejoined = 0;
+  for (std::size_t i = killed_at; i < csv.rows.size(); ++i) {
+    if (csv.at(i, "alive_actors") == 1) alone = true;
+    if (alone && csv.at(i, "alive_actors") == 2 && csv.at(i, "num_fragments") == 2) rejoined = i;
+  }
+  EXPECT_TRUE(alone) << "no iteration completed from the surviving actor";
+  EXPECT_GT(rejoined, 0u) << "the restarted actor never contributed again\n" << a1b->log();
+}
+
+TEST_P(DistributedTest, LearnerKilledThenResumedWithTheSameActors) {
+  const std::vector<std::string> sets{"trainer.iterations=40"};
+  auto l = learner("kill_learner", 172, sets);
+  auto a0 = actor("kill_learner", 172, 0, sets);
+  auto a1 = actor("kill_learner", 172, 1, sets);
+  ASSERT_TRUE(wait_for_rows(progress("kill_learner"), 3, 30s)) << l->log();
+  l->kill(SIGKILL);
+  std::this_thread::sleep_for(1500ms);
+  EXPECT_TRUE(a0->running()) << a0->log();  // actors wait for a learner
+  EXPECT_TRUE(a1->running()) << a1->log();
+  auto resumed = learner("kill_learner", 172, sets, /*resume=*/true);
+  ASSERT_EQ(resumed->wait(60s), 0) << resumed->log();
+  const auto csv = read_progress(progress("kill_learner"));
+  ASSERT_FALSE(csv.rows.empty());
+  EXPECT_EQ(csv.at(csv.rows.size() - 1, "training_iteration"), 40);
+  EXPECT_EQ(a0->wait(10s), 0) << a0->log();
+  EXPECT_EQ(a1->wait(10s), 0) << a1->log();
+}
+
+// Fragments of another run, another config, the wrong observation size and a
+// NaN, injected on the run's partition: dropped, counted, never trained on.
+TEST_P(DistributedTest, BadFragmentsAreDroppedAndCounted) {
+  const std::vector<std::string> sets{"trainer.iterations=30", "actor.num_actors=1"};
+  auto l = learner("bad", 176, sets);
+  auto a0 = actor("bad", 176, 0, sets);
+
+  pb::Config config = config::load_config(kConfig, sets);
+  config::resolve_defaults(config);
+  const int obs_size = env::Scenario::from_config(config.env()).obs_size();
+  transport::TransportOptions options;
+  options.vendor = GetParam();
+  options.domain = testing::test_domain(176, GetParam());
+  options.partition = "bad";
+  auto t = transport::make_transport(options);
+  auto writer = t->make_trajectory_writer();
+  ASSERT_TRUE(writer->wait_for_matched(1, 10s));
+  transport::TrajectoryFragment good;
+  good.run_id = "bad";
+  good.config_hash = config::config_hash(config);
+  good.actor_id = 99;
+  good.obs_size = obs_size;
+  good.num_actions = env::kNumActions;
+  good.env_steps = 2;
+  good.obs.assign(2 * static_cast<std::size_t>(obs_size), 0.5f);
+  good.actions = {0, 1};
+  good.rewards = {1, 1};
+  good.logp = {-1.4f, -1.4f};
+  good.logits.assign(8, 0.f);
+  good.values = {0, 0};
+  good.terminated = {0, 1};
+  good.truncated = {0, 0};
+  good.bootstrap_values = {0, 0};
+  auto foreign = good;
+  foreign.run_id = "someone_else";
+  auto other_hash = good;
+  other_hash.config_hash ^= 1;
+  auto wrong_obs = good;
+  wrong_obs.obs_size = obs_size + 1;
+  wrong_obs.obs.push_back(0.f);
+  wrong_obs.obs.push_back(0.f);
+  auto nan = good;
+  nan.rewards[1] = std::nanf("");
+  for (const auto* f : {&foreign, &other_hash, &wrong_obs, &nan}) ASSERT_TRUE(writer->write(*f));
+
+  ASSERT_EQ(l->wait(60s), 0) << l->log();
+  const auto csv = read_progress(progress("bad"));
+  ASSERT_EQ(csv.rows.size(), 30u);
+  const std::size_t last = csv.rows.size() - 1;
+  EXPECT_EQ(csv.at(last, "dropped_foreign_run"), 1);
+  EXPECT_EQ(csv.at(last, "dropped_config_hash"), 1);
+  EXPECT_EQ(csv.at(last, "dropped_bad_shape"), 1);
+  EXPECT_EQ(csv.at(last, "dropped_non_finite"), 1);
+  for (std::size_t i = 0; i < csv.rows.size(); ++i) {
+    EXPECT_TRUE(std::isfinite(csv.at(i, "policy_loss")));
+    EXPECT_EQ(csv.at(i, "alive_actors"), 1);
+  }
+}
+
+TEST_P(DistributedTest, TwoRunsOnOneDomainDoNotMix) {
+  const std::vector<std::string> sets{"actor.num_actors=1", "trainer.iterations=5"};
+  auto la = learner("run_a", 180, sets);
+  auto lb = learner("run_b", 180, sets);
+  auto aa = actor("run_a", 180, 0, sets);
+  auto ab = actor("run_b", 180, 0, sets);
+  ASSERT_EQ(la->wait(30s), 0) << la->log();
+  ASSERT_EQ(lb->wait(30s), 0) << lb->log();
+  for (const std::string run : {"run_a", "run_b"}) {
+    const auto csv = read_progress(progress(run));
+    ASSERT_EQ(csv.rows.size(), 5u) << run;
+    for (std::size_t i = 0; i < csv.rows.size(); ++i) {
+      EXPECT_EQ(csv.at(i, "alive_actors"), 1) << run;
+      EXPECT_EQ(csv.at(i, "num_fragments"), 2) << run;  // quota 2 of its single actor
+      EXPECT_EQ(csv.at(i, "dropped_foreign_run") + csv.at(i, "dropped_config_hash"), 0) << run;
+    }
+  }
+}
+
+TEST_P(DistributedTest, SyncRunsWithTheSameSeedAreIdentical) {
+  std::vector<std::vector<float>> weights;
+  std::vector<std::vector<double>> rewards;
+  for (const std::string run : {"repro_1", "repro_2"}) {
+    std::vector<std::string> args{"train",     "--config", kConfig,    "--actors", "2",
+                                  "--iterations", "5",     "--seed",   "11",       "--run",
+                                  run,         "--runs-dir", runs_dir_.string(), "--transport", GetParam(),
+                                  "--domain",  std::to_string(testing::test_domain(184, GetParam()))};
+    ChildProcess train(args, log_path(run));
+    ASSERT_EQ(train.wait(60s), 0) << train.log();
+    const auto csv = read_progress(progress(run));
+    ASSERT_EQ(csv.rows.size(), 5u);
+    std::vector<double> r;
+    for (std::size_t i = 0; i < 5; ++i) r.push_back(csv.at(i, "episode_reward_mean"));
+    rewards.push_back(r);
+    const auto ckpt = learner::read_checkpoint((runs_dir_ / run / "checkpoints" / "latest.ckpt").string());
+    weights.emplace_back(ckpt.weights().begin(), ckpt.weights().end());
+  }
+  EXPECT_EQ(rewards[0], rewards[1]);
+  ASSERT_FALSE(weights[0].empty());
+  EXPECT_EQ(weights[0], weights[1]) << "weights differ after 5 sync iterations";
+}
+
+INSTANTIATE_TEST_SUITE_P(Vendors, DistributedTest, ::testing::ValuesIn(testing::vendors()),
+                         [](const auto& info) { return info.param; });
+
+}  // namespace
+}  // namespace swarmrl

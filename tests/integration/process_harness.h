@@ -1,0 +1,143 @@
+// Runs `swarmrl` subcommands as child processes for the integration tests:
+// output to a log file, waits with timeouts, SIGKILL on destruction, so a
+// failing test never leaves a process behind or hangs.
+#pragma once
+
+#include <fcntl.h>
+#include <signal.h>
+#include <spawn.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <fstream>
+#include <optional>
+#include <sstream>
+#include <string>
+#include <thread>
+#include <vector>
+
+extern char** environ;
+
+namespace swarmrl::testing {
+
+inline std::string swarmrl_binary() { return std::string(SWARMRL_BINARY_DIR) + "/bin/swarmrl"; }
+
+class ChildProcess {
+ public:
+  ChildProcess(std::vector<std::string> args, std::string log_path) : log_(std::move(log_path)) {
+    args.insert(args.begin(), swarmrl_binary());
+    std::vector<char*> argv;
+    for (auto& a : args) argv.push_back(a.data());
+    argv.push_back(nullptr);
+    posix_spawn_file_actions_t actions;
+    posix_spawn_file_actions_init(&actions);
+    posix_spawn_file_actions_addopen(&actions, 1, log_.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+    posix_spawn_file_actions_adddup2(&actions, 1, 2);
+    if (posix_spawn(&pid_, argv[0], &actions, nullptr, argv.data(), environ) != 0) pid_ = -1;
+    posix_spawn_file_actions_destroy(&actions);
+  }
+  ~ChildProcess() {
+    if (running()) {
+      ::kill(pid_, SIGKILL);
+      int status = 0;
+      ::waitpid(pid_, &status, 0);
+    }
+  }
+  ChildProcess(const ChildProcess&) = delete;
+  ChildProcess& operator=(const ChildProcess&) = delete;
+
+  bool started() const { return pid_ > 0; }
+  pid_t pid() const { return pid_; }
+  bool running() {
+    if (pid_ <= 0 || exit_code_) return false;
+    int status = 0;
+    if (::waitpid(pid_, &status, WNOHANG) == pid_) {
+      exit_code_ = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
+      return false;
+    }
+    return true;
+  }
+  // Exit code, or nullopt if still running after `timeout` (then it is killed).
+  std::optional<int> wait(std::chrono::milliseconds timeout) {
+    const auto deadline = std::chrono::steady_clock::now() + timeout;
+    while (running()) {
+      if (std::chrono::steady_clock::now() >= deadline) {
+        kill(SIGKILL);
+        return std::nullopt;
+      }
+      std::this_thread::sleep_for(std::chrono::milliseconds(20));
+    }
+    return exit_code_;
+  }
+  void kill(int sig) {
+    if (!running()) return;
+    ::kill(pid_, sig);
+    if (sig == SIGKILL) {
+      int status = 0;
+      ::waitpid(pid_, &status, 0);
+      exit_code_ = 128 + SIGKILL;
+    }
+  }
+  std::string log() const {
+    std::ifstream in(log_);
+    std::stringstream ss;
+    ss << in.rdbuf();
+    return ss.str();
+  }
+
+ private:
+  pid_t pid_ = -1;
+  std::string log_;
+  std::optional<int> exit_code_;
+};
+
+// progress.csv as rows of column -> value.
+struct ProgressCsv {
+  std::vector<std::string> header;
+  std::vector<std::vector<double>> rows;
+  int column(const std::string& name) const {
+    for (std::size_t i = 0; i < header.size(); ++i) {
+      if (header[i] == name) return static_cast<int>(i);
+    }
+    return -1;
+  }
+  double at(std::size_t row, const std::string& name) const {
+    const int c = column(name);
+    return c < 0 || row >= rows.size() ? -1e300 : rows[row][static_cast<std::size_t>(c)];
+  }
+};
+
+inline ProgressCsv read_progress(const std::string& path) {
+  ProgressCsv csv;
+  std::ifstream in(path);
+  std::string line;
+  bool first = true;
+  while (std::getline(in, line)) {
+    std::stringstream ss(line);
+    std::string cell;
+    std::vector<std::string> cells;
+    while (std::getline(ss, cell, ',')) cells.push_back(cell);
+    if (first) {
+      csv.header = cells;
+      first = false;
+      continue;
+    }
+    std::vector<double> row;
+    for (const auto& c : cells) row.push_back(std::strtod(c.c_str(), nullptr));
+    csv.rows.push_back(row);
+  }
+  return csv;
+}
+
+// Polls until progress.csv at `path` has at least `rows` rows.
+inline bool wait_for_rows(const std::string& path, std::size_t rows, std::chrono::milliseconds timeout) {
+  const auto deadline = std::chrono::steady_clock::now() + timeout;
+  while (read_progress(path).rows.size() < rows) {
+    if (std::chrono::steady_clock::now() >= deadline) return false;
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  }
+  return true;
+}
+
+}  // namespace swarmrl::testing
