@@ -2,3 +2,6 @@ swarmrl_add_test(factory_test SOURCES factory_test.cpp LIBS swarmrl_transport LA
 if(SWARMRL_WITH_FASTDDS)
   target_compile_definitions(factory_test PRIVATE SWARMRL_HAVE_FASTDDS)
 endif()
+if(SWARMRL_WITH_CYCLONEDDS)
+  add_subdirectory(cyclonedds)
+endif()

@@ -69,14 +69,24 @@ TEST(CycloneDomainConfig, MissingProfileFileIsAClearError) {
   }
 }
 
-TEST(CycloneDomainConfig, UdpOffIsRefusedWithTheReason) {
+TEST(CycloneDomainConfig, SharedMemoryOnlyMeansLoopbackOnly) {
+  auto o = options();
+  EXPECT_EQ(builtin_config_xml(o).find("NetworkInterface"), std::string::npos);
+  o.udp = false;
+  EXPECT_NE(builtin_config_xml(o).find("<Interfaces><NetworkInterface name=\"lo\"/></Interfaces>"),
+            std::string::npos);
+}
+
+TEST(CycloneDomainConfig, NoTransportIsRefused) {
   auto o = options();
   o.udp = false;
+  o.shared_memory = false;
   try {
     (void)domain_config(o, nullptr);
     FAIL() << "expected TransportError";
   } catch (const transport::TransportError& e) {
     EXPECT_NE(std::string(e.what()).find("udp"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("expected"), std::string::npos) << e.what();
   }
 }
 
