@@ -2,3 +2,5 @@
 # scripts beside this file as root (namespaces, podman) and check what the
 # deployments leave behind. Label `system`; each scenario bounds its own time.
 swarmrl_add_test(dds_netns_test SOURCES dds_netns_test.cpp system_run.cpp LABELS system TIMEOUT 90)
+swarmrl_add_test(multihost_test SOURCES multihost_test.cpp system_run.cpp LABELS system TIMEOUT 150)
+add_dependencies(multihost_test swarmrl)

@@ -1,0 +1,121 @@
+#!/usr/bin/env bash
+# Distributed training across test hosts in network namespaces (netns.sh):
+# the learner on h1, actors 0 and 1 on h2 and h3, over Fast DDS.
+# Usage: multihost.sh SCENARIO SWARMRL OUT
+#   multicast   simple (multicast) discovery; tests/system/tiny.pbtxt, 3 iterations
+#   discovery   a network without multicast: first a control run without a
+#               server (nobody meets; the learner's timeout ends it), then the
+#               Fast DDS Discovery Server (`fastdds discovery`) on h4, everyone its client
+#   partition   multicast network; h3's cable is pulled for 6 s while
+#               training runs (a time budget, not an iteration count), then
+#               plugged back: actor 1 must rejoin and training must end by itself
+# Leaves in OUT: runs/<run>/ (progress.csv, ...), learner.log, actor0.log,
+# actor1.log, [discovery.log], events.txt. Exit 0 when every process ended by
+# itself with status 0 in time. Namespaces are always removed (trap).
+set -uo pipefail
+here="$(cd "$(dirname "$0")" && pwd)"
+# shellcheck source=netns.sh
+source "$here/netns.sh"
+
+scenario=${1:?usage: multihost.sh multicast|discovery|partition SWARMRL OUT}
+swarmrl=${2:?swarmrl binary}
+out=${3:?output directory}
+mkdir -p "$out"
+config="$here/tiny.pbtxt"
+run="multihost-$scenario"
+P=$(netns_prefix)
+trap 'netns_down "$P"' EXIT
+trap 'exit 130' INT TERM
+netns_sweep
+: >"$out/events.txt"
+event() { echo "$(date +%s.%N | cut -c1-14) $*" | tee -a "$out/events.txt"; }
+# rows_of CSV: data rows of a progress.csv (0 when there is none)
+rows_of() { if [ -f "$1" ]; then echo $(($(wc -l <"$1") - 1)); else echo 0; fi; }
+
+common=(--config "$config" --run "$run")
+net_flags=()
+learner_sets=()
+limit=90 # seconds the whole run may take
+case "$scenario" in
+  multicast)
+    netns_up "$P" 3 || exit 1
+    ;;
+  discovery)
+    netns_up "$P" 4 --no-multicast || exit 1
+    # Control: without the server nobody meets on this network (the learner
+    # waits for its actors until the timeout ends it).
+    netns_exec "$P" 1 timeout 6 "$swarmrl" learner "${common[@]}" --runs-dir "$out/control-runs" --quiet \
+      >"$out/control-learner.log" 2>&1 &
+    control=$!
+    for a in 0 1; do
+      netns_exec "$P" $((a + 2)) timeout 6 "$swarmrl" actor "${common[@]}" --actor-id $a >/dev/null 2>&1 &
+    done
+    wait $control
+    event "control without discovery server: learner exit $? after" \
+      "$(rows_of "$out/control-runs/$run/progress.csv") iterations"
+    wait
+    net_flags=(--discovery-server "$(netns_addr 4):11811")
+    netns_exec "$P" 4 timeout $((limit + 10)) fastdds discovery -i 0 -l "$(netns_addr 4)" -p 11811 \
+      >"$out/discovery.log" 2>&1 &
+    event "discovery server on h4 $(netns_addr 4):11811"
+    ;;
+  partition)
+    netns_up "$P" 3 || exit 1
+    # Train for a time, not a count: the partition must fall inside training.
+    learner_sets=(--set trainer.iterations=0 --set trainer.time_budget_s=20)
+    ;;
+  *)
+    echo "multihost: unknown scenario '$scenario'" >&2
+    exit 2
+    ;;
+esac
+
+netns_exec "$P" 1 timeout $limit "$swarmrl" learner "${common[@]}" --runs-dir "$out/runs" --quiet \
+  "${learner_sets[@]}" "${net_flags[@]}" >"$out/learner.log" 2>&1 &
+learner=$!
+event "learner on h1 $(netns_addr 1)"
+for a in 0 1; do
+  netns_exec "$P" $((a + 2)) timeout $limit "$swarmrl" actor "${common[@]}" --actor-id $a "${net_flags[@]}" \
+    >"$out/actor$a.log" 2>&1 &
+  eval "actor$a=\$!"
+  event "actor $a on h$((a + 2)) $(netns_addr $((a + 2)))"
+done
+
+progress="$out/runs/$run/progress.csv"
+rows() { rows_of "$progress"; }
+if [ "$scenario" = partition ]; then
+  # Pull h3's cable once training is under way, plug it back after 6 s.
+  for ((i = 0; i < 400 && $(rows) < 2; i++)); do sleep 0.1; done
+  event "training under way: $(rows) iterations"
+  netns_cable "$P" 3 down
+  event "partition: h3 (actor 1) cable down"
+  sleep 6
+  netns_cable "$P" 3 up
+  event "partition healed: h3 cable up after $(rows) iterations"
+fi
+
+fail=0
+wait $learner
+status=$?
+event "learner exited $status after $(rows) iterations"
+[ $status -eq 0 ] || fail=1
+for a in 0 1; do
+  pid_var="actor$a"
+  # The learner's stop command ends the actors; give them a few seconds.
+  for ((i = 0; i < 100; i++)); do kill -0 "${!pid_var}" 2>/dev/null || break; sleep 0.1; done
+  if kill -0 "${!pid_var}" 2>/dev/null; then
+    event "actor $a still running 10 s after the learner ended"
+    fail=1
+  fi
+  wait "${!pid_var}"
+  status=$?
+  event "actor $a exited $status"
+  [ $status -eq 0 ] || fail=1
+done
+if [ $fail -ne 0 ]; then
+  for f in learner actor0 actor1; do
+    echo "--- $f.log (last lines)" >&2
+    tail -15 "$out/$f.log" >&2
+  done
+fi
+exit $fail

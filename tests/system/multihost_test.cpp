@@ -1,0 +1,95 @@
+// Distributed training across test hosts in network namespaces
+// (tests/system/multihost.sh): learner on h1, actors on h2 and h3, with
+// multicast discovery, with the Fast DDS Discovery Server on a network
+// without multicast, and through a network partition of one actor host.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <string>
+#include <vector>
+
+#include "system_run.h"
+
+namespace swarmrl::system_test {
+namespace {
+
+struct Scenario {
+  ScriptResult result;
+  std::string out;
+  std::vector<CsvRow> progress;
+  std::string events;
+};
+
+Scenario run_scenario(const std::string& name) {
+  Scenario s;
+  s.out = fresh_output_dir("multihost-" + name);
+  s.result = run_script("multihost.sh", name + " " + SWARMRL_BINARY_DIR "/bin/swarmrl " + s.out);
+  s.progress = read_csv(s.out + "/runs/multihost-" + name + "/progress.csv");
+  s.events = read_text(s.out + "/events.txt");
+  return s;
+}
+
+int as_int(const CsvRow& row, const std::string& column) {
+  const auto it = row.find(column);
+  return it == row.end() ? -1 : std::stoi(it->second);
+}
+
+// Every iteration trained on fragments of the current policy from both actors.
+void expect_two_actor_iterations(const Scenario& s, std::size_t iterations) {
+  ASSERT_EQ(s.progress.size(), iterations) << s.result.output;
+  for (std::size_t i = 0; i < s.progress.size(); ++i) {
+    const CsvRow& row = s.progress[i];
+    EXPECT_EQ(as_int(row, "training_iteration"), static_cast<int>(i + 1));
+    EXPECT_EQ(as_int(row, "alive_actors"), 2) << "iteration " << i + 1;
+    EXPECT_EQ(as_int(row, "num_fragments"), 2) << "iteration " << i + 1;
+  }
+}
+
+TEST(MultiHost, LearnerAndTwoActorHostsWithMulticastDiscovery) {
+  if (!is_root()) GTEST_SKIP() << "network namespaces need root";
+  const Scenario s = run_scenario("multicast");
+  EXPECT_EQ(s.result.exit_code, 0) << s.result.output;
+  expect_two_actor_iterations(s, 3);
+  EXPECT_NE(s.events.find("actor 1 exited 0"), std::string::npos) << s.events;
+}
+
+TEST(MultiHost, DiscoveryServerOnAFourthHostWithoutMulticast) {
+  if (!is_root()) GTEST_SKIP() << "network namespaces need root";
+  const Scenario s = run_scenario("discovery");
+  EXPECT_EQ(s.result.exit_code, 0) << s.result.output;
+  // The control run proves the network really has no multicast: without the
+  // server nobody met and the learner trained nothing until its timeout.
+  EXPECT_NE(s.events.find("control without discovery server: learner exit 124 after 0 iterations"),
+            std::string::npos)
+      << s.events;
+  expect_two_actor_iterations(s, 3);
+}
+
+TEST(MultiHost, PartitionedActorHostRejoinsWithLatestWeights) {
+  if (!is_root()) GTEST_SKIP() << "network namespaces need root";
+  const Scenario s = run_scenario("partition");
+  EXPECT_EQ(s.result.exit_code, 0) << s.result.output;  // everyone ended by itself, in time
+  ASSERT_GT(s.progress.size(), 5u) << s.result.output;
+  EXPECT_NE(read_text(s.out + "/learner.log").find("actor 1 lost"), std::string::npos);
+  // Phases by alive_actors: 2 (before), 1 (during: training went on), 2 (after).
+  std::size_t first_single = s.progress.size();
+  std::size_t last_single = 0;
+  for (std::size_t i = 0; i < s.progress.size(); ++i) {
+    if (as_int(s.progress[i], "alive_actors") == 1) {
+      first_single = std::min(first_single, i);
+      last_single = i;
+    }
+  }
+  ASSERT_LT(first_single, s.progress.size()) << "the partition never showed in progress.csv";
+  ASSERT_LT(last_single + 1, s.progress.size()) << "actor 1 never rejoined";
+  // Sync mode takes fragments of the current policy version only: after the
+  // heal both actors deliver them, so the rejoined actor has the latest weights.
+  for (std::size_t i = last_single + 1; i < s.progress.size(); ++i) {
+    EXPECT_EQ(as_int(s.progress[i], "alive_actors"), 2) << "iteration " << i + 1;
+    EXPECT_EQ(as_int(s.progress[i], "num_fragments"), 2) << "iteration " << i + 1;
+    EXPECT_EQ(as_int(s.progress[i], "version_diff_max"), 0) << "iteration " << i + 1;
+  }
+}
+
+}  // namespace
+}  // namespace swarmrl::system_test
