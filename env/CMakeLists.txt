@@ -4,11 +4,14 @@ add_library(swarmrl_env STATIC
   baseline_policy.cpp
   coverage_env.cpp
   env_batch.cpp
+  episode_log.cpp
+  eval_metrics.cpp
   lane_planner.cpp
   layout.cpp
   random_policy.cpp
   region_partition.cpp
+  rollout.cpp
   scenario.cpp
 )
 target_include_directories(swarmrl_env PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(swarmrl_env PUBLIC swarmrl_proto PRIVATE swarmrl_warnings swarmrl_optimize)
+target_link_libraries(swarmrl_env PUBLIC swarmrl_proto PRIVATE nlohmann_json::nlohmann_json swarmrl_warnings swarmrl_optimize)

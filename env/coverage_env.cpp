@@ -40,7 +40,15 @@ CoverageEnv::CoverageEnv(const Scenario& scenario)
       unvisited_x_(cells_),
       unvisited_y_(cells_),
       unvisited_cell_(cells_),
-      unvisited_slot_(cells_) {
+      unvisited_slot_(cells_),
+      all_x_(cells_),
+      all_y_(cells_),
+      all_cells_(cells_) {
+  for (int c = 0; c < cells_; ++c) {
+    all_x_[c] = c % scenario_.width;
+    all_y_[c] = c / scenario_.width;
+    all_cells_[c] = c;
+  }
   const int mv = scenario_.max_visits;
   map_value_.resize(mv + 1);
   for (int c = 0; c <= mv; ++c) map_value_[c] = static_cast<float>(static_cast<double>(c) / mv);
@@ -138,20 +146,19 @@ void CoverageEnv::set_wind(std::array<double, 2> wind) {
 void CoverageEnv::begin_episode(float* obs) {
   const Scenario& s = scenario_;
   free_cells_ = cells_ - s.num_obstacles;
-  // 5. Visit counts: free cells 0, start cells 1.
-  unvisited_size_ = 0;
+  // 5. Visit counts: free cells 0, start cells 1. The unvisited list starts
+  // as every cell (copied from templates); obstacles are removed from it.
+  std::fill(count_.begin(), count_.end(), 0);
+  std::fill(base_map_.begin(), base_map_.end(), map_value_[0]);
+  std::copy(all_x_.begin(), all_x_.end(), unvisited_x_.begin());
+  std::copy(all_y_.begin(), all_y_.end(), unvisited_y_.begin());
+  std::copy(all_cells_.begin(), all_cells_.end(), unvisited_cell_.begin());
+  std::copy(all_cells_.begin(), all_cells_.end(), unvisited_slot_.begin());
+  unvisited_size_ = cells_;
   for (int c = 0; c < cells_; ++c) {
-    count_[c] = 0;
     if (obstacle_[c]) {
       base_map_[c] = 1.0f;
-      unvisited_slot_[c] = -1;
-    } else {
-      base_map_[c] = map_value_[0];
-      unvisited_slot_[c] = unvisited_size_;
-      unvisited_x_[unvisited_size_] = c % s.width;
-      unvisited_y_[unvisited_size_] = c / s.width;
-      unvisited_cell_[unvisited_size_] = c;
-      ++unvisited_size_;
+      remove_unvisited(c);
     }
   }
   // 6. UAVs active, histories empty.
@@ -177,15 +184,17 @@ void CoverageEnv::begin_episode(float* obs) {
 void CoverageEnv::visit(int cell) {
   const int count = ++count_[cell];
   base_map_[cell] = map_value_[std::min(count, scenario_.max_visits)];
-  if (count == 1) {
-    const int slot = unvisited_slot_[cell];
-    const int last = --unvisited_size_;
-    unvisited_x_[slot] = unvisited_x_[last];
-    unvisited_y_[slot] = unvisited_y_[last];
-    unvisited_cell_[slot] = unvisited_cell_[last];
-    unvisited_slot_[unvisited_cell_[slot]] = slot;
-    unvisited_slot_[cell] = -1;
-  }
+  if (count == 1) remove_unvisited(cell);
+}
+
+void CoverageEnv::remove_unvisited(int cell) {
+  const int slot = unvisited_slot_[cell];
+  const int last = --unvisited_size_;
+  unvisited_x_[slot] = unvisited_x_[last];
+  unvisited_y_[slot] = unvisited_y_[last];
+  unvisited_cell_[slot] = unvisited_cell_[last];
+  unvisited_slot_[unvisited_cell_[slot]] = slot;
+  unvisited_slot_[cell] = -1;
 }
 
 StepResult CoverageEnv::step(const std::int32_t* actions, float* obs, float* rewards) {
@@ -251,7 +260,11 @@ StepResult CoverageEnv::step(const std::int32_t* actions, float* obs, float* rew
   if (rewards) {
     for (int i = 0; i < n; ++i) rewards[i] = static_cast<float>(reward_[i]);
   }
-  if (obs) write_observations(obs);
+  if (obs) {
+    for (int i = 0; i < n; ++i) {
+      if (observe_inactive_ || acted_[i]) write_observation(i, obs + i * obs_size_);
+    }
+  }
 
   StepResult result;
   result.reason = reason_;
@@ -326,9 +339,36 @@ void CoverageEnv::assign_rewards(int unvisited, int num_active, EndReason reason
 }
 
 // Observation section 4: by Manhattan distance, ties to the lowest cell index.
-// A branch-free minimum over the compact unvisited list (vectorises).
+// Early in an episode most cells are unvisited: search rings of growing
+// distance around (x, y). Once a ring search would examine more cells than are
+// left unvisited, a branch-free minimum over the compact unvisited list
+// (vectorises) is cheaper.
 int CoverageEnv::closest_unvisited(int x, int y) const {
   const int m = unvisited_size_;
+  if (m == 0) return -1;
+  const int w = scenario_.width, h = scenario_.height;
+  const std::int32_t* slot = unvisited_slot_.data();
+  int examined = 0;
+  for (int d = 1; examined + 4 * d <= m; ++d) {
+    int best = INT32_MAX;
+    // Cells at distance d: (x + dx, y +- (d - |dx|)).
+    for (int dx = -d; dx <= d; ++dx) {
+      const int cx = x + dx;
+      if (cx < 0 || cx >= w) continue;
+      const int dy = d - std::abs(dx);
+      const int low = y - dy, high = y + dy;
+      if (low >= 0) {
+        const int c = low * w + cx;
+        if (slot[c] >= 0) best = std::min(best, c);
+      }
+      if (dy != 0 && high < h) {
+        const int c = high * w + cx;
+        if (slot[c] >= 0) best = std::min(best, c);
+      }
+    }
+    if (best != INT32_MAX) return best;
+    examined += 4 * d;
+  }
   const std::int32_t* ux = unvisited_x_.data();
   const std::int32_t* uy = unvisited_y_.data();
   const std::int32_t* uc = unvisited_cell_.data();
@@ -338,7 +378,7 @@ int CoverageEnv::closest_unvisited(int x, int y) const {
     const std::int32_t key = (std::abs(ux[k] - x) + std::abs(uy[k] - y)) * cells + uc[k];
     best = std::min(best, key);
   }
-  return m == 0 ? -1 : best % cells;
+  return best % cells;
 }
 
 // Map value (observation section 1) of cell (x, y) as UAV `self` sees it.

@@ -62,6 +62,10 @@ class CoverageEnv {
   // The observation of every UAV (also of inactive ones: from its last
   // position) for the current state.
   void write_observations(float* obs) const;
+  // With false, step() leaves the observation rows of UAVs that were already
+  // inactive before the step untouched (no transition uses them; EnvBatch
+  // sets this for speed). Default true: every row is written.
+  void set_observe_inactive(bool observe) { observe_inactive_ = observe; }
   void write_observation(int uav, float* obs) const;
 
   const Scenario& scenario() const { return scenario_; }
@@ -105,6 +109,7 @@ class CoverageEnv {
   void begin_episode(float* obs);  // reset rules 5-6 from obstacle_, start_, condition_, wind_
   void set_wind(std::array<double, 2> wind);
   void visit(int cell);
+  void remove_unvisited(int cell);
   void resolve_crashes(const std::array<int, 4>& tx, const std::array<int, 4>& ty);
   EndReason decide_end(int unvisited, int num_active, bool over_visited) const;
   void assign_rewards(int unvisited, int num_active, EndReason reason);
@@ -112,6 +117,7 @@ class CoverageEnv {
   float map_value(int x, int y, int self) const;
 
   Scenario scenario_;
+  bool observe_inactive_ = true;
   int cells_, obs_size_, free_cells_ = 0;
   std::uint64_t seed_ = 0;
   Rng rng_;
@@ -125,6 +131,7 @@ class CoverageEnv {
   // slot in them (-1 if visited or an obstacle).
   std::vector<std::int32_t> unvisited_x_, unvisited_y_, unvisited_cell_, unvisited_slot_;
   int unvisited_size_ = 0;
+  std::vector<std::int32_t> all_x_, all_y_, all_cells_;  // every cell, for resets
 
   // UAVs.
   std::array<int, 4> x_{}, y_{}, start_{};

@@ -24,6 +24,7 @@ EnvBatch::EnvBatch(const Scenario& scenario, int num_envs, std::uint64_t seed, s
       truncated_(num_agents_),
       active_(num_agents_) {
   finished_.reserve(envs_.size());
+  for (auto& env : envs_) env.set_observe_inactive(false);
   for (int k = 0; k < this->num_envs(); ++k) reset_env(k);
 }
 

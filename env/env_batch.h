@@ -39,6 +39,7 @@ class EnvBatch {
   void step(const std::int32_t* actions);
 
   // Current observations (after an auto-reset: the new episode's reset obs).
+  // Rows of agents that were inactive before the last step are stale.
   const float* observations() const { return obs_.data(); }
   // Rewards of the last step (0 for agents that did not act).
   const float* rewards() const { return rewards_.data(); }

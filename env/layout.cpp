@@ -13,6 +13,7 @@ LayoutSampler::LayoutSampler(int width, int height, int num_uavs, int num_obstac
       queue_(obstacle_.size()),
       seen_(obstacle_.size()) {
   candidates_.reserve(static_cast<std::size_t>(std::max(width, height)));
+  placed_.reserve(static_cast<std::size_t>(std::max(num_obstacles, 0)));
 }
 
 bool LayoutSampler::draw(Rng& rng, int max_attempts) {
@@ -26,15 +27,32 @@ bool LayoutSampler::draw(Rng& rng, int max_attempts) {
 // repeats); the free cells must be one 4-connected region.
 bool LayoutSampler::draw_obstacles(Rng& rng) {
   std::fill(obstacle_.begin(), obstacle_.end(), 0);
+  placed_.clear();
   const auto cells = static_cast<std::uint64_t>(obstacle_.size());
-  for (int placed = 0; placed < num_obstacles_;) {
-    const auto c = rng.uniform_int(cells);
+  while (static_cast<int>(placed_.size()) < num_obstacles_) {
+    const auto c = static_cast<int>(rng.uniform_int(cells));
     if (!obstacle_[c]) {
       obstacle_[c] = 1;
-      ++placed;
+      placed_.push_back(c);
     }
   }
-  return free_space_connected();
+  return obstacles_isolated() || free_space_connected();
+}
+
+// Shortcut for sparse obstacles: on a grid at least 2 wide and high, an
+// obstacle whose 8 neighbours are all free (or outside) cannot disconnect the
+// free space (its free 4-neighbours connect around it through the diagonal
+// cells). So if no two obstacles touch, even diagonally, it is connected.
+bool LayoutSampler::obstacles_isolated() const {
+  if (width_ < 2 || height_ < 2 || num_obstacles_ > kMaxIsolatedCheck) return false;
+  for (std::size_t i = 0; i < placed_.size(); ++i) {
+    for (std::size_t j = i + 1; j < placed_.size(); ++j) {
+      const int dx = placed_[i] % width_ - placed_[j] % width_;
+      const int dy = placed_[i] / width_ - placed_[j] / width_;
+      if (dx >= -1 && dx <= 1 && dy >= -1 && dy <= 1) return false;
+    }
+  }
+  return true;
 }
 
 bool LayoutSampler::free_space_connected() {

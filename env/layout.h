@@ -37,7 +37,9 @@ class LayoutSampler {
 
  private:
   bool draw_obstacles(Rng& rng);
+  bool obstacles_isolated() const;
   bool free_space_connected();
+  static constexpr int kMaxIsolatedCheck = 16;
   bool draw_starts(Rng& rng);
 
   int width_, height_, num_uavs_, num_obstacles_;
@@ -45,6 +47,7 @@ class LayoutSampler {
   std::vector<int> queue_;
   std::vector<std::uint8_t> seen_;
   std::vector<int> candidates_;
+  std::vector<int> placed_;  // obstacle cells in drawing order
   std::array<int, 4> start_{};
   std::array<int, 4> side_{};
 };

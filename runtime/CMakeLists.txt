@@ -38,5 +38,11 @@ target_sources(swarmrl_cli_core PRIVATE cli/transport_flags.cpp cli/monitor_comm
 target_include_directories(swarmrl_cli_core PRIVATE process)
 target_link_libraries(swarmrl_cli_core PRIVATE swarmrl_process)
 
+# Env commands: rollout, eval, render, bench env (and the bench group).
+target_sources(swarmrl_cli_core PRIVATE cli/policy_factory.cpp cli/env_config.cpp
+  cli/rollout_command.cpp cli/eval_command.cpp cli/episode_render.cpp cli/render_command.cpp
+  cli/bench_command.cpp cli/bench_env_command.cpp)
+target_link_libraries(swarmrl_cli_core PUBLIC swarmrl_env PRIVATE nlohmann_json::nlohmann_json)
+
 add_executable(swarmrl cli/main.cpp)
 target_link_libraries(swarmrl PRIVATE swarmrl_cli_core swarmrl_warnings)

@@ -10,5 +10,11 @@ Command add_learner_command(CLI::App& parent);
 Command add_actor_command(CLI::App& parent);
 Command add_monitor_command(CLI::App& parent);
 Command add_train_command(CLI::App& parent);
+Command add_rollout_command(CLI::App& parent);
+Command add_eval_command(CLI::App& parent);
+Command add_render_command(CLI::App& parent);
+// `swarmrl bench`: a group; each area adds its subcommand to it (bench_command.cpp).
+Command add_bench_command(CLI::App& parent);
+Command add_bench_env_command(CLI::App& bench);
 
 }  // namespace swarmrl::cli

@@ -22,6 +22,10 @@ int main(int argc, char** argv) {
   commands.push_back(add_actor_command(app));
   commands.push_back(add_monitor_command(app));
   commands.push_back(add_train_command(app));
+  commands.push_back(add_rollout_command(app));
+  commands.push_back(add_eval_command(app));
+  commands.push_back(add_render_command(app));
+  commands.push_back(add_bench_command(app));
 
   // CLI11 says only "A subcommand is required" for a misspelt one: name it.
   const auto is_subcommand = [&app](const std::string& name) {

@@ -4,3 +4,5 @@ swarmrl_add_test(layout_test SOURCES layout_test.cpp LIBS swarmrl_env LABELS uni
 swarmrl_add_test(coverage_env_test SOURCES coverage_env_test.cpp LIBS swarmrl_env LABELS unit)
 swarmrl_add_test(baseline_policy_test SOURCES baseline_policy_test.cpp LIBS swarmrl_env LABELS unit)
 swarmrl_add_test(env_batch_test SOURCES env_batch_test.cpp LIBS swarmrl_env LABELS unit)
+swarmrl_add_test(episode_log_test SOURCES episode_log_test.cpp LIBS swarmrl_env nlohmann_json::nlohmann_json LABELS unit)
+swarmrl_add_test(eval_metrics_test SOURCES eval_metrics_test.cpp LIBS swarmrl_env nlohmann_json::nlohmann_json LABELS unit)

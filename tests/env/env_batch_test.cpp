@@ -49,6 +49,7 @@ TEST(EnvBatch, FlagsMatchASingleEnvAndAutoResetIsDeterministic) {
   const Scenario s = Scenario::paper();
   EnvBatch batch(s, 2, 99);
   CoverageEnv env(s);  // mirrors env 1 of the batch
+  env.set_observe_inactive(false);
   std::vector<float> obs(270), rewards(2);
   std::uint64_t episode = 0;
   env.reset(episode_seed(99, 0, 1, episode), obs.data());

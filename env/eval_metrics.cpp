@@ -1,0 +1,146 @@
+#include "eval_metrics.h"
+
+#include <cmath>
+#include <cstdio>
+#include <nlohmann/json.hpp>
+
+namespace swarmrl::env {
+
+void EvalMetrics::on_step(const CoverageEnv& env, const StepResult& /*result*/, const float* /*obs*/) {
+  const int n = env.num_uavs();
+  bool any_good = false, any_bad = false;
+  double lo = 2, hi = -1;
+  for (int i = 0; i < n; ++i) {
+    if (!env.acted_last_step(i)) continue;
+    (env.good(i) ? any_good : any_bad) = true;
+    lo = std::min(lo, env.condition(i));
+    hi = std::max(hi, env.condition(i));
+  }
+  const bool counts_for_wind_load = any_good && any_bad && hi - lo >= 0.5 - 1e-9;
+  for (int i = 0; i < n; ++i) {
+    if (env.crashed_last_step(i)) crashed_this_mission_ = true;
+    if (!env.acted_last_step(i) || env.crashed_last_step(i)) continue;  // no move
+    const int a = env.last_action(i);
+    const bool good = env.good(i);
+    (good ? energy_good_ : energy_bad_) += env.energy_cost(a);
+    (good ? moves_good_ : moves_bad_) += 1;
+    if (counts_for_wind_load) (good ? load_good_ : load_bad_)[static_cast<int>(env.load_class(a))] += 1;
+  }
+}
+
+void EvalMetrics::on_end(const CoverageEnv& env, int /*episode*/) {
+  ++missions_;
+  const EndReason r = env.end_reason();
+  if (r == EndReason::Complete) {
+    ++complete_;
+    complete_steps_ += env.steps();
+  }
+  inefficient_ += r == EndReason::Inefficient;
+  crashed_missions_ += crashed_this_mission_;
+  crashed_this_mission_ = false;
+  return_sum_ += env.episode_return();
+  histograms_.push_back(env.visit_histogram());
+}
+
+EvalReport EvalMetrics::report() const {
+  EvalReport rep;
+  rep.missions = missions_;
+  if (missions_ == 0) return rep;
+  const double m = missions_;
+  rep.full_coverage_rate = complete_ / m;
+  rep.inefficient_rate = inefficient_ / m;
+  rep.crash_rate = crashed_missions_ / m;
+  rep.mean_return = return_sum_ / m;
+  if (complete_ > 0) rep.mean_steps_complete = static_cast<double>(complete_steps_) / complete_;
+  const std::size_t bins = histograms_.front().size();
+  rep.visit_histogram_mean.assign(bins, 0);
+  rep.visit_histogram_std.assign(bins, 0);
+  for (const auto& h : histograms_) {
+    for (std::size_t v = 0; v < bins; ++v) rep.visit_histogram_mean[v] += h[v] / m;
+  }
+  for (const auto& h : histograms_) {
+    for (std::size_t v = 0; v < bins; ++v) {
+      const double d = h[v] - rep.visit_histogram_mean[v];
+      rep.visit_histogram_std[v] += d * d / m;
+    }
+  }
+  for (auto& s : rep.visit_histogram_std) s = std::sqrt(s);
+  const auto normalise = [](const std::array<long long, 3>& counts) {
+    const double total = static_cast<double>(counts[0] + counts[1] + counts[2]);
+    std::array<double, 3> shares{};
+    if (total > 0) {
+      for (int k = 0; k < 3; ++k) shares[k] = counts[k] / total;
+    }
+    return shares;
+  };
+  rep.wind_load_bad = normalise(load_bad_);
+  rep.wind_load_good = normalise(load_good_);
+  if (moves_good_ > 0) rep.mean_energy_cost_good = energy_good_ / moves_good_;
+  if (moves_bad_ > 0) rep.mean_energy_cost_bad = energy_bad_ / moves_bad_;
+  return rep;
+}
+
+std::string report_json(const EvalReport& r) {
+  using Json = nlohmann::ordered_json;
+  const auto optional = [](const std::optional<double>& v) { return v ? Json(*v) : Json(nullptr); };
+  const auto load = [](const std::array<double, 3>& shares) {
+    Json j = Json::object();
+    j["HEAD"] = shares[0];
+    j["CROSS"] = shares[1];
+    j["TAIL"] = shares[2];
+    return j;
+  };
+  Json j = Json::object();
+  j["missions"] = r.missions;
+  j["full_coverage_rate"] = r.full_coverage_rate;
+  j["visit_histogram_mean"] = r.visit_histogram_mean;
+  j["visit_histogram_std"] = r.visit_histogram_std;
+  j["wind_load"] = Json{{"bad", load(r.wind_load_bad)}, {"good", load(r.wind_load_good)}};
+  j["mean_steps_complete"] = optional(r.mean_steps_complete);
+  j["crash_rate"] = r.crash_rate;
+  j["inefficient_rate"] = r.inefficient_rate;
+  j["mean_energy_cost_good"] = optional(r.mean_energy_cost_good);
+  j["mean_energy_cost_bad"] = optional(r.mean_energy_cost_bad);
+  j["mean_return"] = r.mean_return;
+  return j.dump(2) + "\n";
+}
+
+std::string report_table(const EvalReport& r) {
+  std::string out;
+  char line[256];
+  const auto row = [&](const char* name, const std::string& value) {
+    std::snprintf(line, sizeof line, "%-24s %s\n", name, value.c_str());
+    out += line;
+  };
+  const auto num = [](double v, const char* fmt = "%.4f") {
+    char b[64];
+    std::snprintf(b, sizeof b, fmt, v);
+    return std::string(b);
+  };
+  const auto opt = [&](const std::optional<double>& v) { return v ? num(*v) : std::string("n/a"); };
+  row("missions", std::to_string(r.missions));
+  row("full_coverage_rate", num(r.full_coverage_rate));
+  row("mean_steps_complete", r.mean_steps_complete ? num(*r.mean_steps_complete, "%.2f") : "n/a");
+  row("crash_rate", num(r.crash_rate));
+  row("inefficient_rate", num(r.inefficient_rate));
+  row("mean_return", num(r.mean_return, "%.2f"));
+  row("mean_energy_cost_good", opt(r.mean_energy_cost_good));
+  row("mean_energy_cost_bad", opt(r.mean_energy_cost_bad));
+  out += "\nwind load (share of moves)   HEAD    CROSS   TAIL\n";
+  std::snprintf(line, sizeof line, "  bad UAVs                  %6.3f  %6.3f  %6.3f\n", r.wind_load_bad[0],
+                r.wind_load_bad[1], r.wind_load_bad[2]);
+  out += line;
+  std::snprintf(line, sizeof line, "  good UAVs                 %6.3f  %6.3f  %6.3f\n", r.wind_load_good[0],
+                r.wind_load_good[1], r.wind_load_good[2]);
+  out += line;
+  out += "\ncell visits   mean      std\n";
+  for (std::size_t v = 0; v < r.visit_histogram_mean.size(); ++v) {
+    std::snprintf(line, sizeof line, "  %-10s %7.2f  %7.2f\n",
+                  std::to_string(v).c_str(),
+                  r.visit_histogram_mean[v], r.visit_histogram_std[v]);
+    out += line;
+  }
+  return out;
+}
+
+}  // namespace swarmrl::env

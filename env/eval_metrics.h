@@ -1,0 +1,62 @@
+// The evaluation metrics of ENV_SPEC.md ("Evaluation metrics", paper section
+// 2.3), accumulated from the same episodes a rollout logs.
+//
+// Definitions where the spec leaves a choice:
+// - a move is a step of a UAV that survives it (crashed UAVs do not move);
+// - wind load counts the moves of the steps whose UAVs active at the step's
+//   start include a good and a bad one and whose conditions span >= 0.5
+//   (compared with a 1e-9 tolerance: conditions have 2 decimals);
+// - visit_histogram_std is the population standard deviation (divide by N);
+// - crash_rate: share of missions in which at least one UAV crashed;
+// - mean_steps_complete, mean_energy_cost_*: null (nullopt) without any
+//   COMPLETE mission / move of that group.
+#pragma once
+
+#include <array>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "rollout.h"
+
+namespace swarmrl::env {
+
+struct EvalReport {
+  int missions = 0;
+  double full_coverage_rate = 0;
+  std::vector<double> visit_histogram_mean, visit_histogram_std;  // v = 0..max_visits+1
+  std::array<double, 3> wind_load_bad{}, wind_load_good{};         // HEAD, CROSS, TAIL; sum 1 (or all 0)
+  std::optional<double> mean_steps_complete;
+  double crash_rate = 0;
+  double inefficient_rate = 0;
+  std::optional<double> mean_energy_cost_good, mean_energy_cost_bad;
+  double mean_return = 0;
+};
+
+class EvalMetrics final : public EpisodeSink {
+ public:
+  void on_step(const CoverageEnv& env, const StepResult& result, const float* obs) override;
+  void on_end(const CoverageEnv& env, int episode) override;
+
+  EvalReport report() const;
+
+ private:
+  int missions_ = 0, complete_ = 0, inefficient_ = 0, crashed_missions_ = 0;
+  long long complete_steps_ = 0;
+  double return_sum_ = 0;
+  bool crashed_this_mission_ = false;
+  std::vector<std::vector<int>> histograms_;
+  std::array<long long, 3> load_bad_{}, load_good_{};
+  double energy_good_ = 0, energy_bad_ = 0;
+  long long moves_good_ = 0, moves_bad_ = 0;
+};
+
+// report.json: keys missions, full_coverage_rate, visit_histogram_mean,
+// visit_histogram_std, wind_load {bad, good: {HEAD, CROSS, TAIL}},
+// mean_steps_complete, crash_rate, inefficient_rate, mean_energy_cost_good,
+// mean_energy_cost_bad, mean_return.
+std::string report_json(const EvalReport& report);
+// A readable table of the same numbers.
+std::string report_table(const EvalReport& report);
+
+}  // namespace swarmrl::env

@@ -1,0 +1,22 @@
+// Builds the env::Policy a `--policy SPEC` names, for rollout, eval and render.
+#pragma once
+
+#include <cstdint>
+#include <memory>
+#include <string>
+
+#include "policy.h"
+#include "swarmrl.pb.h"
+
+namespace swarmrl::cli {
+
+// SPEC: random | baseline | baseline-wind (and, from the learner,
+// checkpoint:PATH). Throws std::invalid_argument naming the valid specs for
+// anything else. `seed` seeds stochastic policies.
+std::unique_ptr<env::Policy> make_policy(const std::string& spec, const pb::Config& config,
+                                         std::uint64_t seed);
+
+// "random, baseline, baseline-wind" (for help texts).
+std::string policy_specs();
+
+}  // namespace swarmrl::cli

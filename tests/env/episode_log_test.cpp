@@ -1,0 +1,154 @@
+// The episode log: format, byte-identical for a seed, and an exact replay of
+// every logged step under the rules (CoverageEnv from the logged setup).
+#include "episode_log.h"
+
+#include <gtest/gtest.h>
+
+#include <nlohmann/json.hpp>
+#include <sstream>
+
+#include "baseline_policy.h"
+#include "random_policy.h"
+
+namespace swarmrl::env {
+namespace {
+
+using Json = nlohmann::json;
+
+std::string log_of(const Scenario& s, Policy& policy, int episodes, std::uint64_t seed, bool obs) {
+  std::ostringstream out;
+  EpisodeLogWriter writer(out, obs);
+  run_episodes(s, policy, episodes, seed, {&writer});
+  return out.str();
+}
+
+std::vector<Json> lines(const std::string& text) {
+  std::vector<Json> out;
+  std::istringstream in(text);
+  std::string line;
+  while (std::getline(in, line)) out.push_back(Json::parse(line));
+  return out;
+}
+
+TEST(EpisodeLog, SameSeedSameBytes) {
+  RandomPolicy a(5), b(5);
+  const std::string first = log_of(Scenario::paper(), a, 5, 42, true);
+  const std::string second = log_of(Scenario::paper(), b, 5, 42, true);
+  EXPECT_EQ(first, second);
+  RandomPolicy c(5);
+  EXPECT_NE(first, log_of(Scenario::paper(), c, 5, 43, true));
+}
+
+TEST(EpisodeLog, LineStructureAndKeyOrder) {
+  BaselinePolicy policy(BaselinePolicy::Variant::Fixed);
+  const std::string text = log_of(Scenario::paper(), policy, 1, 0, false);
+  EXPECT_EQ(text.rfind("{\"type\":\"episode\",\"episode\":0,\"seed\":", 0), 0u) << text.substr(0, 80);
+  EXPECT_NE(text.find("\"scenario\":{\"width\":10,\"height\":10,\"num_uavs\":2,\"num_obstacles\":3,"
+                      "\"max_visits\":10,\"condition_min\":0.1,\"condition_max\":1,\"good_condition\":0.5,"
+                      "\"wind\":\"CARDINAL\",\"max_steps\":200,\"r_new\":1,\"r_revisit\":-1,\"r_coop\":1,"
+                      "\"r_usage_good_aligned\":1,\"r_usage_good_cross\":-5,\"r_usage_bad_aligned\":-1,"
+                      "\"r_usage_bad_cross\":5,\"r_fail_base\":-100,\"r_complete\":0}"),
+            std::string::npos);
+  EXPECT_EQ(text.find("\"obs\""), std::string::npos);  // only with --log-obs
+  const auto js = lines(text);
+  ASSERT_GE(js.size(), 3u);
+  EXPECT_EQ(js.front()["type"], "episode");
+  EXPECT_EQ(js.back()["type"], "end");
+  EXPECT_EQ(js.back()["reason"], "COMPLETE");
+  EXPECT_EQ(js.back()["steps"].get<int>(), static_cast<int>(js.size()) - 2);
+  EXPECT_EQ(js.back()["coverage"].get<double>(), 1.0);
+  EXPECT_EQ(js.back()["visit_histogram"].size(), 12u);
+  const std::string step = text.substr(text.find('\n') + 1);
+  EXPECT_EQ(step.rfind("{\"type\":\"step\",\"t\":1,\"actions\":[", 0), 0u) << step.substr(0, 80);
+  for (const char* key : {"\"positions\":", "\"active\":", "\"rewards\":", "\"crashed\":",
+                          "\"terminated\":", "\"truncated\":", "\"reason\":"}) {
+    EXPECT_NE(step.find(key), std::string::npos) << key;
+  }
+}
+
+TEST(EpisodeLog, FloatsPrintShortestAndRoundTrip) {
+  JsonWriter j;
+  j.begin_array().value(0.1f).value(1.0f / 3).value(0.55).value(-0.0f).value(2.0).end_array();
+  EXPECT_EQ(j.str(), "[0.1,0.33333334,0.55,-0,2]");
+}
+
+// Replays every step of the log on a fresh env built from the logged setup and
+// checks positions, activity, crashes, rewards, ends and observations.
+void replay(const Scenario& s, const std::string& text) {
+  CoverageEnv env(s);
+  std::vector<float> obs(s.num_uavs * s.obs_size()), rewards(s.num_uavs);
+  double logged_return = 0;
+  int episodes = 0;
+  for (const Json& j : lines(text)) {
+    const std::string type = j["type"];
+    if (type == "episode") {
+      EpisodeSetup setup;
+      for (const auto& o : j["obstacles"]) setup.obstacles.push_back({o[0], o[1]});
+      for (const auto& o : j["starts"]) setup.starts.push_back({o[0], o[1]});
+      setup.conditions = j["conditions"].get<std::vector<double>>();
+      setup.wind = {j["wind"][0], j["wind"][1]};
+      env.reset(setup, obs.data());
+      logged_return = 0;
+      // The logged setup is the seed's: resetting from the seed agrees.
+      CoverageEnv by_seed(s);
+      std::vector<float> obs_seed(obs.size());
+      by_seed.reset(j["seed"].get<std::uint64_t>(), obs_seed.data());
+      ASSERT_EQ(obs, obs_seed);
+      const auto& logged = j["obs"];
+      for (int i = 0; i < s.num_uavs; ++i) {
+        for (int k = 0; k < s.obs_size(); ++k) ASSERT_EQ(logged[i][k].get<float>(), obs[i * s.obs_size() + k]);
+      }
+      ++episodes;
+    } else if (type == "step") {
+      std::vector<std::int32_t> actions(s.num_uavs);
+      for (int i = 0; i < s.num_uavs; ++i) {
+        const int a = j["actions"][i];
+        ASSERT_EQ(a < 0, !env.active(i)) << "an inactive UAV logs action -1";
+        actions[i] = a < 0 ? 0 : a;
+      }
+      const StepResult r = env.step(actions.data(), obs.data(), rewards.data());
+      ASSERT_EQ(j["t"].get<int>(), env.steps());
+      for (int i = 0; i < s.num_uavs; ++i) {
+        ASSERT_EQ(j["positions"][i][0].get<int>(), env.position(i).first);
+        ASSERT_EQ(j["positions"][i][1].get<int>(), env.position(i).second);
+        ASSERT_EQ(j["active"][i].get<bool>(), env.active(i));
+        ASSERT_EQ(j["crashed"][i].get<bool>(), env.crashed_last_step(i));
+        ASSERT_EQ(j["rewards"][i].get<double>(), env.last_reward(i));
+        logged_return += j["rewards"][i].get<double>();
+        for (int k = 0; k < s.obs_size(); ++k) {
+          ASSERT_EQ(j["obs"][i][k].get<float>(), obs[i * s.obs_size() + k]) << "uav " << i << " entry " << k;
+        }
+      }
+      ASSERT_EQ(j["terminated"].get<bool>(), r.terminated);
+      ASSERT_EQ(j["truncated"].get<bool>(), r.truncated);
+      ASSERT_EQ(j["reason"].get<std::string>(), end_reason_name(r.reason));
+    } else {
+      ASSERT_TRUE(env.done());
+      ASSERT_EQ(j["reason"].get<std::string>(), end_reason_name(env.end_reason()));
+      ASSERT_EQ(j["steps"].get<int>(), env.steps());
+      ASSERT_DOUBLE_EQ(j["return"].get<double>(), logged_return);
+      ASSERT_EQ(j["coverage"].get<double>(), env.coverage());
+      ASSERT_EQ(j["visit_histogram"].get<std::vector<int>>(), env.visit_histogram());
+    }
+  }
+  EXPECT_GT(episodes, 0);
+}
+
+TEST(EpisodeLog, RandomPolicyLogReplaysExactly) {
+  RandomPolicy policy(1);
+  replay(Scenario::paper(), log_of(Scenario::paper(), policy, 30, 7, true));
+}
+
+TEST(EpisodeLog, BaselineContinuousWindFourUavsReplaysExactly) {
+  pb::EnvConfig c;
+  c.set_num_uavs(4);
+  c.set_wind(pb::CONTINUOUS);
+  c.set_width(7);
+  c.set_height(6);
+  const Scenario s = Scenario::from_config(c);
+  BaselinePolicy policy(BaselinePolicy::Variant::Wind);
+  replay(s, log_of(s, policy, 5, 3, true));
+}
+
+}  // namespace
+}  // namespace swarmrl::env

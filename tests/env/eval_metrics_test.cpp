@@ -1,0 +1,153 @@
+#include "eval_metrics.h"
+
+#include <gtest/gtest.h>
+
+#include <nlohmann/json.hpp>
+
+#include "baseline_policy.h"
+#include "random_policy.h"
+
+namespace swarmrl::env {
+namespace {
+
+constexpr int N = 0, E = 1, S = 2, W = 3;
+
+Scenario small(int width, int height, int uavs) {
+  pb::EnvConfig c;
+  c.set_width(width);
+  c.set_height(height);
+  c.set_num_uavs(uavs);
+  c.set_num_obstacles(0);
+  c.set_max_visits(3);
+  return Scenario::from_config(c);
+}
+
+void play(CoverageEnv& env, EvalMetrics& m, const std::vector<std::vector<std::int32_t>>& steps) {
+  for (const auto& a : steps) {
+    const StepResult r = env.step(a.data(), nullptr, nullptr);
+    m.on_step(env, r, nullptr);
+  }
+  m.on_end(env, 0);
+}
+
+TEST(EvalMetrics, HandComputedTwoMissions) {
+  // Wind east. UAV 0 bad (0.2), UAV 1 good (0.8): span 0.6 >= 0.5.
+  const Scenario s = small(3, 2, 2);
+  CoverageEnv env(s);
+  EvalMetrics m;
+  EpisodeSetup setup;
+  setup.starts = {{0, 0}, {2, 1}};
+  setup.conditions = {0.2, 0.8};
+  setup.wind = {1, 0};
+  env.reset(setup, nullptr);
+  // Mission 1: UAV 0 N (cross), E (tail, following UAV 1), S (cross, following);
+  //            UAV 1 W (head), S (cross), E (tail): COMPLETE after 3 steps.
+  play(env, m, {{N, W}, {E, S}, {S, E}});
+  ASSERT_EQ(env.end_reason(), EndReason::Complete) << env.steps();
+  // Mission 2: UAV 0 crashes W at once (no move) while UAV 1 moves S (cross);
+  // then UAV 1 alone (not counted for wind load) N (cross), then E out: crash.
+  env.reset(setup, nullptr);
+  play(env, m, {{W, S}, {0, N}, {0, E}});
+  ASSERT_EQ(env.end_reason(), EndReason::AllCrashed);
+
+  const EvalReport r = m.report();
+  EXPECT_EQ(r.missions, 2);
+  EXPECT_DOUBLE_EQ(r.full_coverage_rate, 0.5);
+  EXPECT_DOUBLE_EQ(r.crash_rate, 0.5);
+  EXPECT_DOUBLE_EQ(r.inefficient_rate, 0.0);
+  ASSERT_TRUE(r.mean_steps_complete.has_value());
+  EXPECT_DOUBLE_EQ(*r.mean_steps_complete, 3.0);
+  // Bad: cross, tail, cross. Good: head, cross, tail + cross (mission 2, step 1).
+  EXPECT_DOUBLE_EQ(r.wind_load_bad[0], 0.0);
+  EXPECT_DOUBLE_EQ(r.wind_load_bad[1], 2.0 / 3);
+  EXPECT_DOUBLE_EQ(r.wind_load_bad[2], 1.0 / 3);
+  EXPECT_DOUBLE_EQ(r.wind_load_good[0], 1.0 / 4);
+  EXPECT_DOUBLE_EQ(r.wind_load_good[1], 2.0 / 4);
+  EXPECT_DOUBLE_EQ(r.wind_load_good[2], 1.0 / 4);
+  // Energy over every move: bad 0.5, 0, 0.5; good 1, 0.5, 0, 0.5, 0.5.
+  EXPECT_DOUBLE_EQ(*r.mean_energy_cost_bad, 1.0 / 3);
+  EXPECT_DOUBLE_EQ(*r.mean_energy_cost_good, 2.5 / 5);
+  // Histograms (6 free cells, v = 0..4): [0,4,2,0,0] and [3,2,1,0,0].
+  EXPECT_EQ(r.visit_histogram_mean, (std::vector<double>{1.5, 3, 1.5, 0, 0}));
+  EXPECT_EQ(r.visit_histogram_std, (std::vector<double>{1.5, 1, 0.5, 0, 0}));
+  // Returns: mission 1: 7 + 3 - 1 - 3 + 5 + 3 = 14; mission 2: -103 - 4 - 6 - 103.
+  EXPECT_DOUBLE_EQ(r.mean_return, (14.0 - 216.0) / 2);
+}
+
+TEST(EvalMetrics, SpanBelowHalfIsNotCountedForWindLoad) {
+  const Scenario s = small(4, 4, 2);
+  CoverageEnv env(s);
+  EvalMetrics m;
+  EpisodeSetup setup;
+  setup.starts = {{0, 0}, {3, 3}};
+  setup.conditions = {0.3, 0.7};  // good and bad, but span 0.4
+  setup.wind = {1, 0};
+  env.reset(setup, nullptr);
+  play(env, m, {{N, S}, {W, E}});
+  const EvalReport r = m.report();
+  EXPECT_EQ(r.wind_load_bad, (std::array<double, 3>{0, 0, 0}));
+  EXPECT_EQ(r.wind_load_good, (std::array<double, 3>{0, 0, 0}));
+  EXPECT_TRUE(r.mean_energy_cost_bad.has_value());  // energy counts every move
+  EXPECT_FALSE(r.mean_steps_complete.has_value());
+}
+
+TEST(EvalMetrics, SpanOfExactlyHalfCounts) {
+  // 0.6 - 0.1 is 0.49999999999999994 in doubles; 2-decimal conditions span 0.5.
+  const Scenario s = small(4, 4, 2);
+  CoverageEnv env(s);
+  EvalMetrics m;
+  EpisodeSetup setup;
+  setup.starts = {{0, 0}, {3, 3}};
+  setup.conditions = {0.1, 0.6};
+  setup.wind = {1, 0};
+  env.reset(setup, nullptr);
+  play(env, m, {{N, S}});
+  EXPECT_DOUBLE_EQ(m.report().wind_load_bad[1], 1.0);
+}
+
+TEST(EvalMetrics, HistogramMeanAndPopulationStd) {
+  const Scenario s = small(3, 1, 1);
+  CoverageEnv env(s);
+  EvalMetrics m;
+  EpisodeSetup setup;
+  setup.starts = {{0, 0}};
+  setup.conditions = {0.9};
+  env.reset(setup, nullptr);
+  play(env, m, {{E}, {E}});  // counts 1,1,1 -> [0,3,0,0,0]
+  env.reset(setup, nullptr);
+  play(env, m, {{E}, {W}, {E}, {E}});  // counts 2,2,1 -> [0,1,2,0,0]
+  const EvalReport r = m.report();
+  EXPECT_EQ(r.visit_histogram_mean, (std::vector<double>{0, 2, 1, 0, 0}));
+  EXPECT_EQ(r.visit_histogram_std, (std::vector<double>{0, 1, 1, 0, 0}));
+  EXPECT_DOUBLE_EQ(r.full_coverage_rate, 1.0);
+}
+
+TEST(EvalMetrics, ReportJsonHasExactlyTheIssueKeys) {
+  BaselinePolicy policy(BaselinePolicy::Variant::Wind);
+  EvalMetrics m;
+  run_episodes(Scenario::paper(), policy, 20, 1, {&m});
+  const auto j = nlohmann::json::parse(report_json(m.report()));
+  std::vector<std::string> keys;
+  for (const auto& [k, v] : j.items()) keys.push_back(k);
+  std::sort(keys.begin(), keys.end());
+  const std::vector<std::string> expected = {"crash_rate", "full_coverage_rate", "inefficient_rate",
+                                             "mean_energy_cost_bad", "mean_energy_cost_good", "mean_return",
+                                             "mean_steps_complete", "missions", "visit_histogram_mean",
+                                             "visit_histogram_std", "wind_load"};
+  EXPECT_EQ(keys, expected);
+  EXPECT_EQ(j["missions"], 20);
+  EXPECT_EQ(j["full_coverage_rate"], 1.0);
+  EXPECT_EQ(j["crash_rate"], 0.0);
+  for (const char* group : {"bad", "good"}) {
+    double sum = 0;
+    for (const char* load : {"HEAD", "CROSS", "TAIL"}) sum += j["wind_load"][group][load].get<double>();
+    EXPECT_NEAR(sum, 1.0, 1e-12) << group;
+  }
+  // Wind-aware baseline: bad UAVs fly mostly crosswind.
+  EXPECT_GT(j["wind_load"]["bad"]["CROSS"].get<double>(), 0.6);
+  const std::string table = report_table(m.report());
+  EXPECT_NE(table.find("full_coverage_rate"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace swarmrl::env
