@@ -2,3 +2,7 @@
 # `swarmrl bench <area>` subcommands.
 add_executable(bench_learner learner_bench.cpp)
 target_link_libraries(bench_learner PRIVATE swarmrl_learner benchmark::benchmark swarmrl_warnings)
+# Transport latency / throughput between two processes, any vendor pair
+# (bench/transport_vs_ddsperf.sh runs it beside Cyclone's ddsperf).
+add_executable(bench_transport transport_bench.cpp)
+target_link_libraries(bench_transport PRIVATE swarmrl_transport CLI11::CLI11 swarmrl_warnings)

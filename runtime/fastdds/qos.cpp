@@ -68,11 +68,16 @@ dds::DataWriterQos writer_qos(TopicKind kind, const transport::TransportOptions&
   }
   // Repair lost fragments of large samples quickly.
   qos.reliable_writer_qos().times.heartbeatPeriod = seconds(0.1);
-  // Cyclone DDS starts a volatile reader at the first HEARTBEAT it receives
-  // and drops samples still incomplete then; a piggybacked heartbeat sits
-  // between the fragments of the sample being sent and so always costs that
-  // sample (README, "Mixed-vendor swarms"). Periodic heartbeats only.
-  qos.reliable_writer_qos().disable_heartbeat_piggyback = true;
+  if (kind == TopicKind::trajectories) {
+    // Cyclone DDS starts a volatile reader at the first HEARTBEAT it gets
+    // from a writer and drops the samples still incomplete then; a
+    // piggybacked heartbeat sits between the fragments of the sample being
+    // sent, so were it the first one it would always cost that fragment
+    // (README, "Mixed-vendor swarms"). Periodic heartbeats only, frequent
+    // enough that acknowledgements keep the bounded history moving.
+    qos.reliable_writer_qos().disable_heartbeat_piggyback = true;
+    qos.reliable_writer_qos().times.heartbeatPeriod = seconds(0.01);
+  }
   return qos;
 }
 

@@ -47,12 +47,12 @@ class VendorInterop : public testing::TestWithParam<int> {
   std::unique_ptr<Transport> reader_side(int slot) { return make_transport(options(kPairs[GetParam()].reader, slot)); }
 };
 
-// Volatile topics (trajectories, actor_status): a Cyclone reader starts a
-// Fast DDS writer's stream at the first HEARTBEAT it gets from it, and drops
-// what was in flight before (README, "Mixed-vendor swarms"). That heartbeat
-// answers the pre-emptive AckNack Cyclone sends 10 ms after it discovered the
-// writer, so volatile data is written once both ends matched and a moment
-// passed, as the actors do (they write after the weights arrived).
+// Volatile topics (trajectories, actor_status): a Cyclone reader takes a
+// Fast DDS writer's data only once it has discovered that writer itself, and
+// starts the stream at the first HEARTBEAT it gets from it (README,
+// "Mixed-vendor swarms"). The writer matching first is not enough: volatile
+// data is written once both ends matched and a moment passed, as the actors
+// do (they write after the weights arrived).
 void settle_volatile() { std::this_thread::sleep_for(100ms); }
 
 PolicyWeights weights(std::size_t count, std::uint64_t version) {
