@@ -4,6 +4,7 @@
 #include "actor_process.h"
 #include "commands.h"
 #include "config_io.h"
+#include "shutdown_watchdog.h"
 #include "stop_signals.h"
 #include "transport_flags.h"
 
@@ -27,6 +28,7 @@ Command add_actor_command(CLI::App& parent) {
   app.add_option("--envs", o->envs, "Environments this actor steps (actor.num_envs)")->check(CLI::Range(1, 4096));
   add_transport_flags(app, o->transport);
   command.run = [o] {
+    process::follow_supervisor();
     process::StopSignals signals;
     pb::Config config = config::load_config(o->config.config_path, o->config.overrides);
     config::resolve_defaults(config);

@@ -4,6 +4,7 @@
 #include "commands.h"
 #include "config_io.h"
 #include "learner_process.h"
+#include "shutdown_watchdog.h"
 #include "stop_signals.h"
 #include "transport_flags.h"
 
@@ -29,6 +30,7 @@ Command add_learner_command(CLI::App& parent) {
   app.add_flag("--quiet", o->quiet, "No progress line");
   add_transport_flags(app, o->transport);
   command.run = [o] {
+    process::follow_supervisor();
     process::StopSignals signals;
     pb::Config config = config::load_config(o->config.config_path, o->config.overrides);
     config::resolve_defaults(config);

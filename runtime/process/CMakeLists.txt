@@ -6,6 +6,7 @@ add_library(swarmrl_process_core STATIC
   distributed_train.cpp
   fragment_codec.cpp
   monitor_view.cpp
+  shutdown_watchdog.cpp
   stop_signals.cpp
   supervisor.cpp
   transport_config.cpp

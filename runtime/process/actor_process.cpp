@@ -13,6 +13,7 @@
 #include "fragment_codec.h"
 #include "rollout_worker.h"
 #include "scenario.h"
+#include "shutdown_watchdog.h"
 
 namespace swarmrl::process {
 
@@ -49,6 +50,7 @@ int run_actor(const pb::Config& resolved, const ActorSettings& settings, const s
   const int quota = fragments_per_actor(resolved.ppo().train_batch_size(), std::max(1, resolved.actor().num_actors()),
                                         resolved.actor().num_envs(), rollout.fragment_length, scenario.num_uavs);
 
+  ShutdownWatchdog watchdog;  // outlives the transport objects below
   auto transport = transport::make_transport(settings.transport);
   auto weights = transport->make_weights_reader();
   auto control = transport->make_control_reader();
@@ -151,6 +153,7 @@ int run_actor(const pb::Config& resolved, const ActorSettings& settings, const s
     }
     if (remaining > 0) --remaining;
   }
+  watchdog.arm(10s, 0, "actor");  // never hang while leaving
   status.state = transport::ActorState::stopping;
   publish_status(true);
   if (dropped_weights) {

@@ -10,6 +10,7 @@
 #include "config_io.h"
 #include "fragment_codec.h"
 #include "scenario.h"
+#include "shutdown_watchdog.h"
 #include "training_session.h"
 
 namespace swarmrl::process {
@@ -78,6 +79,7 @@ int run_learner(const pb::Config& resolved, const LearnerSettings& settings, con
                                                   resolved.actor().fragment_length(), scenario.num_uavs);
   BatchAssembler assembler(rules);
 
+  ShutdownWatchdog watchdog;  // outlives the transport objects below
   auto transport = transport::make_transport(settings.transport);
   auto weights_writer = transport->make_weights_writer();
   auto progress_writer = transport->make_progress_writer();
@@ -192,6 +194,7 @@ int run_learner(const pb::Config& resolved, const LearnerSettings& settings, con
     publish_progress(transport::LearnerState::training, &row, diff, wait_s / iteration_s);
   }
   session.finish();
+  watchdog.arm(10s, 0, "learner");  // training is recorded: never hang from here on
   if (session.done()) {
     // Publish the final weights (monitors, late evaluators) and tell the
     // actors of this run to end.

@@ -61,7 +61,16 @@ void Supervisor::spawn(Child& child) {
   posix_spawnattr_setsigdefault(&attr, &defaults);
   posix_spawnattr_setflags(&attr, POSIX_SPAWN_SETSIGMASK | POSIX_SPAWN_SETSIGDEF);
   pid_t pid = -1;
-  const int rc = posix_spawn(&pid, executable_.c_str(), nullptr, &attr, argv.data(), environ);
+  // The child follows us (shutdown_watchdog.h follow_supervisor): it gets
+  // SIGTERM if we die, even by SIGKILL, so no child outlives the supervisor.
+  std::vector<std::string> env_strings{"SWARMRL_SUPERVISOR_PID=" + std::to_string(::getpid())};
+  for (char** e = environ; *e != nullptr; ++e) {
+    if (std::string(*e).rfind("SWARMRL_SUPERVISOR_PID=", 0) != 0) env_strings.emplace_back(*e);
+  }
+  std::vector<char*> envp;
+  for (auto& s : env_strings) envp.push_back(s.data());
+  envp.push_back(nullptr);
+  const int rc = posix_spawn(&pid, executable_.c_str(), nullptr, &attr, argv.data(), envp.data());
   posix_spawnattr_destroy(&attr);
   if (rc != 0) {
     throw std::runtime_error("cannot start " + child.spec.name + " (" + executable_ + "): " + std::strerror(rc));

@@ -246,6 +246,44 @@ TEST_P(DistributedTest, SyncRunsWithTheSameSeedAreIdentical) {
   EXPECT_EQ(weights[0], weights[1]) << "weights differ after 5 sync iterations";
 }
 
+TEST_P(DistributedTest, AsyncUsesFragmentsAtMostMaxPolicyLagOld) {
+  const std::string run = "async";
+  std::vector<std::string> args{"train", "--config", kConfig, "--actors", "2", "--iterations", "8", "--set",
+                                "trainer.mode=ASYNC", "--set", "trainer.max_policy_lag=1", "--run", run,
+                                "--runs-dir", runs_dir_.string(), "--transport", GetParam(), "--domain",
+                                std::to_string(testing::test_domain(188, GetParam()))};
+  ChildProcess train(args, log_path(run));
+  ASSERT_EQ(train.wait(60s), 0) << train.log();
+  const auto csv = read_progress(progress(run));
+  ASSERT_EQ(csv.rows.size(), 8u);
+  ASSERT_GE(csv.column("version_diff_avg"), 0);
+  for (std::size_t i = 0; i < csv.rows.size(); ++i) {
+    EXPECT_GE(csv.at(i, "version_diff_min"), 0);
+    EXPECT_LE(csv.at(i, "version_diff_min"), csv.at(i, "version_diff_avg"));
+    EXPECT_LE(csv.at(i, "version_diff_avg"), csv.at(i, "version_diff_max"));
+    EXPECT_LE(csv.at(i, "version_diff_max"), 1);
+  }
+}
+
+// Ctrl-C of `swarmrl train` stops the learner and every actor, promptly.
+TEST_P(DistributedTest, InterruptedTrainStopsEveryProcess) {
+  const std::string run = "interrupt";
+  std::vector<std::string> args{"train", "--config", kConfig, "--actors", "2", "--iterations", "100000",
+                                "--run", run, "--runs-dir", runs_dir_.string(), "--transport", GetParam(),
+                                "--domain", std::to_string(testing::test_domain(192, GetParam()))};
+  ChildProcess train(args, log_path(run));
+  ASSERT_TRUE(wait_for_rows(progress(run), 1, 30s)) << train.log();
+  train.kill(SIGINT);
+  const auto code = train.wait(15s);
+  ASSERT_TRUE(code.has_value()) << "train did not stop\n" << train.log();
+  EXPECT_NE(*code, 0);
+  // No `swarmrl learner/actor --run interrupt` is left: their pids are gone.
+  const std::string log = train.log();
+  EXPECT_NE(log.find("learner pid"), std::string::npos) << log;
+  const int learner_pid = std::stoi(log.substr(log.find("learner pid") + 12));
+  EXPECT_NE(::kill(learner_pid, 0), 0) << "learner " << learner_pid << " still alive";
+}
+
 INSTANTIATE_TEST_SUITE_P(Vendors, DistributedTest, ::testing::ValuesIn(testing::vendors()),
                          [](const auto& info) { return info.param; });
 

@@ -5,3 +5,7 @@ endif()
 if(SWARMRL_WITH_CYCLONEDDS)
   add_subdirectory(cyclonedds)
 endif()
+# runtime/process: pure pieces (no DDS traffic).
+swarmrl_add_test(process_test SOURCES batch_assembler_test.cpp fragment_codec_test.cpp
+  transport_config_test.cpp monitor_view_test.cpp supervisor_test.cpp
+  LIBS swarmrl_process_core LABELS unit)
