@@ -6,5 +6,7 @@ swarmrl_add_test(transport_test SOURCES transport_test.cpp
 swarmrl_add_test(distributed_test SOURCES distributed_test.cpp
   LIBS swarmrl_transport swarmrl_learner swarmrl_env swarmrl_config LABELS integration TIMEOUT 90)
 add_dependencies(distributed_test swarmrl)
+swarmrl_add_test(fastdds_profile_test SOURCES fastdds_profile_test.cpp
+  LIBS swarmrl_transport LABELS integration TIMEOUT 60)
 # Fast DDS <-> Cyclone DDS at the transport level (domains 200..222).
 add_subdirectory(interop)
