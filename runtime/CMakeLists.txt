@@ -34,7 +34,7 @@ endif()
 
 # DDS commands of the runtime (learner, actor, monitor, bench transport).
 target_sources(swarmrl_cli_core PRIVATE cli/transport_flags.cpp cli/monitor_command.cpp
-  cli/learner_command.cpp cli/actor_command.cpp)
+  cli/learner_command.cpp cli/actor_command.cpp cli/bench_transport_command.cpp)
 target_include_directories(swarmrl_cli_core PRIVATE process)
 target_link_libraries(swarmrl_cli_core PRIVATE swarmrl_process)
 

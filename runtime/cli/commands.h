@@ -16,5 +16,6 @@ Command add_render_command(CLI::App& parent);
 // `swarmrl bench`: a group; each area adds its subcommand to it (bench_command.cpp).
 Command add_bench_command(CLI::App& parent);
 Command add_bench_env_command(CLI::App& bench);
+Command add_bench_transport_command(CLI::App& bench);
 
 }  // namespace swarmrl::cli
