@@ -50,8 +50,8 @@ std::string frame_commands(const EpisodeTrace& t, int frame) {
     << frame << " steps, return " << t.episode_return << "\" noenhanced\n";
   for (int c = 0; c < t.width * t.height; ++c) {
     if (!obstacle[c] && counts[c] > 0) {
-      g << "set label \"" << counts[c] << "\" at " << c % t.width << "," << c / t.width
-        << " center front font \",8\" tc rgb '#806040'\n";
+      g << "set label \"" << counts[c] << "\" at " << c % t.width + 0.3 << "," << c / t.width + 0.28
+        << " center front font \",8\" tc rgb '#6a4a20'\n";
     }
   }
   g << "plot '-' using 1:2:3 with image notitle";
@@ -104,7 +104,7 @@ std::string common_setup(const EpisodeTrace& t) {
     << "set xrange [-1.6:" << w + 0.6 << "]\nset yrange [-1.6:" << h + 0.6 << "]\n"
     << "set xtics 0,1," << w - 1 << " scale 0\nset ytics 0,1," << h - 1 << " scale 0\n"
     << "set border 0\n"
-    << "set key outside right top box opaque\n"
+    << "set key outside right top box opaque title 'o start   x crash' noenhanced\n"
     << "set palette defined (0 '#5fa35f', 1 '#eedcb3', 2 '#9c3b2b')\n"
     << "set cbrange [0:2]\nunset colorbox\n";
   // Cell borders.

@@ -561,3 +561,31 @@ TEST(Observation, MapSaturatesAtMaxVisits) {
 
 }  // namespace
 }  // namespace swarmrl::env
+
+namespace swarmrl::env {
+namespace {
+
+TEST(Observation, ObserveInactiveOffLeavesRowsOfUavsInactiveBeforeTheStep) {
+  const Scenario s = make_scenario(5, 5, 2, 0);
+  for (bool observe : {true, false}) {
+    Fixture f(s, setup({{0, 0}, {2, 2}}));
+    f.env.set_observe_inactive(observe);
+    f.step({W, N});  // UAV 0 crashes: its row is still written (its final observation)
+    std::vector<float> crashed_row(f.uav_obs(0), f.uav_obs(0) + s.obs_size());
+    std::vector<float> expected(s.obs_size());
+    f.env.write_observation(0, expected.data());
+    EXPECT_EQ(crashed_row, expected);
+    f.step({0, N});  // UAV 0 already inactive
+    f.env.write_observation(0, expected.data());
+    const std::vector<float> row(f.uav_obs(0), f.uav_obs(0) + s.obs_size());
+    if (observe) {
+      EXPECT_EQ(row, expected);
+    } else {
+      EXPECT_EQ(row, crashed_row);
+      EXPECT_NE(row, expected);  // the map changed under it
+    }
+  }
+}
+
+}  // namespace
+}  // namespace swarmrl::env
