@@ -134,6 +134,7 @@ int run_learner(const pb::Config& resolved, const LearnerSettings& settings, con
     std::this_thread::sleep_for(50ms);
   }
 
+  double last_learn_s = 0;
   while (!session.done() && !should_stop()) {
     const auto iteration_start = Clock::now();
     const std::int64_t version = session.policy_version();
@@ -189,9 +190,14 @@ int run_learner(const pb::Config& resolved, const LearnerSettings& settings, con
     extra.set("version_diff_avg", diff.avg);
     extra.set("version_diff_max", diff.max);
     extra.set("transport_wait_s", wait_s);
-    extra.set("transport_wait_share", wait_s / iteration_s);
+    // Share of the iteration's wall time spent waiting for fragments; the row
+    // is written before this iteration's training is timed, so the previous
+    // iteration's learn time stands in for it (the progress message is exact).
+    extra.set("transport_wait_share", wait_s / (iteration_s + last_learn_s));
     const auto row = session.train_iteration(batch, extra, {});
-    publish_progress(transport::LearnerState::training, &row, diff, wait_s / iteration_s);
+    last_learn_s = row.get("learn_time_s");
+    publish_progress(transport::LearnerState::training, &row, diff,
+                     wait_s / std::max(seconds_since(iteration_start), 1e-9));
   }
   session.finish();
   watchdog.arm(10s, 0, "learner");  // training is recorded: never hang from here on
