@@ -15,9 +15,14 @@ build: bootstrap
 	@test -f $(BUILD)/build.ninja || cmake --preset $(PRESET)
 	cmake --build --preset $(PRESET)
 
-# The main job: for now the command line; training is added by the learner issue.
+# The main job: train configs/quickstart.pbtxt (10 minutes of wall time), then
+# evaluate the best checkpoint and both baselines over 100 missions and draw
+# the figures: runs/quickstart/report.md and runs/quickstart/figures/.
+RUN ?= quickstart
 train: build
-	$(SWARMRL) --version
+	rm -rf runs/$(RUN)
+	$(SWARMRL) train --config configs/quickstart.pbtxt --local --run $(RUN)
+	$(SWARMRL) report --run runs/$(RUN)
 
 # The system tests (tests/system: network namespaces, containers) need podman
 # and a local debian:bookworm base image: deploy/podman-setup.sh.

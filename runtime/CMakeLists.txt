@@ -42,6 +42,8 @@ target_link_libraries(swarmrl_cli_core PRIVATE swarmrl_process)
 target_sources(swarmrl_cli_core PRIVATE cli/policy_factory.cpp cli/env_config.cpp
   cli/rollout_command.cpp cli/eval_command.cpp cli/episode_render.cpp cli/render_command.cpp
   cli/bench_command.cpp cli/bench_env_command.cpp)
+# Learner commands: report (figures, report.md) and bench learner.
+target_sources(swarmrl_cli_core PRIVATE cli/report_command.cpp cli/bench_learner_command.cpp)
 target_link_libraries(swarmrl_cli_core PUBLIC swarmrl_env PRIVATE nlohmann_json::nlohmann_json)
 
 add_executable(swarmrl cli/main.cpp)

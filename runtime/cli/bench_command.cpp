@@ -14,7 +14,7 @@ Command add_bench_command(CLI::App& parent) {
   auto areas = std::make_shared<std::vector<Command>>();
   areas->push_back(add_bench_env_command(*command.app));
   areas->push_back(add_bench_transport_command(*command.app));
-  // Other areas: areas->push_back(add_bench_learner_command(*command.app)); ...
+  areas->push_back(add_bench_learner_command(*command.app));
   command.run = [areas] {
     for (const auto& area : *areas) {
       if (area.app->parsed()) return area.run();

@@ -34,6 +34,7 @@ Command add_eval_command(CLI::App& parent) {
     std::string out;
     std::string log;
     bool log_obs = false;
+    bool deterministic = false;
   };
   auto options = std::make_shared<Options>();
   Command command;
@@ -41,6 +42,8 @@ Command add_eval_command(CLI::App& parent) {
   CLI::App& app = *command.app;
   add_config_options(app, options->config, /*required=*/false);
   app.add_option("--policy", options->policy, "Policy: " + policy_specs())->capture_default_str();
+  app.add_flag("--deterministic", options->deterministic,
+               "checkpoint:PATH acts greedily (most probable action) instead of sampling");
   app.add_option("--episodes", options->episodes, "Missions")
       ->check(CLI::Range(1, 100'000'000))
       ->capture_default_str();
@@ -52,7 +55,7 @@ Command add_eval_command(CLI::App& parent) {
   command.run = [options] {
     const pb::Config config = load_resolved_config(options->config);
     const env::Scenario scenario = env::Scenario::from_config(config.env());
-    auto policy = make_policy(options->policy, config, options->seed);
+    auto policy = make_policy(options->policy, config, options->seed, options->deterministic);
     const std::filesystem::path dir(options->out);
     std::error_code ec;
     std::filesystem::create_directories(dir, ec);

@@ -25,6 +25,7 @@ int main(int argc, char** argv) {
   commands.push_back(add_rollout_command(app));
   commands.push_back(add_eval_command(app));
   commands.push_back(add_render_command(app));
+  commands.push_back(add_report_command(app));
   commands.push_back(add_bench_command(app));
 
   // CLI11 says only "A subcommand is required" for a misspelt one: name it.
