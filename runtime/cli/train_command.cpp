@@ -16,6 +16,7 @@
 #include "commands.h"
 #include "distributed_train.h"
 #include "stop_signals.h"
+#include "supervisor.h"
 #include "transport_flags.h"
 #include "config_io.h"
 #include "rollout_worker.h"
@@ -163,9 +164,21 @@ int run_distributed(const TrainOptions& o) {
   const int code = process::run_distributed_training(r, signals.flag());
   if (code != 0) return code == 130 ? 130 : 1;
   const std::string dir = o.runs_dir + "/" + r.run;
-  std::cerr << "done: run directory " << dir << "\n"
-            << "evaluate: swarmrl eval --config " << dir << "/config.pbtxt --policy checkpoint:" << dir
-            << "/checkpoints/best.ckpt\n";
+  // Evaluate the trained policy with `swarmrl eval` (a child, like the others).
+  const int episodes = config.trainer().eval_episodes();
+  if (episodes > 0) {
+    std::string ckpt = dir + "/checkpoints/best.ckpt";
+    if (!std::filesystem::exists(ckpt)) ckpt = dir + "/checkpoints/latest.ckpt";
+    process::Supervisor eval(process::self_executable());
+    const auto index = eval.add({"eval",
+                                 {"eval", "--config", dir + "/config.pbtxt", "--policy", "checkpoint:" + ckpt,
+                                  "--episodes", std::to_string(episodes), "--seed",
+                                  std::to_string(config.trainer().seed()), "--out", dir + "/eval"},
+                                 false});
+    const int eval_code = eval.run(index, signals.flag());
+    if (eval_code != 0) return eval_code == 130 ? 130 : 1;
+  }
+  std::cerr << "done: run directory " << dir << ", evaluation in " << dir << "/eval\n";
   return 0;
 }
 
