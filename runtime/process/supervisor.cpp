@@ -106,7 +106,8 @@ int Supervisor::run(std::size_t main_index, const std::atomic<bool>& stop) {
         stop_all();
         return code;
       }
-      if (c.spec.restart && code != 0) {  // exit 0: told to stop (Control), not a death
+      if (code == 0) c.spec.restart = false;  // told to stop (Control), not a death
+      if (c.spec.restart) {
         // A child that ran a while gets a fresh backoff.
         if (Clock::now() - c.started > 30s) c.backoff = 500ms;
         c.restart_at = Clock::now() + c.backoff;

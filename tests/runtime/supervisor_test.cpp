@@ -31,6 +31,15 @@ TEST(SupervisorTest, RestartsADeadChildWithBackoff) {
   EXPECT_LE(s.restarts(flaky), 3);
 }
 
+TEST(SupervisorTest, AChildThatExitsCleanlyIsNotRestarted) {
+  Supervisor s("/bin/sh", 2s);
+  const auto main = s.add({"main", {"-c", "sleep 1"}, false});
+  const auto done = s.add({"done", {"-c", "exit 0"}, true});
+  std::atomic<bool> stop{false};
+  EXPECT_EQ(s.run(main, stop), 0);
+  EXPECT_EQ(s.restarts(done), 0);
+}
+
 TEST(SupervisorTest, StopRequestEndsEveryChild) {
   Supervisor s("/bin/sh", 1s);
   const auto main = s.add({"main", {"-c", "exec sleep 30"}, false});
