@@ -4,3 +4,5 @@ swarmrl_add_test(learner_numerics_test
 swarmrl_add_test(learner_trainer_test SOURCES trainer_test.cpp LIBS swarmrl_learner LABELS unit)
 swarmrl_add_test(learner_files_test SOURCES checkpoint_test.cpp run_dir_test.cpp
   LIBS swarmrl_learner LABELS unit)
+swarmrl_add_test(train_command_test SOURCES train_command_test.cpp LABELS unit)
+add_dependencies(train_command_test swarmrl)
