@@ -8,5 +8,8 @@ swarmrl_add_test(distributed_test SOURCES distributed_test.cpp
 add_dependencies(distributed_test swarmrl)
 swarmrl_add_test(fastdds_profile_test SOURCES fastdds_profile_test.cpp
   LIBS swarmrl_transport LABELS integration TIMEOUT 60)
+swarmrl_add_test(discovery_server_test SOURCES discovery_server_test.cpp
+  LIBS swarmrl_transport LABELS integration TIMEOUT 90)
+add_dependencies(discovery_server_test swarmrl)
 # Fast DDS <-> Cyclone DDS at the transport level (domains 200..222).
 add_subdirectory(interop)

@@ -25,8 +25,9 @@ inline std::string swarmrl_binary() { return std::string(SWARMRL_BINARY_DIR) + "
 
 class ChildProcess {
  public:
-  ChildProcess(std::vector<std::string> args, std::string log_path) : log_(std::move(log_path)) {
-    args.insert(args.begin(), swarmrl_binary());
+  ChildProcess(std::vector<std::string> args, std::string log_path, const std::string& executable = swarmrl_binary())
+      : log_(std::move(log_path)) {
+    args.insert(args.begin(), executable);
     std::vector<char*> argv;
     for (auto& a : args) argv.push_back(a.data());
     argv.push_back(nullptr);
