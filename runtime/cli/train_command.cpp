@@ -37,6 +37,7 @@ struct TrainOptions {
   bool resume = false;
   int actors = -1;                  // distributed: actor processes (actor.num_actors)
   TransportFlagValues transport;    // distributed: --transport/--domain/--discovery-server
+  std::string actor_transport;      // distributed: the actors' vendor when it differs (mixed swarm)
 };
 
 std::string default_run_name(const std::string& config_path) {
@@ -161,6 +162,7 @@ int run_distributed(const TrainOptions& o) {
   r.resume = o.resume;
   r.actors = o.actors > 0 ? o.actors : config.actor().num_actors();
   r.transport_args = transport_flag_args(o.transport);
+  r.actor_vendor = o.actor_transport;
   const int code = process::run_distributed_training(r, signals.flag());
   if (code != 0) return code == 130 ? 130 : 1;
   const std::string dir = o.runs_dir + "/" + r.run;
@@ -203,6 +205,9 @@ Command add_train_command(CLI::App& parent) {
   app.add_option("--actors", options->actors, "Distributed: actor processes to start (actor.num_actors)")
       ->check(CLI::Range(1, 256));
   add_transport_flags(app, options->transport);
+  app.add_option("--actor-transport", options->actor_transport,
+                 "Distributed: DDS vendor of the actors when it differs from the learner's (mixed swarm)")
+      ->check(CLI::IsMember({"fastdds", "cyclonedds"}));
   command.run = [options] {
     if (options->resume && options->run_name.empty()) {
       throw std::invalid_argument("--resume needs --run NAME (the run to continue)");

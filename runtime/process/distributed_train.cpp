@@ -2,6 +2,7 @@
 
 #include <unistd.h>
 
+#include <algorithm>
 #include <cstdio>
 #include <stdexcept>
 
@@ -34,6 +35,11 @@ int run_distributed_training(const DistributedTrainRequest& r, const std::atomic
   for (int k = 0; k < r.actors; ++k) {
     ChildSpec actor{"actor " + std::to_string(k), {"actor"}, true};
     actor.args.insert(actor.args.end(), common.begin(), common.end());
+    if (!r.actor_vendor.empty()) {  // replaces the learner's --transport, if any
+      auto it = std::find(actor.args.begin(), actor.args.end(), "--transport");
+      if (it != actor.args.end()) actor.args.erase(it, it + 2);
+      actor.args.insert(actor.args.end(), {"--transport", r.actor_vendor});
+    }
     actor.args.insert(actor.args.end(), {"--actor-id", std::to_string(k)});
     supervisor.add(actor);
   }

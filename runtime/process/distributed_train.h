@@ -17,6 +17,7 @@ struct DistributedTrainRequest {
   bool resume = false;
   int actors = 2;
   std::vector<std::string> transport_args;  // --transport/--domain/--discovery-server
+  std::string actor_vendor;  // non-empty: the actors' --transport (a mixed-vendor swarm)
 };
 
 // The path of the running executable (/proc/self/exe resolved).

@@ -16,8 +16,32 @@ namespace swarmrl::testing {
 
 inline std::vector<std::string> vendors() { return transport::available_vendors(); }
 
+// What the process tests run on: each vendor alone, then (with both built
+// in) the mixed-vendor swarms "LEARNER+ACTORS": a Fast DDS learner with
+// Cyclone actors and the reverse. At most 4, so bases 4 apart suffice.
+inline std::vector<std::string> pairings() {
+  auto all = vendors();
+  const auto has = [&](const char* v) { return std::find(all.begin(), all.end(), v) != all.end(); };
+  if (has("fastdds") && has("cyclonedds")) {
+    all.emplace_back("fastdds+cyclonedds");
+    all.emplace_back("cyclonedds+fastdds");
+  }
+  return all;
+}
+inline bool mixed(const std::string& pairing) { return pairing.find('+') != std::string::npos; }
+inline std::string learner_vendor(const std::string& pairing) { return pairing.substr(0, pairing.find('+')); }
+inline std::string actor_vendor(const std::string& pairing) {
+  const auto plus = pairing.find('+');
+  return plus == std::string::npos ? pairing : pairing.substr(plus + 1);
+}
+// gtest names allow no '+'.
+inline std::string pairing_name(const std::string& pairing) {
+  return mixed(pairing) ? learner_vendor(pairing) + "_learner_" + actor_vendor(pairing) + "_actors" : pairing;
+}
+
+// A vendor or a pairing: its position in pairings().
 inline int vendor_index(const std::string& vendor) {
-  const auto all = vendors();
+  const auto all = pairings();
   const auto it = std::find(all.begin(), all.end(), vendor);
   if (it == all.end()) throw std::invalid_argument("unknown vendor " + vendor);
   return static_cast<int>(it - all.begin());

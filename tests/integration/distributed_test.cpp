@@ -39,27 +39,35 @@ class DistributedTest : public ::testing::TestWithParam<std::string> {
     if (!HasFailure()) std::filesystem::remove_all(runs_dir_);
   }
 
-  // Common flags: config, overrides, run, transport, domain.
-  std::vector<std::string> common(const std::string& run, int base, const std::vector<std::string>& sets) const {
-    std::vector<std::string> args{"--config", kConfig, "--run", run, "--transport", GetParam(), "--domain",
+  // Common flags: config, overrides, run, transport, domain. `vendor`: the
+  // role's vendor (learner_vendor() / actor_vendor() of the pairing).
+  std::vector<std::string> common(const std::string& run, int base, const std::vector<std::string>& sets,
+                                  const std::string& vendor) const {
+    std::vector<std::string> args{"--config", kConfig, "--run", run, "--transport", vendor, "--domain",
                                   std::to_string(testing::test_domain(base, GetParam()))};
     for (const auto& s : sets) args.insert(args.end(), {"--set", s});
     return args;
   }
   std::unique_ptr<ChildProcess> learner(const std::string& run, int base, const std::vector<std::string>& sets,
                                         bool resume = false) {
-    auto args = common(run, base, sets);
+    auto args = common(run, base, sets, testing::learner_vendor(GetParam()));
     args.insert(args.begin(), "learner");
     args.insert(args.end(), {"--runs-dir", runs_dir_.string(), "--quiet"});
     if (resume) args.push_back("--resume");
     return std::make_unique<ChildProcess>(args, log_path(run + "_learner" + (resume ? "_resumed" : "")));
   }
   std::unique_ptr<ChildProcess> actor(const std::string& run, int base, int id, const std::vector<std::string>& sets) {
-    auto args = common(run, base, sets);
+    auto args = common(run, base, sets, testing::actor_vendor(GetParam()));
     args.insert(args.begin(), "actor");
     args.insert(args.end(), {"--actor-id", std::to_string(id)});
     return std::make_unique<ChildProcess>(args, log_path(run + "_actor" + std::to_string(id) + "_" +
                                                          std::to_string(++spawned_)));
+  }
+  // `swarmrl train`'s vendors (the actors' own with --actor-transport) and domain.
+  void add_train_transport(std::vector<std::string>& args, int base) const {
+    args.insert(args.end(), {"--transport", testing::learner_vendor(GetParam()), "--actor-transport",
+                             testing::actor_vendor(GetParam()), "--domain",
+                             std::to_string(testing::test_domain(base, GetParam()))});
   }
   std::string log_path(const std::string& name) const { return (runs_dir_ / (name + ".log")).string(); }
   std::string progress(const std::string& run) const { return (runs_dir_ / run / "progress.csv").string(); }
@@ -156,7 +164,7 @@ TEST_P(DistributedTest, BadFragmentsAreDroppedAndCounted) {
   config::resolve_defaults(config);
   const int obs_size = env::Scenario::from_config(config.env()).obs_size();
   transport::TransportOptions options;
-  options.vendor = GetParam();
+  options.vendor = testing::actor_vendor(GetParam());  // plays a foreign actor
   options.domain = testing::test_domain(176, GetParam());
   options.partition = "bad";
   auto t = transport::make_transport(options);
@@ -227,10 +235,9 @@ TEST_P(DistributedTest, SyncRunsWithTheSameSeedAreIdentical) {
   std::vector<std::vector<float>> weights;
   std::vector<std::vector<double>> rewards;
   for (const std::string run : {"repro_1", "repro_2"}) {
-    std::vector<std::string> args{"train",     "--config", kConfig,    "--actors", "2",
-                                  "--iterations", "5",     "--seed",   "11",       "--run",
-                                  run,         "--runs-dir", runs_dir_.string(), "--transport", GetParam(),
-                                  "--domain",  std::to_string(testing::test_domain(184, GetParam()))};
+    std::vector<std::string> args{"train", "--config", kConfig, "--actors", "2", "--iterations", "5", "--seed",
+                                  "11", "--run", run, "--runs-dir", runs_dir_.string()};
+    add_train_transport(args, 184);
     ChildProcess train(args, log_path(run));
     ASSERT_EQ(train.wait(60s), 0) << train.log();
     const auto csv = read_progress(progress(run));
@@ -250,8 +257,8 @@ TEST_P(DistributedTest, AsyncUsesFragmentsAtMostMaxPolicyLagOld) {
   const std::string run = "async";
   std::vector<std::string> args{"train", "--config", kConfig, "--actors", "2", "--iterations", "8", "--set",
                                 "trainer.mode=ASYNC", "--set", "trainer.max_policy_lag=1", "--run", run,
-                                "--runs-dir", runs_dir_.string(), "--transport", GetParam(), "--domain",
-                                std::to_string(testing::test_domain(188, GetParam()))};
+                                "--runs-dir", runs_dir_.string()};
+  add_train_transport(args, 188);
   ChildProcess train(args, log_path(run));
   ASSERT_EQ(train.wait(60s), 0) << train.log();
   const auto csv = read_progress(progress(run));
@@ -269,8 +276,8 @@ TEST_P(DistributedTest, AsyncUsesFragmentsAtMostMaxPolicyLagOld) {
 TEST_P(DistributedTest, InterruptedTrainStopsEveryProcess) {
   const std::string run = "interrupt";
   std::vector<std::string> args{"train", "--config", kConfig, "--actors", "2", "--iterations", "100000",
-                                "--run", run, "--runs-dir", runs_dir_.string(), "--transport", GetParam(),
-                                "--domain", std::to_string(testing::test_domain(192, GetParam()))};
+                                "--run", run, "--runs-dir", runs_dir_.string()};
+  add_train_transport(args, 192);
   ChildProcess train(args, log_path(run));
   ASSERT_TRUE(wait_for_rows(progress(run), 1, 30s)) << train.log();
   train.kill(SIGINT);
@@ -284,8 +291,8 @@ TEST_P(DistributedTest, InterruptedTrainStopsEveryProcess) {
   EXPECT_NE(::kill(learner_pid, 0), 0) << "learner " << learner_pid << " still alive";
 }
 
-INSTANTIATE_TEST_SUITE_P(Vendors, DistributedTest, ::testing::ValuesIn(testing::vendors()),
-                         [](const auto& info) { return info.param; });
+INSTANTIATE_TEST_SUITE_P(Vendors, DistributedTest, ::testing::ValuesIn(testing::pairings()),
+                         [](const auto& info) { return testing::pairing_name(info.param); });
 
 }  // namespace
 }  // namespace swarmrl
