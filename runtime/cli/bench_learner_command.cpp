@@ -3,9 +3,11 @@
 // beside a plain Eigen GEMM of exactly the same shapes measured in the same
 // run, and policy inference throughput (samples/s) as the actors run it.
 // Last line: `learner_update_vs_gemm: R` (fraction of the plain GEMM rate).
+// All rates are per second of this thread's CPU time (one core).
 #include <Eigen/Core>
 
 #include <chrono>
+#include <ctime>
 #include <cstdio>
 #include <vector>
 
@@ -20,8 +22,18 @@
 namespace swarmrl::cli {
 namespace {
 
-using Clock = std::chrono::steady_clock;
-double seconds_since(Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); }
+// Thread CPU time, not wall time: on a shared machine other processes steal
+// the core, and the comparison with the GEMM must not depend on when they do.
+struct CpuClock {
+  using time_point = double;
+  static double now() {
+    timespec ts{};
+    clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+    return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
+  }
+};
+using Clock = CpuClock;
+double seconds_since(double t) { return Clock::now() - t; }
 
 // A synthetic train batch of one-step segments with random observations.
 learner::TrajectoryFragment synthetic_fragment(int n, int obs_size, int num_actions, std::uint64_t seed) {
@@ -143,7 +155,7 @@ Command add_bench_learner_command(CLI::App& bench) {
     }
     const double single_per_s = singles / seconds_since(t0);
 
-    std::printf("learner_updates: %d in %.3f s (%.0f agent-steps/s through the learner)\n", stats.num_updates,
+    std::printf("learner_updates: %d in %.3f CPU s (%.0f agent-steps/s through the learner)\n", stats.num_updates,
                 train_s, static_cast<double>(stats.num_samples) * params.num_epochs / train_s);
     std::printf("learner_update_gflops: %.2f\n", update_gflops);
     std::printf("eigen_gemm_same_shapes_gflops: %.2f\n", gemm_gflops);
