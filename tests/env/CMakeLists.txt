@@ -6,3 +6,4 @@ swarmrl_add_test(baseline_policy_test SOURCES baseline_policy_test.cpp LIBS swar
 swarmrl_add_test(env_batch_test SOURCES env_batch_test.cpp LIBS swarmrl_env LABELS unit)
 swarmrl_add_test(episode_log_test SOURCES episode_log_test.cpp LIBS swarmrl_env nlohmann_json::nlohmann_json LABELS unit)
 swarmrl_add_test(eval_metrics_test SOURCES eval_metrics_test.cpp LIBS swarmrl_env nlohmann_json::nlohmann_json LABELS unit)
+swarmrl_add_test(env_batch_alloc_test SOURCES env_batch_alloc_test.cpp LIBS swarmrl_env LABELS unit)

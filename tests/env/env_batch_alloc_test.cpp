@@ -1,0 +1,52 @@
+// EnvBatch::step (including auto-resets) allocates nothing: counted by a
+// replaced global operator new in this test binary only.
+// GCC pairs the inlined replacement delete (free) with `new` expressions and
+// warns; the pair is consistent here (malloc/free behind both).
+#pragma GCC diagnostic ignored "-Wmismatched-new-delete"
+
+#include <gtest/gtest.h>
+
+#include <atomic>
+#include <cstdlib>
+#include <new>
+#include <vector>
+
+#include "env_batch.h"
+
+namespace {
+std::atomic<long> g_allocations{0};
+}
+
+void* operator new(std::size_t size) {
+  g_allocations.fetch_add(1, std::memory_order_relaxed);
+  if (void* p = std::malloc(size ? size : 1)) return p;
+  throw std::bad_alloc();
+}
+void operator delete(void* p) noexcept { std::free(p); }
+void operator delete(void* p, std::size_t) noexcept { std::free(p); }
+
+namespace swarmrl::env {
+namespace {
+
+TEST(EnvBatchAllocation, StepAndAutoResetAllocateNothing) {
+  for (int uavs : {1, 2, 4}) {
+    pb::EnvConfig c;
+    c.set_num_uavs(uavs);
+    c.set_wind(uavs == 4 ? pb::CONTINUOUS : pb::CARDINAL);
+    EnvBatch batch(Scenario::from_config(c), 16, 3);
+    std::vector<std::int32_t> actions(batch.num_agents());
+    Rng rng(1);
+    const long before = g_allocations.load();
+    long finished = 0;
+    for (int t = 0; t < 3000; ++t) {
+      for (auto& a : actions) a = static_cast<std::int32_t>(rng.uniform_int(4));
+      batch.step(actions.data());
+      finished += static_cast<long>(batch.finished().size());
+    }
+    EXPECT_EQ(g_allocations.load() - before, 0) << uavs << " UAVs";
+    EXPECT_GT(finished, 100);
+  }
+}
+
+}  // namespace
+}  // namespace swarmrl::env
