@@ -7,3 +7,4 @@ swarmrl_add_test(env_batch_test SOURCES env_batch_test.cpp LIBS swarmrl_env LABE
 swarmrl_add_test(episode_log_test SOURCES episode_log_test.cpp LIBS swarmrl_env nlohmann_json::nlohmann_json LABELS unit)
 swarmrl_add_test(eval_metrics_test SOURCES eval_metrics_test.cpp LIBS swarmrl_env nlohmann_json::nlohmann_json LABELS unit)
 swarmrl_add_test(env_batch_alloc_test SOURCES env_batch_alloc_test.cpp LIBS swarmrl_env LABELS unit)
+swarmrl_add_test(observation_reference_test SOURCES observation_reference_test.cpp LIBS swarmrl_env LABELS unit)
