@@ -18,8 +18,13 @@ constexpr std::uint32_t kSocketBufferBytes = 4 * 1024 * 1024;
 
 std::string profiles_file(const transport::TransportOptions& options) {
   if (!options.profile_file.empty()) return options.profile_file;
-  const char* env = std::getenv("FASTDDS_DEFAULT_PROFILES_FILE");
-  return env ? std::string(env) : std::string();
+  // FASTDDS_... (Fast DDS 3.x's name, the one swarmrl documents), then
+  // FASTRTPS_... (the name Fast DDS 2.9 itself reads).
+  for (const char* name : {"FASTDDS_DEFAULT_PROFILES_FILE", "FASTRTPS_DEFAULT_PROFILES_FILE"}) {
+    const char* env = std::getenv(name);
+    if (env != nullptr && *env != '\0') return std::string(env);
+  }
+  return std::string();
 }
 
 }  // namespace
@@ -29,12 +34,17 @@ dds::DomainParticipantQos participant_qos(const transport::TransportOptions& opt
   dds::DomainParticipantQos qos = dds::PARTICIPANT_QOS_DEFAULT;
   const std::string profile = profiles_file(options);
   if (!profile.empty()) {
-    // FASTDDS_DEFAULT_PROFILES_FILE is loaded by the factory itself; loading
-    // it again is harmless. The profile's default participant wins.
+    // The file's default participant (is_default_profile) wins. Fast DDS 2.9
+    // reads only FASTRTPS_DEFAULT_PROFILES_FILE by itself (FASTDDS_... is
+    // the 3.x name), and load_XML_profiles_file does not update the
+    // factory's default QoS: load_profiles() first, then reset the default
+    // to the XML one, else the file is parsed and silently ignored.
+    factory->load_profiles();
     if (factory->load_XML_profiles_file(profile) != ReturnCode_t::RETCODE_OK) {
       throw TransportError("fastdds: cannot load XML profiles file '" + profile +
                            "'; expected a Fast DDS <profiles> document");
     }
+    factory->set_default_participant_qos(dds::PARTICIPANT_QOS_DEFAULT);
     qos = factory->get_default_participant_qos();
   } else {
     if (!options.shared_memory && !options.udp) {

@@ -21,3 +21,18 @@ TEST(DdsNetns, DiscoveryAcrossHostsWithAndWithoutMulticast) {
 
 }  // namespace
 }  // namespace swarmrl::system_test
+
+namespace swarmrl::system_test {
+namespace {
+
+// deploy/fastdds_loopback.xml (compose test, one-host setups) binds Fast DDS
+// to 127.0.0.1 only; the default binds every interface (the control).
+TEST(DdsNetns, LoopbackProfileKeepsFastDdsOffOtherInterfaces) {
+  if (!is_root()) GTEST_SKIP() << "network namespaces need root";
+  const ScriptResult r = run_script("loopback_profile.sh", SWARMRL_BINARY_DIR "/bin/swarmrl");
+  EXPECT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_NE(r.output.find("with deploy/fastdds_loopback.xml: 127.0.0.1:"), std::string::npos) << r.output;
+}
+
+}  // namespace
+}  // namespace swarmrl::system_test

@@ -84,7 +84,9 @@ TEST(MultiHost, PartitionedActorHostRejoinsWithLatestWeights) {
   ASSERT_LT(last_single + 1, s.progress.size()) << "actor 1 never rejoined";
   // Sync mode takes fragments of the current policy version only: after the
   // heal both actors deliver them, so the rejoined actor has the latest weights.
-  for (std::size_t i = last_single + 1; i < s.progress.size(); ++i) {
+  // (The iteration during which it rejoins began without it: skipped.)
+  ASSERT_LT(last_single + 2, s.progress.size()) << "too few iterations after the heal";
+  for (std::size_t i = last_single + 2; i < s.progress.size(); ++i) {
     EXPECT_EQ(as_int(s.progress[i], "alive_actors"), 2) << "iteration " << i + 1;
     EXPECT_EQ(as_int(s.progress[i], "num_fragments"), 2) << "iteration " << i + 1;
     EXPECT_EQ(as_int(s.progress[i], "version_diff_max"), 0) << "iteration " << i + 1;
