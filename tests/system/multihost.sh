@@ -6,6 +6,8 @@
 #   discovery   a network without multicast: first a control run without a
 #               server (nobody meets; the learner's timeout ends it), then the
 #               Fast DDS Discovery Server (`fastdds discovery`) on h4, everyone its client
+#   cyclone-peers  a network without multicast, Cyclone DDS with static
+#               peers (CYCLONEDDS_URI) instead of discovery by multicast
 #   partition   multicast network; h3's cable is pulled for 6 s while
 #               training runs (a time budget, not an iteration count), then
 #               plugged back: actor 1 must rejoin and training must end by itself
@@ -17,7 +19,7 @@ here="$(cd "$(dirname "$0")" && pwd)"
 # shellcheck source=netns.sh
 source "$here/netns.sh"
 
-scenario=${1:?usage: multihost.sh multicast|discovery|partition SWARMRL OUT}
+scenario=${1:?usage: multihost.sh multicast|discovery|cyclone-peers|partition SWARMRL OUT}
 swarmrl=${2:?swarmrl binary}
 out=${3:?output directory}
 mkdir -p "$out"
@@ -58,6 +60,13 @@ case "$scenario" in
     netns_exec "$P" 4 timeout $((limit + 10)) fastdds discovery -i 0 -l "$(netns_addr 4)" -p 11811 \
       >"$out/discovery.log" 2>&1 &
     event "discovery server on h4 $(netns_addr 4):11811"
+    ;;
+  cyclone-peers)
+    # Cyclone DDS on a network without multicast: static peers instead.
+    netns_up "$P" 3 --no-multicast || exit 1
+    export SWARMRL_TRANSPORT=cyclonedds
+    export CYCLONEDDS_URI="<CycloneDDS><Domain><General><AllowMulticast>false</AllowMulticast></General><Discovery><ParticipantIndex>auto</ParticipantIndex><Peers><Peer address=\"$(netns_addr 1)\"/><Peer address=\"$(netns_addr 2)\"/><Peer address=\"$(netns_addr 3)\"/></Peers></Discovery></Domain></CycloneDDS>"
+    event "cyclonedds with static peers $(netns_addr 1) $(netns_addr 2) $(netns_addr 3)"
     ;;
   partition)
     netns_up "$P" 3 || exit 1

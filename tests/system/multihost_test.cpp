@@ -1,7 +1,8 @@
 // Distributed training across test hosts in network namespaces
 // (tests/system/multihost.sh): learner on h1, actors on h2 and h3, with
-// multicast discovery, with the Fast DDS Discovery Server on a network
-// without multicast, and through a network partition of one actor host.
+// multicast discovery, with the Fast DDS Discovery Server or Cyclone static
+// peers on a network without multicast, and through a network partition of
+// one actor host.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -62,6 +63,16 @@ TEST(MultiHost, DiscoveryServerOnAFourthHostWithoutMulticast) {
   EXPECT_NE(s.events.find("control without discovery server: learner exit 124 after 0 iterations"),
             std::string::npos)
       << s.events;
+  expect_two_actor_iterations(s, 3);
+}
+
+// Without multicast Cyclone needs no server: CYCLONEDDS_URI lists the peers.
+// (DdsNetns.DiscoveryAcrossHostsWithAndWithoutMulticast shows that without
+// peers nobody meets on this network.)
+TEST(MultiHost, CycloneStaticPeersWithoutMulticast) {
+  if (!is_root()) GTEST_SKIP() << "network namespaces need root";
+  const Scenario s = run_scenario("cyclone-peers");
+  EXPECT_EQ(s.result.exit_code, 0) << s.result.output;
   expect_two_actor_iterations(s, 3);
 }
 
