@@ -46,6 +46,8 @@ cleanup() {
   "$podman_sh" ps -aq --filter "label=io.podman.compose.project=$project" | xargs -r "$podman_sh" rm -f >/dev/null 2>&1
   "$podman_sh" volume rm -f "${project}_runs" >/dev/null 2>&1
   "$podman_sh" network rm -f "${project}_default" >/dev/null 2>&1
+  # The image too (its cached layers stay for the next run's build).
+  "$podman_sh" rmi -f "$image" >/dev/null 2>&1
   return 0
 }
 trap cleanup EXIT
