@@ -6,6 +6,7 @@
 #include <chrono>
 #include <ctime>
 #include <filesystem>
+#include <fstream>
 #include <iostream>
 #include <memory>
 #include <stdexcept>
@@ -19,6 +20,9 @@
 #include "supervisor.h"
 #include "transport_flags.h"
 #include "config_io.h"
+#include "checkpoint_policy.h"
+#include "eval_metrics.h"
+#include "rollout.h"
 #include "rollout_worker.h"
 #include "scenario.h"
 #include "training_session.h"
@@ -141,9 +145,24 @@ int run_local(const TrainOptions& o) {
   session.finish();
   std::cerr << "done: " << session.iteration() << " iterations, " << session.timesteps_total()
             << " agent-steps in " << static_cast<long>(session.elapsed_s()) << " s; run directory "
-            << session_options.run_dir << "\n"
-            << "evaluate: swarmrl eval --config " << session_options.run_dir
-            << "/config.pbtxt --policy checkpoint:" << session_options.run_dir << "/checkpoints/best.ckpt\n";
+            << session_options.run_dir << "\n";
+  // Evaluate the best checkpoint in-process, like `swarmrl eval --out RUN/eval`.
+  const int episodes = config.trainer().eval_episodes();
+  if (episodes > 0) {
+    std::string ckpt = session_options.run_dir + "/checkpoints/best.ckpt";
+    if (!std::filesystem::exists(ckpt)) ckpt = session_options.run_dir + "/checkpoints/latest.ckpt";
+    actor::CheckpointPolicy policy(ckpt, scenario, false, config.trainer().seed());
+    env::EvalMetrics metrics;
+    env::run_episodes(scenario, policy, episodes, config.trainer().seed(), {&metrics});
+    const std::filesystem::path eval_dir = std::filesystem::path(session_options.run_dir) / "eval";
+    std::filesystem::create_directories(eval_dir);
+    std::ofstream(eval_dir / "report.json") << env::report_json(metrics.report());
+    std::ofstream(eval_dir / "config.pbtxt") << config::to_text(config);
+    std::cout << "policy checkpoint:" << ckpt << ", " << episodes << " missions, seed " << config.trainer().seed()
+              << "\n\n"
+              << env::report_table(metrics.report()) << "\nreport: " << (eval_dir / "report.json").string()
+              << "\n";
+  }
   return 0;
 }
 

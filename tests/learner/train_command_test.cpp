@@ -49,7 +49,8 @@ class TrainCommand : public ::testing::Test {
     std::ofstream(config_) << "env { width: 4 height: 4 num_obstacles: 1 }\n"
                               "model { hidden_sizes: [16] }\n"
                               "ppo { train_batch_size: 200 minibatch_size: 50 num_epochs: 2 }\n"
-                              "actor { num_envs: 2 fragment_length: 20 num_actors: 2 }\n";
+                              "actor { num_envs: 2 fragment_length: 20 num_actors: 2 }\n"
+                              "trainer { eval_episodes: 10 }\n";
   }
   void TearDown() override { fs::remove_all(root_); }
   std::string train(const std::string& extra) const {
@@ -63,7 +64,7 @@ TEST_F(TrainCommand, WritesTheRunDirectoryAndResumes) {
   ASSERT_EQ(r.exit_code, 0) << r.output;
   const fs::path dir = root_ / "r";
   for (const char* f : {"config.pbtxt", "progress.csv", "result.jsonl", "checkpoints/latest.ckpt",
-                        "checkpoints/best.ckpt"}) {
+                        "checkpoints/best.ckpt", "eval/report.json"}) {
     EXPECT_TRUE(fs::exists(dir / f)) << f;
   }
   const std::string csv = slurp(dir / "progress.csv");
