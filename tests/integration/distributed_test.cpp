@@ -112,7 +112,10 @@ TEST_P(DistributedTest, LateJoiningActorGetsWeightsAndContributes) {
 }
 
 TEST_P(DistributedTest, ActorKilledMidIterationDoesNotStopTraining) {
-  const std::vector<std::string> sets{"trainer.iterations=60"};
+  // Iterations with one actor take ~10 ms: enough of them that the restarted
+  // actor is discovered (up to ~1 s between Cyclone and Fast DDS) and joins.
+  constexpr std::size_t kIterations = 300;
+  const std::vector<std::string> sets{"trainer.iterations=" + std::to_string(kIterations)};
   auto l = learner("kill_actor", 168, sets);
   auto a0 = actor("kill_actor", 168, 0, sets);
   auto a1 = actor("kill_actor", 168, 1, sets);
@@ -123,7 +126,7 @@ TEST_P(DistributedTest, ActorKilledMidIterationDoesNotStopTraining) {
   auto a1b = actor("kill_actor", 168, 1, sets);  // restarted: latest weights via TRANSIENT_LOCAL
   ASSERT_EQ(l->wait(60s), 0) << l->log();
   const auto csv = read_progress(progress("kill_actor"));
-  ASSERT_EQ(csv.rows.size(), 60u);
+  ASSERT_EQ(csv.rows.size(), kIterations);
   bool alone = false;
   std::size_t rejoined = 0;
   for (std::size_t i = killed_at; i < csv.rows.size(); ++i) {
