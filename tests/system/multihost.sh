@@ -56,10 +56,12 @@ case "$scenario" in
     event "control without discovery server: learner exit $? after" \
       "$(rows_of "$out/control-runs/$run/progress.csv") iterations"
     wait
-    net_flags=(--discovery-server "$(netns_addr 4):11811")
+    # By name, as in compose (ROS_DISCOVERY_SERVER=discovery:11811).
+    netns_name "$P" discovery 4
+    net_flags=(--discovery-server discovery:11811)
     netns_exec "$P" 4 timeout $((limit + 10)) fastdds discovery -i 0 -l "$(netns_addr 4)" -p 11811 \
       >"$out/discovery.log" 2>&1 &
-    event "discovery server on h4 $(netns_addr 4):11811"
+    event "discovery server on h4 $(netns_addr 4):11811, clients use discovery:11811"
     ;;
   cyclone-peers)
     # Cyclone DDS on a network without multicast: static peers instead.

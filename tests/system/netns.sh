@@ -5,7 +5,7 @@
 # machine's own namespace: all traffic stays between these namespaces.
 #
 # Source it (functions below) or run it: netns.sh up P N [--no-multicast] |
-# down P | exec P K CMD... | cable P K up|down | sweep.
+# down P | exec P K CMD... | cable P K up|down | name P NAME K | sweep.
 #   P     a prefix unique to one test (netns_prefix makes one: srl<pid>), so
 #         parallel or leftover runs never collide
 #   --no-multicast   the network carries no multicast (no route, flag off,
@@ -48,6 +48,17 @@ netns_up() {
   done
 }
 
+# netns_name P NAME K: every host resolves NAME to host K's address (an
+# /etc/netns/<ns>/hosts file, which `ip netns exec` binds over /etc/hosts).
+netns_name() {
+  local p=$1 name=$2 k=$3 ns
+  for ns in $(ip netns list 2>/dev/null | awk '{print $1}' | grep -E "^${p}h[0-9]+$"); do
+    mkdir -p "/etc/netns/$ns"
+    [ -f "/etc/netns/$ns/hosts" ] || printf '127.0.0.1 localhost\n' >"/etc/netns/$ns/hosts"
+    printf '%s %s\n' "$(netns_addr "$k")" "$name" >>"/etc/netns/$ns/hosts"
+  done
+}
+
 # netns_exec P K CMD...: runs CMD on host K with a private /dev/shm.
 netns_exec() {
   local p=$1 k=$2
@@ -73,7 +84,9 @@ netns_down() {
     pids=$(ip netns pids "$ns" 2>/dev/null)
     [ -n "$pids" ] && kill -KILL $pids 2>/dev/null
     ip netns del "$ns" 2>/dev/null
+    rm -rf "/etc/netns/$ns"
   done
+  rmdir /etc/netns 2>/dev/null # only if empty: nobody else's files
   return 0
 }
 
@@ -99,6 +112,7 @@ if [ "${BASH_SOURCE[0]}" = "$0" ]; then
     down) netns_down "$@" ;;
     exec) netns_exec "$@" ;;
     cable) netns_cable "$@" ;;
+    name) netns_name "$@" ;;
     sweep) netns_sweep ;;
     *)
       echo "usage: $0 up P N [--no-multicast] | down P | exec P K CMD... | cable P K up|down | sweep" >&2
