@@ -13,7 +13,15 @@ function(swarmrl_add_test name)
   target_compile_definitions(${name} PRIVATE
     SWARMRL_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
     SWARMRL_BINARY_DIR="${CMAKE_BINARY_DIR}")
+  # Every DDS participant of a test outside the network namespaces stays on
+  # loopback (processes the tests start inherit it); system tests set up
+  # their own hosts.
+  if("system" IN_LIST T_LABELS)
+    set(_env "")
+  else()
+    set(_env "SWARMRL_LOOPBACK_ONLY=1")
+  endif()
   gtest_discover_tests(${name}
     DISCOVERY_TIMEOUT 60
-    PROPERTIES LABELS "${T_LABELS}" TIMEOUT ${T_TIMEOUT})
+    PROPERTIES LABELS "${T_LABELS}" TIMEOUT ${T_TIMEOUT} ENVIRONMENT "${_env}")
 endfunction()

@@ -19,7 +19,7 @@ std::string builtin_config_xml(const transport::TransportOptions& options) {
   std::ostringstream xml;
   xml << "<CycloneDDS><Domain id=\"any\">"
       << "<General>";
-  if (!options.udp) xml << "<Interfaces><NetworkInterface name=\"lo\"/></Interfaces>";
+  if (!options.udp || options.loopback_only) xml << "<Interfaces><NetworkInterface name=\"lo\"/></Interfaces>";
   xml << "<MaxMessageSize>" << kMaxMessageBytes << "B</MaxMessageSize>"
       << "<FragmentSize>" << kFragmentBytes << "B</FragmentSize></General>"
       << "<Discovery><LeaseDuration>" << lease_ms << "ms</LeaseDuration></Discovery>"

@@ -5,6 +5,8 @@
 
 #include <fastdds/dds/domain/DomainParticipantFactory.hpp>
 #include <fastdds/rtps/attributes/ServerAttributes.h>
+#include <fastdds/rtps/common/Locator.h>
+#include <fastrtps/utils/IPLocator.h>
 #include <fastdds/rtps/transport/UDPv4TransportDescriptor.h>
 #include <fastdds/rtps/transport/shared_mem/SharedMemTransportDescriptor.h>
 
@@ -25,6 +27,41 @@ std::string profiles_file(const transport::TransportOptions& options) {
     if (env != nullptr && *env != '\0') return std::string(env);
   }
   return std::string();
+}
+
+// Whatever the transports (built-in setup or a profile file): UDPv4 only on
+// 127.0.0.1, explicit unicast locators (which replace the default multicast
+// ones) and the local host as initial peer, so no packet leaves the host.
+void restrict_to_loopback(dds::DomainParticipantQos& qos) {
+  auto& transports = qos.transport();
+  if (transports.use_builtin_transports) {
+    transports.use_builtin_transports = false;
+    transports.user_transports.push_back(
+        std::make_shared<eprosima::fastdds::rtps::SharedMemTransportDescriptor>());
+    transports.user_transports.push_back(
+        std::make_shared<eprosima::fastdds::rtps::UDPv4TransportDescriptor>());
+  }
+  bool has_udp = false;
+  for (auto& descriptor : transports.user_transports) {
+    if (auto udp = std::dynamic_pointer_cast<eprosima::fastdds::rtps::UDPv4TransportDescriptor>(
+            descriptor)) {
+      udp->interfaceWhiteList.assign({"127.0.0.1"});
+      // Unicast discovery reaches participant ids 0..31 on this host.
+      udp->maxInitialPeersRange = 32;
+      has_udp = true;
+    }
+  }
+  if (!has_udp) return;  // shared memory never leaves the host
+  eprosima::fastrtps::rtps::Locator_t local;
+  eprosima::fastrtps::rtps::IPLocator::setIPv4(local, 127, 0, 0, 1);
+  auto& builtin = qos.wire_protocol().builtin;
+  builtin.metatrafficUnicastLocatorList.clear();
+  builtin.metatrafficMulticastLocatorList.clear();
+  builtin.metatrafficUnicastLocatorList.push_back(local);
+  builtin.initialPeersList.push_back(local);
+  qos.wire_protocol().default_unicast_locator_list.clear();
+  qos.wire_protocol().default_multicast_locator_list.clear();
+  qos.wire_protocol().default_unicast_locator_list.push_back(local);
 }
 
 }  // namespace
@@ -75,6 +112,7 @@ dds::DomainParticipantQos participant_qos(const transport::TransportOptions& opt
     discovery.leaseDuration = eprosima::fastrtps::Duration_t(lease);
     discovery.leaseDuration_announcementperiod = eprosima::fastrtps::Duration_t(lease / 4.0);
   }
+  if (options.loopback_only) restrict_to_loopback(qos);
   if (!options.discovery_server.empty()) {
     if (profile.empty() && !options.udp) {
       throw TransportError("fastdds: discovery server '" + options.discovery_server +

@@ -55,6 +55,7 @@ transport::TransportOptions transport_options(const pb::Config& config, const st
   options.discovery_server = t.discovery_server();
   if (const auto env = env_or_empty("ROS_DISCOVERY_SERVER"); !env.empty()) options.discovery_server = env;
   if (!flags.discovery_server.empty()) options.discovery_server = flags.discovery_server;
+  options.loopback_only = t.loopback_only();  // SWARMRL_LOOPBACK_ONLY: see make_transport
   options.liveliness_lease_s = t.liveliness_lease_s();
   if (!(options.liveliness_lease_s > 0)) {
     throw std::invalid_argument("transport.liveliness_lease_s=" + std::to_string(options.liveliness_lease_s) +

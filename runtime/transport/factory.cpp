@@ -1,3 +1,4 @@
+#include <cstdlib>
 #include <sstream>
 
 #include "backend.h"
@@ -19,8 +20,14 @@ std::unique_ptr<Transport> make_transport(const TransportOptions& options) {
     throw TransportError("transport: domain id " + std::to_string(options.domain) +
                          " out of range; expected 0..232");
   }
+  // SWARMRL_LOOPBACK_ONLY=1 keeps every participant of this process on
+  // loopback whatever its options say (the tests set it for all they start).
+  TransportOptions resolved = options;
+  if (const char* env = std::getenv("SWARMRL_LOOPBACK_ONLY"); env != nullptr && env == std::string("1")) {
+    resolved.loopback_only = true;
+  }
   for (const auto& entry : compiled_backends()) {
-    if (options.vendor == entry.vendor) return entry.make(options);
+    if (resolved.vendor == entry.vendor) return entry.make(resolved);
   }
   std::ostringstream msg;
   msg << "transport: vendor '" << options.vendor << "' is not built in; expected one of:";

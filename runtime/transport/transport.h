@@ -58,6 +58,9 @@ struct TransportOptions {
   // ROS_DISCOVERY_SERVER if set, else multicast discovery.
   std::string discovery_server;
   double liveliness_lease_s = 5.0;
+  // UDP only on 127.0.0.1 / lo and discovery by unicast to local peers: no
+  // packet leaves the host (single-host runs, tests).
+  bool loopback_only = false;
   // Fragments an actor's writer may hold unacknowledged before write() blocks.
   int trajectory_history_depth = 4;
   // How long a blocked reliable write() waits before it reports failure.

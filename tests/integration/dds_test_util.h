@@ -61,6 +61,7 @@ inline transport::TransportOptions test_options(const std::string& vendor, int b
   options.domain = test_domain(base, vendor);
   options.partition = test_partition(name);
   options.liveliness_lease_s = 1.0;
+  options.loopback_only = true;  // tests send nothing off this host
   return options;
 }
 

@@ -29,6 +29,13 @@ TEST(CycloneDomainConfig, BuiltinSetsLargeSampleSettings) {
   EXPECT_EQ(xml.find(','), std::string::npos) << xml;
 }
 
+TEST(CycloneDomainConfig, LoopbackOnlyPinsTheLoopbackInterface) {
+  auto o = options();
+  EXPECT_EQ(builtin_config_xml(o).find("<NetworkInterface name=\"lo\"/>"), std::string::npos);
+  o.loopback_only = true;
+  EXPECT_NE(builtin_config_xml(o).find("<NetworkInterface name=\"lo\"/>"), std::string::npos);
+}
+
 TEST(CycloneDomainConfig, LeaseIsTwiceTheLivelinessLease) {
   auto o = options();
   o.liveliness_lease_s = 1.5;
