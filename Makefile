@@ -19,9 +19,13 @@ build: bootstrap
 # evaluate the best checkpoint and both baselines over 100 missions and draw
 # the figures: runs/quickstart/report.md and runs/quickstart/figures/.
 RUN ?= quickstart
+# A learner and 2 actor processes over Fast DDS, kept on this host's loopback.
+# A previous runs/quickstart is kept, renamed with its time, never deleted.
 train: build
-	rm -rf runs/$(RUN)
-	$(SWARMRL) train --config configs/quickstart.pbtxt --local --run $(RUN)
+	@if [ -d runs/$(RUN) ]; then old=runs/$(RUN).$$(date +%Y%m%d-%H%M%S); \
+	  mv runs/$(RUN) $$old; echo "previous run kept as $$old"; fi
+	$(SWARMRL) train --config configs/quickstart.pbtxt --actors 2 --run $(RUN) \
+	  --set transport.loopback_only=true
 	$(SWARMRL) report --run runs/$(RUN)
 
 # The system tests (tests/system: network namespaces, containers) need podman
