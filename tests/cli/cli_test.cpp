@@ -1,6 +1,8 @@
 // Runs the real `swarmrl` binary and checks exit codes and messages.
 #include <gtest/gtest.h>
 
+#include "swarmrl_binary.h"
+
 #include <array>
 #include <cstdio>
 #include <string>
@@ -8,21 +10,8 @@
 
 namespace {
 
-struct Result {
-  int exit_code;
-  std::string output;
-};
-
-Result run(const std::string& args) {
-  const std::string command = std::string(SWARMRL_BINARY_DIR) + "/bin/swarmrl " + args + " 2>&1";
-  FILE* pipe = popen(command.c_str(), "r");
-  if (pipe == nullptr) return {-1, ""};
-  std::string output;
-  std::array<char, 4096> buffer{};
-  while (fgets(buffer.data(), buffer.size(), pipe) != nullptr) output += buffer.data();
-  const int status = pclose(pipe);
-  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, output};
-}
+using Result = swarmrl::testing::CommandResult;
+Result run(const std::string& args) { return swarmrl::testing::run_swarmrl(args); }
 
 TEST(Cli, VersionListsBothVendors) {
   const Result r = run("--version");

@@ -2,6 +2,8 @@
 // checkpoint:` through the real binary on a tiny mission.
 #include <gtest/gtest.h>
 
+#include "swarmrl_binary.h"
+
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -15,28 +17,9 @@
 namespace {
 namespace fs = std::filesystem;
 
-struct Result {
-  int exit_code;
-  std::string output;
-};
-
-Result run(const std::string& args) {
-  const std::string command = std::string(SWARMRL_BINARY_DIR) + "/bin/swarmrl " + args + " 2>&1";
-  FILE* pipe = popen(command.c_str(), "r");
-  if (pipe == nullptr) return {-1, ""};
-  std::string output;
-  std::array<char, 4096> buffer{};
-  while (fgets(buffer.data(), buffer.size(), pipe) != nullptr) output += buffer.data();
-  const int status = pclose(pipe);
-  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, output};
-}
-
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
+using Result = swarmrl::testing::CommandResult;
+Result run(const std::string& args) { return swarmrl::testing::run_swarmrl(args); }
+using swarmrl::testing::slurp;
 
 class TrainCommand : public ::testing::Test {
  protected:
