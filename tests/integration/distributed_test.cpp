@@ -97,17 +97,22 @@ TEST_P(DistributedTest, LearnerAndTwoActorsTrainThreeIterations) {
 }
 
 TEST_P(DistributedTest, LateJoiningActorGetsWeightsAndContributes) {
-  const std::vector<std::string> sets{"trainer.iterations=200", "actor.num_actors=1"};
+  // Iterations with one actor take ~10 ms, while discovering a late Fast DDS
+  // participant from Cyclone over loopback unicast can take a second or two:
+  // train for a fixed wall time, not a fixed iteration count.
+  const std::vector<std::string> sets{"trainer.iterations=0", "trainer.time_budget_s=8",
+                                      "actor.num_actors=1"};
   auto l = learner("late", 164, sets);
   auto a0 = actor("late", 164, 0, sets);
   ASSERT_TRUE(wait_for_rows(progress("late"), 2, 30s)) << l->log();
   auto a1 = actor("late", 164, 1, sets);  // joins a running training
   ASSERT_EQ(l->wait(60s), 0) << l->log();
   const auto csv = read_progress(progress("late"));
-  ASSERT_EQ(csv.rows.size(), 200u);
+  ASSERT_GE(csv.rows.size(), 3u);
+  const std::size_t last = csv.rows.size() - 1;
   EXPECT_EQ(csv.at(0, "alive_actors"), 1);
-  EXPECT_EQ(csv.at(199, "alive_actors"), 2) << a1->log();
-  EXPECT_GT(csv.at(199, "num_fragments"), csv.at(0, "num_fragments"));
+  EXPECT_EQ(csv.at(last, "alive_actors"), 2) << a1->log();
+  EXPECT_GT(csv.at(last, "num_fragments"), csv.at(0, "num_fragments"));
   EXPECT_EQ(a1->wait(10s), 0) << a1->log();
 }
 
