@@ -19,6 +19,8 @@ target_include_directories(swarmrl_learner PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 # must agree on -march (Eigen's alignment and vector width depend on it).
 target_link_libraries(swarmrl_learner PUBLIC Eigen3::Eigen swarmrl_proto swarmrl_config swarmrl_optimize
   PRIVATE swarmrl_warnings)
-# GCC 12's AVX-512 intrinsics trip -Wmaybe-uninitialized inside Eigen's packet
+# GCC 12s AVX-512 intrinsics trip -Wmaybe-uninitialized (and, at -O2 with
+# sanitizers, -Wuninitialized) inside Eigen's packet
 # code (_mm512_undefined_*; GCC bug 105593), a false positive.
-target_compile_options(swarmrl_learner PUBLIC $<$<CXX_COMPILER_ID:GNU>:-Wno-maybe-uninitialized>)
+target_compile_options(swarmrl_learner PUBLIC
+  $<$<CXX_COMPILER_ID:GNU>:-Wno-maybe-uninitialized -Wno-uninitialized>)
