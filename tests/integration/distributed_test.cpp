@@ -99,47 +99,70 @@ TEST_P(DistributedTest, LearnerAndTwoActorsTrainThreeIterations) {
 TEST_P(DistributedTest, LateJoiningActorGetsWeightsAndContributes) {
   // Iterations with one actor take ~10 ms, while discovering a late Fast DDS
   // participant from Cyclone over loopback unicast can take a second or two:
-  // train for a fixed wall time, not a fixed iteration count.
-  const std::vector<std::string> sets{"trainer.iterations=0", "trainer.time_budget_s=8",
+  // train until progress.csv shows the joiner's fragments (the time budget
+  // only bounds a broken run), then stop the learner with SIGTERM.
+  const std::vector<std::string> sets{"trainer.iterations=0", "trainer.time_budget_s=120",
                                       "actor.num_actors=1"};
+  const auto path = progress("late");
   auto l = learner("late", 164, sets);
   auto a0 = actor("late", 164, 0, sets);
-  ASSERT_TRUE(wait_for_rows(progress("late"), 2, 30s)) << l->log();
+  ASSERT_TRUE(wait_for_rows(path, 2, 30s)) << l->log();
+  const std::size_t joined_at = read_progress(path).rows.size();
   auto a1 = actor("late", 164, 1, sets);  // joins a running training
-  ASSERT_EQ(l->wait(60s), 0) << l->log();
-  const auto csv = read_progress(progress("late"));
-  ASSERT_GE(csv.rows.size(), 3u);
-  const std::size_t last = csv.rows.size() - 1;
+  const auto contributed = [&](const testing::ProgressCsv& csv) {
+    for (std::size_t i = joined_at; i < csv.rows.size(); ++i) {
+      if (csv.at(i, "alive_actors") == 2 && csv.at(i, "num_fragments") > csv.at(0, "num_fragments")) return true;
+    }
+    return false;
+  };
+  EXPECT_TRUE(testing::wait_for_progress(path, contributed, 30s)) << a1->log();
+  l->kill(SIGTERM);
+  ASSERT_EQ(l->wait(30s), 0) << l->log();
+  const auto csv = read_progress(path);
   EXPECT_EQ(csv.at(0, "alive_actors"), 1);
-  EXPECT_EQ(csv.at(last, "alive_actors"), 2) << a1->log();
-  EXPECT_GT(csv.at(last, "num_fragments"), csv.at(0, "num_fragments"));
-  EXPECT_EQ(a1->wait(10s), 0) << a1->log();
+  EXPECT_EQ(csv.at(0, "version_diff_max"), 0);
 }
 
 TEST_P(DistributedTest, ActorKilledMidIterationDoesNotStopTraining) {
-  // Iterations with one actor take ~10 ms: enough of them that the restarted
-  // actor is discovered (up to ~1 s between Cyclone and Fast DDS) and joins.
-  constexpr std::size_t kIterations = 300;
-  const std::vector<std::string> sets{"trainer.iterations=" + std::to_string(kIterations)};
+  // Driven by what progress.csv shows, not by sleeps or iteration counts:
+  // how long a vendor takes to notice a SIGKILLed participant (Fast DDS: up
+  // to its participant lease) and to discover a restarted one varies with
+  // load. The time budget only bounds a broken run; the learner is stopped
+  // with SIGTERM once the restarted actor has contributed.
+  const std::vector<std::string> sets{"trainer.iterations=0", "trainer.time_budget_s=120"};
+  const auto path = progress("kill_actor");
   auto l = learner("kill_actor", 168, sets);
   auto a0 = actor("kill_actor", 168, 0, sets);
   auto a1 = actor("kill_actor", 168, 1, sets);
-  ASSERT_TRUE(wait_for_rows(progress("kill_actor"), 2, 30s)) << l->log();
+  ASSERT_TRUE(wait_for_rows(path, 2, 30s)) << l->log();
   a1->kill(SIGKILL);
-  const std::size_t killed_at = read_progress(progress("kill_actor")).rows.size();
-  std::this_thread::sleep_for(1500ms);  // the lease (1 s) runs out; training goes on without it
+  const std::size_t killed_at = read_progress(path).rows.size();
+  const auto alone_row = [&](const testing::ProgressCsv& csv) -> std::size_t {
+    for (std::size_t i = killed_at; i < csv.rows.size(); ++i) {
+      if (csv.at(i, "alive_actors") == 1 && csv.at(i, "num_fragments") == 1) return i;
+    }
+    return 0;
+  };
+  // Training goes on from the surviving actor once the lost one is noticed.
+  ASSERT_TRUE(testing::wait_for_progress(path, [&](const auto& csv) { return alone_row(csv) > 0; }, 30s))
+      << "no iteration completed from the surviving actor\n" << l->log();
+  const std::size_t alone_at = alone_row(read_progress(path));
   auto a1b = actor("kill_actor", 168, 1, sets);  // restarted: latest weights via TRANSIENT_LOCAL
-  ASSERT_EQ(l->wait(60s), 0) << l->log();
-  const auto csv = read_progress(progress("kill_actor"));
-  ASSERT_EQ(csv.rows.size(), kIterations);
-  bool alone = false;
-  std::size_t rejoined = 0;
-  for (std::size_t i = killed_at; i < csv.rows.size(); ++i) {
-    if (csv.at(i, "alive_actors") == 1) alone = true;
-    if (alone && csv.at(i, "alive_actors") == 2 && csv.at(i, "num_fragments") == 2) rejoined = i;
+  const auto rejoined = [&](const testing::ProgressCsv& csv) {
+    for (std::size_t i = alone_at + 1; i < csv.rows.size(); ++i) {
+      if (csv.at(i, "alive_actors") == 2 && csv.at(i, "num_fragments") == 2) return true;
+    }
+    return false;
+  };
+  EXPECT_TRUE(testing::wait_for_progress(path, rejoined, 30s)) << "the restarted actor never contributed again\n"
+                                                      << a1b->log();
+  l->kill(SIGTERM);  // a clean stop: checkpoint written, exit 0
+  ASSERT_EQ(l->wait(30s), 0) << l->log();
+  const auto csv = read_progress(path);
+  for (std::size_t i = 0; i < csv.rows.size(); ++i) {
+    EXPECT_EQ(csv.at(i, "training_iteration"), static_cast<double>(i + 1));
   }
-  EXPECT_TRUE(alone) << "no iteration completed from the surviving actor";
-  EXPECT_GT(rejoined, 0u) << "the restarted actor never contributed again\n" << a1b->log();
+  EXPECT_TRUE(std::filesystem::exists(runs_dir_ / "kill_actor" / "checkpoints" / "latest.ckpt"));
 }
 
 TEST_P(DistributedTest, LearnerKilledThenResumedWithTheSameActors) {

@@ -131,6 +131,17 @@ inline ProgressCsv read_progress(const std::string& path) {
   return csv;
 }
 
+// Polls progress.csv at `path` until `done(csv)` holds; false on timeout.
+template <class Predicate>
+bool wait_for_progress(const std::string& path, Predicate done, std::chrono::milliseconds timeout) {
+  const auto deadline = std::chrono::steady_clock::now() + timeout;
+  while (!done(read_progress(path))) {
+    if (std::chrono::steady_clock::now() >= deadline) return false;
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  }
+  return true;
+}
+
 // Polls until progress.csv at `path` has at least `rows` rows.
 inline bool wait_for_rows(const std::string& path, std::size_t rows, std::chrono::milliseconds timeout) {
   const auto deadline = std::chrono::steady_clock::now() + timeout;
