@@ -6,25 +6,12 @@
 
 #include "coverage_env.h"
 #include "env_batch.h"
+#include "random_policy.h"
 #include "rng.h"
 
 namespace {
 
 using namespace swarmrl::env;
-
-void fill_random(Rng& rng, std::vector<std::int32_t>& actions) {
-  std::uint64_t bits = 0;
-  int left = 0;
-  for (auto& a : actions) {
-    if (left == 0) {
-      bits = rng.next();
-      left = 32;
-    }
-    a = static_cast<std::int32_t>(bits & 3);
-    bits >>= 2;
-    --left;
-  }
-}
 
 // EnvBatch::step with auto-reset (what an actor runs).
 void BM_EnvBatchStep(benchmark::State& state) {
@@ -33,7 +20,7 @@ void BM_EnvBatchStep(benchmark::State& state) {
   Rng rng(2);
   long long agent_steps = 0;
   for (auto _ : state) {
-    fill_random(rng, actions);
+    fill_random_actions(rng, actions.data(), static_cast<int>(actions.size()));
     batch.step(actions.data());
     for (int a = 0; a < batch.num_agents(); ++a) agent_steps += batch.acted()[a];
     benchmark::DoNotOptimize(batch.observations());

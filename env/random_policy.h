@@ -1,10 +1,16 @@
 // Uniformly random actions from our own deterministic RNG.
 #pragma once
 
+#include <cstdint>
+
 #include "policy.h"
 #include "rng.h"
 
 namespace swarmrl::env {
+
+// `n` uniformly random actions, 32 of them from each 64-bit draw of `rng`:
+// the cheap action source of the env benchmarks, so that they time the env.
+void fill_random_actions(Rng& rng, std::int32_t* actions, int n);
 
 class RandomPolicy final : public Policy {
  public:

@@ -13,6 +13,7 @@
 #include "commands.h"
 #include "env_batch.h"
 #include "env_config.h"
+#include "random_policy.h"
 
 namespace swarmrl::cli {
 
@@ -38,17 +39,7 @@ Command add_bench_env_command(CLI::App& bench) {
     std::vector<std::int32_t> actions(batch.num_agents());
     env::Rng rng(2);
     const auto fill_actions = [&] {
-      std::uint64_t bits = 0;
-      int left = 0;
-      for (auto& a : actions) {
-        if (left == 0) {
-          bits = rng.next();
-          left = 32;
-        }
-        a = static_cast<std::int32_t>(bits & 3);
-        bits >>= 2;
-        --left;
-      }
+      env::fill_random_actions(rng, actions.data(), static_cast<int>(actions.size()));
     };
     using Clock = std::chrono::steady_clock;
     long long agent_steps = 0, batch_steps = 0, episodes = 0;
