@@ -3,7 +3,7 @@
 
 #include "actor_process.h"
 #include "commands.h"
-#include "config_io.h"
+#include "env_config.h"
 #include "shutdown_watchdog.h"
 #include "stop_signals.h"
 #include "transport_flags.h"
@@ -30,8 +30,7 @@ Command add_actor_command(CLI::App& parent) {
   command.run = [o] {
     process::follow_supervisor();
     process::StopSignals signals;
-    pb::Config config = config::load_config(o->config.config_path, o->config.overrides);
-    config::resolve_defaults(config);
+    const pb::Config config = load_resolved_config(o->config);
     process::ActorSettings settings;
     settings.run = o->run;
     settings.actor_id = o->actor_id;

@@ -2,7 +2,7 @@
 #include <memory>
 
 #include "commands.h"
-#include "config_io.h"
+#include "env_config.h"
 #include "learner_process.h"
 #include "shutdown_watchdog.h"
 #include "stop_signals.h"
@@ -32,8 +32,7 @@ Command add_learner_command(CLI::App& parent) {
   command.run = [o] {
     process::follow_supervisor();
     process::StopSignals signals;
-    pb::Config config = config::load_config(o->config.config_path, o->config.overrides);
-    config::resolve_defaults(config);
+    const pb::Config config = load_resolved_config(o->config);
     process::LearnerSettings settings;
     settings.run = o->run;
     settings.runs_dir = o->runs_dir;
