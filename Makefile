@@ -36,10 +36,11 @@ deploy-tools:
 test: build deploy-tools
 	ctest --preset $(PRESET)
 
-# Unit tests under AddressSanitizer + UndefinedBehaviorSanitizer.
+# Unit tests under AddressSanitizer + UndefinedBehaviorSanitizer (only what
+# they need is built: the unit-test binaries and the swarmrl binary).
 test-asan: bootstrap
 	@test -f build/asan/build.ninja || cmake --preset asan
-	cmake --build --preset asan
+	cmake --build --preset asan --target swarmrl_unit_tests
 	ctest --preset asan
 
 clean:

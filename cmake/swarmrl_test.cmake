@@ -1,6 +1,9 @@
 # swarmrl_add_test(NAME SOURCES a.cpp b.cpp LIBS lib... LABELS unit|integration|system|slow
 #                  [TIMEOUT seconds])
 # One GoogleTest binary; every TEST in it becomes a ctest test with the labels.
+# Binaries labelled unit also build with the target swarmrl_unit_tests (what
+# the asan CI step builds: not the DDS, system and benchmark programs).
+add_custom_target(swarmrl_unit_tests)
 function(swarmrl_add_test name)
   cmake_parse_arguments(T "" "TIMEOUT" "SOURCES;LIBS;LABELS" ${ARGN})
   if(NOT T_TIMEOUT)
@@ -21,6 +24,9 @@ function(swarmrl_add_test name)
     set(_env "")
   else()
     set(_env "SWARMRL_LOOPBACK_ONLY=1")
+  endif()
+  if("unit" IN_LIST T_LABELS)
+    add_dependencies(swarmrl_unit_tests ${name})
   endif()
   gtest_discover_tests(${name}
     DISCOVERY_TIMEOUT 60
