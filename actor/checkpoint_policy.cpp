@@ -21,7 +21,7 @@ pb::Checkpoint load_for(const std::string& path, const env::Scenario& scenario) 
 }
 
 learner::ModelSpec spec_of(const pb::Checkpoint& ckpt) {
-  return learner::ModelSpec::from_config(ckpt.config().model(), ckpt.obs_size(), ckpt.num_actions());
+  return learner::ModelSpec::from_config(ckpt.config());
 }
 
 }  // namespace

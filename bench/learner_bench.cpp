@@ -64,7 +64,7 @@ void BM_PpoIteration(benchmark::State& state) {
   PpoParams p;
   p.num_epochs = 1;
   p.minibatch_size = static_cast<int>(state.range(0));
-  Trainer trainer({kObs, 4, {256, 256}, Activation::kTanh}, p, 1);
+  Trainer trainer({kObs, 4, {256, 256}, Activation::kTanh, {}}, p, 1);
   TrajectoryFragment f;
   f.obs_size = kObs;
   f.num_actions = 4;
@@ -82,7 +82,7 @@ BENCHMARK(BM_PpoIteration)->Arg(128)->Unit(benchmark::kMillisecond);
 
 void BM_ActorInference(benchmark::State& state) {
   const int agents = static_cast<int>(state.range(0));
-  const ModelSpec spec{kObs, 4, {256, 256}, Activation::kTanh};
+  const ModelSpec spec{kObs, 4, {256, 256}, Activation::kTanh, {}};
   InferenceModel model(spec, agents);
   model.set_weights(ActorCritic(spec).initial_params(1), 1);
   const auto x = random_input(agents, 4);

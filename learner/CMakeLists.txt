@@ -1,6 +1,8 @@
 # PPO on an Eigen MLP: the model, its loss and optimiser, the trainer core and
-# checkpoints. Depends on env/ only for the spaces; no transport types.
+# checkpoints. Depends on env/ only for the spaces (observation layout, scenario);
+# no transport types.
 add_library(swarmrl_learner STATIC
+  action_mask.cpp
   actor_critic.cpp
   adam.cpp
   categorical.cpp
@@ -17,7 +19,7 @@ add_library(swarmrl_learner STATIC
 target_include_directories(swarmrl_learner PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 # swarmrl_optimize is PUBLIC: every TU that sees Eigen types of this library
 # must agree on -march (Eigen's alignment and vector width depend on it).
-target_link_libraries(swarmrl_learner PUBLIC Eigen3::Eigen swarmrl_proto swarmrl_config swarmrl_optimize
+target_link_libraries(swarmrl_learner PUBLIC Eigen3::Eigen swarmrl_proto swarmrl_config swarmrl_env swarmrl_optimize
   PRIVATE swarmrl_warnings)
 # GCC 12s AVX-512 intrinsics trip -Wmaybe-uninitialized (and, at -O2 with
 # sanitizers, -Wuninitialized) inside Eigen's packet

@@ -4,9 +4,17 @@
 #include <string>
 
 #include "random.h"
+#include "scenario.h"
 #include "swarmrl.pb.h"
 
 namespace swarmrl::learner {
+
+ModelSpec ModelSpec::from_config(const pb::Config& config) {
+  const env::Scenario scenario = env::Scenario::from_config(config.env());
+  ModelSpec spec = from_config(config.model(), scenario.obs_size(), env::kNumActions);
+  spec.mask = ActionMask::from_config(config.model(), env::ObsLayout::of(scenario));
+  return spec;
+}
 
 ModelSpec ModelSpec::from_config(const pb::ModelConfig& model, int obs_size, int num_actions) {
   ModelSpec spec;
@@ -60,10 +68,11 @@ void InferenceModel::set_weights(const float* weights, std::int64_t count, std::
 
 void InferenceModel::evaluate_policy(const float* obs, int n) {
   mlp_forward(model_.policy(), weights_.data(), obs, n, policy_ws_);
+  model_.spec().mask.apply(obs, n, policy_ws_.output());
 }
 
 void InferenceModel::evaluate(const float* obs, int n) {
-  mlp_forward(model_.policy(), weights_.data(), obs, n, policy_ws_);
+  evaluate_policy(obs, n);
   mlp_forward(model_.value(), weights_.data() + model_.value_offset(), obs, n, value_ws_);
 }
 

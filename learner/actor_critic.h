@@ -6,9 +6,11 @@
 #include <cstdint>
 #include <vector>
 
+#include "action_mask.h"
 #include "mlp.h"
 
 namespace swarmrl::pb {
+class Config;
 class ModelConfig;
 }
 
@@ -19,8 +21,12 @@ struct ModelSpec {
   int num_actions = 4;
   std::vector<int> hidden_sizes{256, 256};
   Activation activation = Activation::kTanh;
+  ActionMask mask;  // applied to the policy's logits wherever they are computed
 
-  // hidden sizes and activation from a resolved config.model.
+  // The model of a resolved config: observation size and mask layout from
+  // config.env, hidden sizes, activation and mask from config.model.
+  static ModelSpec from_config(const pb::Config& config);
+  // The network alone (no mask), for observations that are not the env's.
   static ModelSpec from_config(const pb::ModelConfig& model, int obs_size, int num_actions);
 };
 
@@ -59,7 +65,7 @@ class InferenceModel {
 
   // Forward pass of `n` observations (n x obs_size, row per sample); results
   // stay valid until the next call: logits (num_actions x n, column per
-  // sample) and values (n).
+  // sample; masked by spec().mask) and values (n).
   void evaluate(const float* obs, int n);
   void evaluate_policy(const float* obs, int n);  // logits only
   const float* logits() const { return policy_ws_.output(); }

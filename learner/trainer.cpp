@@ -227,6 +227,7 @@ PpoLossStats Trainer::update_minibatch(int m) {
   const float* policy_params = weights_.data();
   const float* value_params = weights_.data() + model_.value_offset();
   mlp_forward(model_.policy(), policy_params, mb_obs_.data(), m, policy_ws_);
+  model_.spec().mask.apply(mb_obs_.data(), m, policy_ws_.output());  // as the actors sampled
   mlp_forward(model_.value(), value_params, mb_obs_.data(), m, value_ws_);
 
   PpoMinibatch<float> batch;

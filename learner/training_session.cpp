@@ -3,6 +3,8 @@
 #include <cmath>
 #include <cstdio>
 #include <limits>
+#include <stdexcept>
+#include <string>
 
 #include "checkpoint.h"
 #include "config_io.h"
@@ -15,7 +17,15 @@ constexpr std::size_t kEpisodeWindow = 100;
 TrainingSession::TrainingSession(const pb::Config& resolved, int obs_size, int num_actions,
                                  const SessionOptions& options)
     : config_(resolved) {
-  const ModelSpec spec = ModelSpec::from_config(config_.model(), obs_size, num_actions);
+  ModelSpec spec = ModelSpec::from_config(config_.model(), obs_size, num_actions);
+  if (config_.model().action_mask() != pb::ModelConfig::NO_MASK) {
+    spec = ModelSpec::from_config(config_);  // the mask reads the env's observation layout
+    if (spec.obs_size != obs_size || spec.num_actions != num_actions) {
+      throw std::invalid_argument("model.action_mask: " + std::string(mask_mode_name(spec.mask.mode())) +
+                                  " needs the env's observations (size " + std::to_string(spec.obs_size) +
+                                  "), not observations of size " + std::to_string(obs_size));
+    }
+  }
   const PpoParams params = PpoParams::from_config(config_.ppo());
   trainer_ = std::make_unique<Trainer>(spec, params, config_.trainer().seed());
   run_dir_ = std::make_unique<RunDirectory>(options.run_dir, options.resume);

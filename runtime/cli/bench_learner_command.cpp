@@ -106,7 +106,7 @@ Command add_bench_learner_command(CLI::App& bench) {
     config.mutable_ppo()->set_num_epochs(options->epochs);
     const learner::PpoParams params = learner::PpoParams::from_config(config.ppo());
     const learner::ModelSpec spec =
-        learner::ModelSpec::from_config(config.model(), scenario.obs_size(), env::kNumActions);
+        learner::ModelSpec::from_config(config);
     learner::Trainer trainer(spec, params, 1);
     const int m = params.minibatch_size;
     std::printf("model: %d -> [", spec.obs_size);

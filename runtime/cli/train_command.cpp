@@ -92,7 +92,7 @@ int run_local(const TrainOptions& o) {
   learner::TrainingSession session(config, scenario.obs_size(), env::kNumActions, session_options);
 
   const learner::ModelSpec spec =
-      learner::ModelSpec::from_config(config.model(), scenario.obs_size(), env::kNumActions);
+      learner::ModelSpec::from_config(config);
   std::vector<std::unique_ptr<actor::RolloutWorker>> workers;
   for (int i = 0; i < config.actor().num_actors(); ++i) {
     actor::RolloutConfig rc;

@@ -35,7 +35,7 @@ int run_actor(const pb::Config& resolved, const ActorSettings& settings, const s
     throw std::invalid_argument("--actor-id " + std::to_string(settings.actor_id) + ": expected >= 0");
   }
   const env::Scenario scenario = env::Scenario::from_config(resolved.env());
-  const auto spec = learner::ModelSpec::from_config(resolved.model(), scenario.obs_size(), env::kNumActions);
+  const auto spec = learner::ModelSpec::from_config(resolved);
   const std::int64_t num_params = learner::ActorCritic(spec).num_params();
   actor::RolloutConfig rollout;
   rollout.num_envs = settings.num_envs > 0 ? settings.num_envs : resolved.actor().num_envs();

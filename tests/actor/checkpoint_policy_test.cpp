@@ -26,7 +26,7 @@ class CheckpointPolicyTest : public ::testing::Test {
     config_.mutable_model()->add_hidden_sizes(12);
     scenario_ = env::Scenario::from_config(config_.env());
     trainer_ = std::make_unique<learner::Trainer>(
-        learner::ModelSpec::from_config(config_.model(), scenario_.obs_size(), env::kNumActions),
+        learner::ModelSpec::from_config(config_),
         learner::PpoParams{}, 4);
     pb::Checkpoint c;
     *c.mutable_config() = config_;

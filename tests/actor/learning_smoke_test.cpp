@@ -41,7 +41,7 @@ TEST(LearningSmoke, PpoLearnsTheSmallMission) {
   c.set_num_obstacles(1);
   c.set_r_complete(20);
   const env::Scenario scenario = env::Scenario::from_config(c);
-  const learner::ModelSpec spec{scenario.obs_size(), env::kNumActions, {64, 64}, learner::Activation::kTanh};
+  const learner::ModelSpec spec{scenario.obs_size(), env::kNumActions, {64, 64}, learner::Activation::kTanh, {}};
   learner::PpoParams p;
   p.lr = 1e-3;
   p.gamma = 0.99;

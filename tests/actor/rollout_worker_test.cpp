@@ -24,7 +24,7 @@ env::Scenario small_scenario() {
 
 struct WorkerSetup {
   env::Scenario scenario = small_scenario();
-  learner::ModelSpec spec{scenario.obs_size(), env::kNumActions, {16}, learner::Activation::kTanh};
+  learner::ModelSpec spec{scenario.obs_size(), env::kNumActions, {16}, learner::Activation::kTanh, {}};
   learner::ActorCritic model{spec};
   std::vector<float> weights = model.initial_params(3);
 

@@ -6,3 +6,4 @@ swarmrl_add_test(learner_files_test SOURCES checkpoint_test.cpp run_dir_test.cpp
   LIBS swarmrl_learner LABELS unit)
 swarmrl_add_test(train_command_test SOURCES train_command_test.cpp LABELS unit)
 add_dependencies(train_command_test swarmrl)
+swarmrl_add_test(action_mask_test SOURCES action_mask_test.cpp LIBS swarmrl_learner LABELS unit)

@@ -56,7 +56,7 @@ class CheckpointTest : public ::testing::Test {
 
   fs::path dir_;
   pb::Config config_;
-  ModelSpec spec_{10, 4, {8}, Activation::kTanh};
+  ModelSpec spec_{10, 4, {8}, Activation::kTanh, {}};
 };
 
 TEST_F(CheckpointTest, RoundTripRestoresTheTrainer) {

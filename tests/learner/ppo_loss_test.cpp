@@ -18,7 +18,7 @@ namespace {
 // exceed vf_clip_param (so every branch of the loss is exercised).
 struct Fixture {
   static constexpr int kObs = 6, kActions = 4, kBatch = 24;
-  ModelSpec spec{kObs, kActions, {7, 5}, Activation::kTanh};
+  ModelSpec spec{kObs, kActions, {7, 5}, Activation::kTanh, {}};
   ActorCritic model{spec};
   std::vector<double> params, obs, old_logits, old_logp, adv, targets;
   std::vector<std::int32_t> actions;

@@ -39,7 +39,7 @@ TEST(Trainer, OneUpdateMatchesHandComputation) {
   // db = (-1/2, 1/2). Value: dL/dV = (2 e / 2) = (-1, 1): dw = -1*1 + 1*2 = 1,
   // dc = 0. Adam's first step moves each parameter by lr against its gradient
   // sign (0 for a zero gradient).
-  const ModelSpec spec{1, 2, {}, Activation::kTanh};
+  const ModelSpec spec{1, 2, {}, Activation::kTanh, {}};
   Trainer trainer(spec, small_params(), 0);
   const std::int64_t n = trainer.model().num_params();
   ASSERT_EQ(n, 2 + 2 + 1 + 1);
@@ -71,14 +71,14 @@ TEST(Trainer, KlCoefficientGrowsWhenUpdatesOvershoot) {
   p.lr = 0.5;
   p.num_epochs = 10;
   p.kl_coeff = 0.2;
-  Trainer trainer({1, 2, {}, Activation::kTanh}, p, 3);
+  Trainer trainer({1, 2, {}, Activation::kTanh, {}}, p, 3);
   const TrainStats s = trainer.train({two_bandit_pulls()});
   EXPECT_GT(s.kl, 0.02);
   EXPECT_DOUBLE_EQ(s.kl_coeff, 0.30000000000000004);
 }
 
 TEST(Trainer, RejectsMalformedFragments) {
-  Trainer trainer({1, 2, {}, Activation::kTanh}, small_params(), 0);
+  Trainer trainer({1, 2, {}, Activation::kTanh, {}}, small_params(), 0);
   TrajectoryFragment f = two_bandit_pulls();
   f.terminated.back() = 0;  // last segment left open
   EXPECT_THROW(trainer.train({f}), std::invalid_argument);
@@ -111,7 +111,7 @@ struct Sampler {
 
 TEST(Trainer, SolvesATwoArmedBandit) {
   // Arm 1 pays 1, arm 0 pays 0; one-step episodes.
-  const ModelSpec spec{1, 2, {16}, Activation::kTanh};
+  const ModelSpec spec{1, 2, {16}, Activation::kTanh, {}};
   PpoParams p;
   p.lr = 3e-3;
   p.minibatch_size = 64;
@@ -143,7 +143,7 @@ TEST(Trainer, SolvesAShortCorridor) {
   // Cells 0..5, start at 0, actions left/right, reward 1 at cell 5 (terminal),
   // -0.05 per step, truncated after 12 steps (bootstrapped). Optimal: 5 x right.
   constexpr int kCells = 6;
-  const ModelSpec spec{kCells, 2, {32}, Activation::kTanh};
+  const ModelSpec spec{kCells, 2, {32}, Activation::kTanh, {}};
   PpoParams p;
   p.lr = 3e-3;
   p.gamma = 0.95;

@@ -1,0 +1,42 @@
+// Invalid-action masking of the policy (model.action_mask): moves a UAV may
+// not choose, decided from its own observation alone, so the actors, the
+// learner's loss and evaluation all mask the same way without extra data on
+// the wire. A masked move gets a logit of kMaskedLogit: probability 0, and,
+// being a constant, no gradient.
+#pragma once
+
+#include "obs_layout.h"
+
+namespace swarmrl::pb {
+class ModelConfig;
+}
+
+namespace swarmrl::learner {
+
+enum class MaskMode { kNone, kBlockedCells, kShield };
+
+class ActionMask {
+ public:
+  static constexpr float kMaskedLogit = -1e4f;
+
+  ActionMask() = default;
+  ActionMask(MaskMode mode, const env::ObsLayout& layout) : mode_(mode), layout_(layout) {}
+  static ActionMask from_config(const pb::ModelConfig& model, const env::ObsLayout& layout);
+
+  MaskMode mode() const { return mode_; }
+  bool enabled() const { return mode_ != MaskMode::kNone; }
+
+  // Which of the 4 moves are allowed for one observation (bit a = action a).
+  unsigned allowed(const float* obs) const;
+  // Masks `n` samples: obs row per sample (layout.size() floats), logits
+  // column per sample (kNumActions floats each), in place.
+  void apply(const float* obs, int n, float* logits) const;
+
+ private:
+  MaskMode mode_ = MaskMode::kNone;
+  env::ObsLayout layout_;
+};
+
+const char* mask_mode_name(MaskMode mode);  // "NO_MASK" | "BLOCKED_CELLS" | "SHIELD"
+
+}  // namespace swarmrl::learner
