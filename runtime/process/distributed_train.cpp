@@ -14,7 +14,12 @@ std::string self_executable() {
   char buf[4096];
   const ssize_t n = ::readlink("/proc/self/exe", buf, sizeof(buf) - 1);
   if (n <= 0) return "/proc/self/exe";
-  return std::string(buf, static_cast<std::size_t>(n));
+  std::string path(buf, static_cast<std::size_t>(n));
+  // Rebuilt or removed while running: the path names another file or none,
+  // but the running binary stays reachable (and consistent with the children
+  // already started) through /proc/self/exe.
+  if (path.ends_with(" (deleted)")) return "/proc/self/exe";
+  return path;
 }
 
 int run_distributed_training(const DistributedTrainRequest& r, const std::atomic<bool>& stop) {

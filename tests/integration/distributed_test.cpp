@@ -322,6 +322,26 @@ TEST_P(DistributedTest, InterruptedTrainStopsEveryProcess) {
   EXPECT_NE(::kill(learner_pid, 0), 0) << "learner " << learner_pid << " still alive";
 }
 
+// The binary rebuilt (the old file unlinked) while `swarmrl train` runs: the
+// evaluation child after training still starts, from the running binary.
+TEST(DistributedTrain, EvaluatesEvenWhenTheBinaryIsReplacedMidRun) {
+  const auto dir = std::filesystem::temp_directory_path() / ("swarmrl_replaced_" + std::to_string(::getpid()));
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir);
+  const auto copy = dir / "swarmrl_copy";
+  std::filesystem::copy_file(testing::swarmrl_binary(), copy);
+  const std::string vendor = testing::vendors().front();
+  ChildProcess train({"train", "--config", kConfig, "--actors", "1", "--iterations", "0", "--set",
+                      "trainer.time_budget_s=3", "--run", "r", "--runs-dir", dir.string(), "--transport", vendor,
+                      "--domain", std::to_string(testing::test_domain(156, vendor))},
+                     (dir / "train.log").string(), copy.string());
+  ASSERT_TRUE(wait_for_rows((dir / "r" / "progress.csv").string(), 1, 30s)) << train.log();
+  std::filesystem::remove(copy);  // what a rebuild does to the old file
+  ASSERT_EQ(train.wait(60s), 0) << train.log();
+  EXPECT_TRUE(std::filesystem::exists(dir / "r" / "eval" / "report.json")) << train.log();
+  std::filesystem::remove_all(dir);
+}
+
 INSTANTIATE_TEST_SUITE_P(Vendors, DistributedTest, ::testing::ValuesIn(testing::pairings()),
                          [](const auto& info) { return testing::pairing_name(info.param); });
 
