@@ -48,7 +48,8 @@ unsigned ActionMask::allowed(const float* obs) const {
     const int xj = x + static_cast<int>(std::lround(obs[layout_.other_offsets() + 2 * j] * xd));
     const int yj = y + static_cast<int>(std::lround(obs[layout_.other_offsets() + 2 * j + 1] * yd));
     for (int a = 0; a < env::kNumActions; ++a) {
-      if (std::abs(x + env::kActionDx[a] - xj) + std::abs(y + env::kActionDy[a] - yj) == 1) safe &= ~(1u << a);
+      if (std::abs(x + env::kActionDx[a] - xj) + std::abs(y + env::kActionDy[a] - yj) == 1)
+        safe &= ~(1u << a);
     }
   }
   return safe != 0 ? safe : open;

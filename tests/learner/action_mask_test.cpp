@@ -31,7 +31,8 @@ env::Scenario scenario(int width, int height, int uavs, int obstacles) {
 }
 
 // Allowed moves of UAV `uav` in a hand-made state.
-unsigned allowed_in(const env::Scenario& s, const env::EpisodeSetup& setup, int uav, MaskMode mode) {
+unsigned allowed_in(const env::Scenario& s, const env::EpisodeSetup& setup, int uav,
+                    MaskMode mode) {
   env::CoverageEnv e(s);
   std::vector<float> obs(static_cast<std::size_t>(s.num_uavs * s.obs_size()));
   e.reset(setup, obs.data());
@@ -39,7 +40,8 @@ unsigned allowed_in(const env::Scenario& s, const env::EpisodeSetup& setup, int 
   return mask.allowed(obs.data() + uav * s.obs_size());
 }
 
-env::EpisodeSetup setup(std::vector<std::pair<int, int>> starts, std::vector<std::pair<int, int>> obstacles = {}) {
+env::EpisodeSetup setup(std::vector<std::pair<int, int>> starts,
+                        std::vector<std::pair<int, int>> obstacles = {}) {
   env::EpisodeSetup st;
   st.starts = std::move(starts);
   st.obstacles = std::move(obstacles);
@@ -51,7 +53,8 @@ TEST(ObsLayout, PartsAddUpToTheObservationSize) {
   for (int uavs = 1; uavs <= 4; ++uavs) {
     for (const auto& [w, h] : {std::pair{10, 10}, {2, 2}, {7, 3}, {1, 5}}) {
       const env::Scenario s = scenario(w, h, uavs, 0);
-      EXPECT_EQ(env::ObsLayout::of(s).size(), s.obs_size()) << w << "x" << h << " " << uavs << " UAVs";
+      EXPECT_EQ(env::ObsLayout::of(s).size(), s.obs_size())
+          << w << "x" << h << " " << uavs << " UAVs";
     }
   }
 }
@@ -87,7 +90,8 @@ TEST(ObsLayout, PartsAreWhereTheEnvWritesThem) {
         EXPECT_EQ(o[l.surroundings() + a], 1.0f) << "move " << a;
       }
     }
-    for (int k = 0; k < env::kNumActions * env::kHistoryLength; ++k) EXPECT_EQ(o[l.history() + k], 0.0f);
+    for (int k = 0; k < env::kNumActions * env::kHistoryLength; ++k)
+      EXPECT_EQ(o[l.history() + k], 0.0f);
   }
 }
 
@@ -191,15 +195,18 @@ TEST(ActionMask, RandomShieldedPolicyNeverCrashes) {
             if (!(ok >> a & 1u)) continue;
             choices.push_back(a);
             const int tx = x + env::kActionDx[a], ty = y + env::kActionDy[a];
-            if (tx < 0 || ty < 0 || tx >= s.width || ty >= s.height) fell_back = true;
-            else if (e.obstacle(ty * s.width + tx) || e.visits(ty * s.width + tx) >= s.max_visits) fell_back = true;
+            if (tx < 0 || ty < 0 || tx >= s.width || ty >= s.height)
+              fell_back = true;
+            else if (e.obstacle(ty * s.width + tx) || e.visits(ty * s.width + tx) >= s.max_visits)
+              fell_back = true;
             for (int j = 0; j < uavs; ++j) {
               if (j == i || !e.active(j)) continue;
               const auto [xj, yj] = e.position(j);
               if (std::abs(tx - xj) + std::abs(ty - yj) <= 1) fell_back = true;
             }
           }
-          actions[i] = choices[std::uniform_int_distribution<std::size_t>(0, choices.size() - 1)(rng)];
+          actions[i] =
+              choices[std::uniform_int_distribution<std::size_t>(0, choices.size() - 1)(rng)];
         }
         fallbacks += fell_back;
         e.step(actions, obs.data(), nullptr);

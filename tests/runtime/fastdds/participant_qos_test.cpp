@@ -34,7 +34,8 @@ bool all_loopback(const LocatorList_t& list) {
 
 void expect_loopback_only(const dds::DomainParticipantQos& qos) {
   const auto& transports = qos.transport();
-  EXPECT_FALSE(transports.use_builtin_transports) << "built-in transports listen on every interface";
+  EXPECT_FALSE(transports.use_builtin_transports)
+      << "built-in transports listen on every interface";
   int udp = 0;
   for (const auto& descriptor : transports.user_transports) {
     if (auto d = std::dynamic_pointer_cast<UDPv4TransportDescriptor>(descriptor)) {
@@ -53,11 +54,13 @@ void expect_loopback_only(const dds::DomainParticipantQos& qos) {
   EXPECT_TRUE(all_loopback(builtin.initialPeersList));
 }
 
-TEST(FastddsParticipantQos, LoopbackOnlyWithBuiltInTransports) { expect_loopback_only(participant_qos(options(true))); }
+TEST(FastddsParticipantQos, LoopbackOnlyWithBuiltInTransports) {
+  expect_loopback_only(participant_qos(options(true)));
+}
 
 TEST(FastddsParticipantQos, LoopbackOnlyAlsoRestrictsTheDeployProfile) {
-  expect_loopback_only(
-      participant_qos(options(true, std::string(SWARMRL_SOURCE_DIR) + "/deploy/fastdds_profiles.xml")));
+  expect_loopback_only(participant_qos(
+      options(true, std::string(SWARMRL_SOURCE_DIR) + "/deploy/fastdds_profiles.xml")));
 }
 
 TEST(FastddsParticipantQos, WithoutLoopbackOnlyDiscoveryStaysMulticast) {
