@@ -1,5 +1,7 @@
 #include "coverage_env.h"
 
+#include "obs_layout.h"
+
 #include <algorithm>
 #include <cmath>
 #include <cstring>
@@ -52,9 +54,9 @@ CoverageEnv::CoverageEnv(const Scenario& scenario)
   const int mv = scenario_.max_visits;
   map_value_.resize(mv + 1);
   for (int c = 0; c <= mv; ++c) map_value_[c] = static_cast<float>(static_cast<double>(c) / mv);
-  // A dimension of 1 divides by 1, not 0.
   const int w = scenario_.width, h = scenario_.height;
-  const double dx = std::max(w - 1, 1), dy = std::max(h - 1, 1);
+  const ObsLayout layout = ObsLayout::of(scenario_);
+  const double dx = layout.x_divisor(), dy = layout.y_divisor();
   pos_x_.resize(w);
   pos_y_.resize(h);
   for (int x = 0; x < w; ++x) pos_x_[x] = static_cast<float>(x / dx);

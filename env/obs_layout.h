@@ -14,7 +14,7 @@ struct ObsLayout {
 
   static ObsLayout of(const Scenario& s) { return ObsLayout{s.width, s.height, s.num_uavs}; }
 
-  int map() const { return 0; }
+  // The map comes first (index 0), then:
   int own_position() const { return width * height; }
   int other_offsets() const { return own_position() + 2; }
   int closest_unvisited() const { return other_offsets() + 2 * (num_uavs - 1); }
@@ -25,7 +25,8 @@ struct ObsLayout {
   int other_active() const { return other_conditions() + num_uavs - 1; }
   int wind() const { return other_active() + num_uavs - 1; }
   int size() const { return wind() + 2; }
-  // Divisors of the normalised positions and offsets (1 for a 1-wide grid).
+  // Divisors of the normalised positions and offsets: a dimension of 1
+  // divides by 1, not 0.
   int x_divisor() const { return width > 1 ? width - 1 : 1; }
   int y_divisor() const { return height > 1 ? height - 1 : 1; }
 };
