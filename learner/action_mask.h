@@ -24,7 +24,6 @@ class ActionMask {
   static ActionMask from_config(const pb::ModelConfig& model, const env::ObsLayout& layout);
 
   MaskMode mode() const { return mode_; }
-  bool enabled() const { return mode_ != MaskMode::kNone; }
 
   // Which of the 4 moves are allowed for one observation (bit a = action a).
   unsigned allowed(const float* obs) const;

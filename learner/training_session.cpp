@@ -8,6 +8,7 @@
 
 #include "checkpoint.h"
 #include "config_io.h"
+#include "scenario.h"
 
 namespace swarmrl::learner {
 namespace {
@@ -19,10 +20,12 @@ TrainingSession::TrainingSession(const pb::Config& resolved, int obs_size, int n
     : config_(resolved) {
   ModelSpec spec = ModelSpec::from_config(config_.model(), obs_size, num_actions);
   if (config_.model().action_mask() != pb::ModelConfig::NO_MASK) {
-    spec = ModelSpec::from_config(config_);  // the mask reads the env's observation layout
-    if (spec.obs_size != obs_size || spec.num_actions != num_actions) {
+    // The mask reads the env's observation layout.
+    const env::ObsLayout layout = env::ObsLayout::of(env::Scenario::from_config(config_.env()));
+    spec.mask = ActionMask::from_config(config_.model(), layout);
+    if (layout.size() != obs_size) {
       throw std::invalid_argument("model.action_mask: " + std::string(mask_mode_name(spec.mask.mode())) +
-                                  " needs the env's observations (size " + std::to_string(spec.obs_size) +
+                                  " needs the env's observations (size " + std::to_string(layout.size()) +
                                   "), not observations of size " + std::to_string(obs_size));
     }
   }
