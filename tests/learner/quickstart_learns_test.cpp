@@ -10,10 +10,10 @@
 
 #include <filesystem>
 #include <numeric>
-#include <sstream>
 #include <string>
 #include <vector>
 
+#include "progress_csv.h"
 #include "swarmrl_binary.h"
 
 namespace {
@@ -29,26 +29,10 @@ TEST(QuickstartLearns, FullCoverageAfterSixtyIterations) {
       " --iterations 60 --set trainer.time_budget_s=0"
       " --set trainer.eval_episodes=10 --seed 1");
   ASSERT_EQ(r.exit_code, 0) << r.output;
-  std::istringstream csv(swarmrl::testing::slurp(root / "q" / "progress.csv"));
-  std::string line;
-  std::getline(csv, line);
-  int column = -1;
-  {
-    std::istringstream header(line);
-    std::string name;
-    for (int i = 0; std::getline(header, name, ','); ++i) {
-      if (name == "full_coverage_rate") column = i;
-    }
-  }
-  ASSERT_GE(column, 0) << line;
+  const auto csv = swarmrl::testing::read_progress((root / "q" / "progress.csv").string());
+  ASSERT_GE(csv.column("full_coverage_rate"), 0);
   std::vector<double> coverage;
-  while (std::getline(csv, line)) {
-    std::istringstream row(line);
-    std::string cell;
-    for (int i = 0; std::getline(row, cell, ','); ++i) {
-      if (i == column) coverage.push_back(std::stod(cell));
-    }
-  }
+  for (std::size_t i = 0; i < csv.rows.size(); ++i) coverage.push_back(csv.at(i, "full_coverage_rate"));
   ASSERT_EQ(coverage.size(), 60u);
   const double late = std::accumulate(coverage.end() - 10, coverage.end(), 0.0) / 10;
   EXPECT_GE(late, 0.85) << "full-coverage rate over the last 10 iterations: " << late;
