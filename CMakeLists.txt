@@ -24,6 +24,7 @@ find_package(CLI11 REQUIRED)
 find_package(spdlog REQUIRED)
 find_package(nlohmann_json 3.11 REQUIRED)
 find_package(Threads REQUIRED)
+find_package(OpenSSL 3 REQUIRED)  # DDS-Security files (runtime/security)
 find_package(GTest REQUIRED)
 find_package(benchmark REQUIRED)
 if(SWARMRL_WITH_FASTDDS)
@@ -33,6 +34,13 @@ endif()
 if(SWARMRL_WITH_CYCLONEDDS)
   find_package(CycloneDDS 0.10 REQUIRED)
 endif()
+
+# Every project include is path-qualified from the source root
+# (#include "env/scenario.h") or, for generated headers, the build root
+# (#include "idl/swarmrl.pb.h"). What a folder keeps private sits in its
+# internal/ subfolder; tests/architecture checks the include lines.
+add_library(swarmrl_include INTERFACE)
+target_include_directories(swarmrl_include INTERFACE ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR})
 
 # Warnings for the project's own targets (not for generated code).
 add_library(swarmrl_warnings INTERFACE)
@@ -52,5 +60,6 @@ add_subdirectory(env)
 add_subdirectory(learner)
 add_subdirectory(actor)
 add_subdirectory(runtime)
+add_subdirectory(app)
 add_subdirectory(bench)
 add_subdirectory(tests)

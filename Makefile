@@ -4,29 +4,51 @@ PRESET ?= release
 BUILD := build/$(PRESET)
 SWARMRL := $(BUILD)/bin/swarmrl
 
-.PHONY: all bootstrap deploy-tools build train test test-asan clean
+.PHONY: all bootstrap deploy-tools configure build build-cli train train-dynamic test test-asan clean
 
 all: build
 
 bootstrap:
 	@bash deploy/bootstrap.sh
 
-build: bootstrap
+configure: bootstrap
 	@test -f $(BUILD)/build.ninja || cmake --preset $(PRESET)
+
+# Everything: the swarmrl binary, the benchmarks and every test program.
+build: configure
 	cmake --build --preset $(PRESET)
 
+# Only what `make train` runs: the swarmrl binary.
+build-cli: configure
+	cmake --build --preset $(PRESET) --target swarmrl
+
 # The main job: train configs/quickstart.pbtxt (10 minutes of wall time), then
-# evaluate the best checkpoint and both baselines over 100 missions and draw
+# evaluate the best checkpoint and the three baselines over 100 missions and draw
 # the figures: runs/quickstart/report.md and runs/quickstart/figures/.
 RUN ?= quickstart
 # A learner and 2 actor processes over Fast DDS, kept on this host's loopback.
 # A previous runs/quickstart is kept, renamed with its time, never deleted.
-train: build
-	@if [ -d runs/$(RUN) ]; then old=runs/$(RUN).$$(date +%Y%m%d-%H%M%S); \
-	  mv runs/$(RUN) $$old; echo "previous run kept as $$old"; fi
-	$(SWARMRL) train --config configs/quickstart.pbtxt --actors 2 --run $(RUN) \
-	  --set transport.loopback_only=true
-	$(SWARMRL) report --run runs/$(RUN)
+# $(call train_and_report,CONFIG,RUN,EXTRA TRAIN FLAGS)
+define train_and_report
+	@if [ -d runs/$(2) ]; then old=runs/$(2).$$(date +%Y%m%d-%H%M%S); \
+	  mv runs/$(2) $$old; echo "previous run kept as $$old"; fi
+	$(SWARMRL) train --config $(1) --actors 2 --run $(2) \
+	  --set transport.loopback_only=true $(3)
+	$(SWARMRL) report --run runs/$(2)
+endef
+
+train: build-cli
+	$(call train_and_report,configs/quickstart.pbtxt,$(RUN))
+
+# The paper's mission with wear, wear-out, sudden failures and wind shifts
+# (configs/dynamic.pbtxt's rules, configs/dynamic_train.pbtxt's rewards and
+# learner), 20 minutes of training the same way, then the same
+# report plus condition over the mission, availability and failure rates and
+# a rendered mission with a failure: runs/dynamic/report.md (RUN=NAME on the
+# command line names it otherwise).
+train-dynamic: RUN = dynamic
+train-dynamic: build-cli
+	$(call train_and_report,configs/dynamic_train.pbtxt,$(RUN),--time-budget 1200)
 
 # The system tests (tests/system: network namespaces, containers) need podman
 # and a local debian:bookworm base image: deploy/podman-setup.sh.

@@ -2,5 +2,5 @@
 # fragments; and a checkpoint as an env::Policy. Depends on env/ and the model
 # of learner/.
 add_library(swarmrl_actor STATIC checkpoint_policy.cpp rollout_worker.cpp)
-target_include_directories(swarmrl_actor PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(swarmrl_actor PUBLIC swarmrl_include)
 target_link_libraries(swarmrl_actor PUBLIC swarmrl_learner swarmrl_env PRIVATE swarmrl_warnings)

@@ -1,10 +1,10 @@
-#include "checkpoint_policy.h"
+#include "actor/checkpoint_policy.h"
 
 #include <stdexcept>
 
-#include "categorical.h"
-#include "checkpoint.h"
-#include "coverage_env.h"
+#include "env/coverage_env.h"
+#include "learner/categorical.h"
+#include "learner/checkpoint.h"
 
 namespace swarmrl::actor {
 namespace {
@@ -31,7 +31,7 @@ CheckpointPolicy::CheckpointPolicy(const std::string& path, const env::Scenario&
     : checkpoint_(load_for(path, scenario)),
       model_(spec_of(checkpoint_), scenario.num_uavs),
       deterministic_(deterministic),
-      rng_(learner::derive_seed(seed, 0xC4E7)) {
+      rng_(env::derive_seed(seed, 0xC4E7)) {
   model_.set_weights(checkpoint_.weights().data(), checkpoint_.weights_size(), checkpoint_.policy_version());
 }
 
@@ -39,18 +39,20 @@ void CheckpointPolicy::act(const env::CoverageEnv& env, const float* obs, std::i
   const int n = env.num_uavs();
   const int k = env::kNumActions;
   model_.evaluate_policy(obs, n);
+  for (int i = 0; i < n; ++i) actions[i] = env.active(i) ? choose(model_.logits() + i * k) : 0;
+}
+
+std::int32_t CheckpointPolicy::act_one(const float* obs, int num_uavs, int uav) {
+  model_.evaluate_policy(obs, num_uavs);
+  return choose(model_.logits() + uav * env::kNumActions);
+}
+
+std::int32_t CheckpointPolicy::choose(const float* logits) {
+  const int k = env::kNumActions;
+  if (deterministic_) return learner::greedy_action(logits, k);
   float log_probs[env::kNumActions];
-  for (int i = 0; i < n; ++i) {
-    const float* logits = model_.logits() + i * k;
-    if (!env.active(i)) {
-      actions[i] = 0;
-    } else if (deterministic_) {
-      actions[i] = learner::greedy_action(logits, k);
-    } else {
-      learner::log_softmax(logits, k, log_probs);
-      actions[i] = learner::sample_action(log_probs, k, rng_);
-    }
-  }
+  learner::log_softmax(logits, k, log_probs);
+  return learner::sample_action(log_probs, k, rng_);
 }
 
 }  // namespace swarmrl::actor

@@ -7,11 +7,11 @@
 #include <string>
 #include <vector>
 
-#include "actor_critic.h"
-#include "policy.h"
-#include "random.h"
-#include "scenario.h"
-#include "swarmrl.pb.h"
+#include "env/policy.h"
+#include "env/rng.h"
+#include "env/scenario.h"
+#include "idl/swarmrl.pb.h"
+#include "learner/actor_critic.h"
 
 namespace swarmrl::actor {
 
@@ -23,14 +23,22 @@ class CheckpointPolicy final : public env::Policy {
                    std::uint64_t seed);
 
   void act(const env::CoverageEnv& env, const float* obs, std::int32_t* actions) override;
+  // The action of UAV `uav` alone (a fielded UAV, `swarmrl uav`): `obs` holds
+  // num_uavs rows like act()'s, of which only row `uav` is read for the
+  // answer. The forward pass runs on all rows, as act()'s does, so that UAV
+  // `uav`'s logits are computed exactly as in a rollout (a one-column product
+  // takes another kernel, whose float sums may differ in the last bit).
+  std::int32_t act_one(const float* obs, int num_uavs, int uav);
 
   const pb::Checkpoint& checkpoint() const { return checkpoint_; }
 
  private:
+  std::int32_t choose(const float* logits);  // greedy or sampled
+
   pb::Checkpoint checkpoint_;
   learner::InferenceModel model_;
   bool deterministic_;
-  learner::Rng rng_;
+  env::Rng rng_;
 };
 
 }  // namespace swarmrl::actor

@@ -1,9 +1,9 @@
-#include "rollout_worker.h"
+#include "actor/rollout_worker.h"
 
 #include <algorithm>
 #include <cstring>
 
-#include "categorical.h"
+#include "learner/categorical.h"
 
 namespace swarmrl::actor {
 
@@ -14,7 +14,7 @@ RolloutWorker::RolloutWorker(const env::Scenario& scenario, const learner::Model
       batch_(std::make_unique<env::EnvBatch>(scenario, config.num_envs, config.seed,
                                              static_cast<std::uint64_t>(config.actor_id))),
       model_(spec, config.num_envs * scenario.num_uavs),
-      rng_(learner::derive_seed(config.seed, static_cast<std::uint64_t>(config.actor_id), 0xAC7)) {
+      rng_(env::derive_seed(config.seed, static_cast<std::uint64_t>(config.actor_id), 0xAC7)) {
   const std::size_t n = static_cast<std::size_t>(config.fragment_length) * batch_->num_agents();
   const std::size_t d = batch_->obs_size();
   const std::size_t k = spec.num_actions;
@@ -42,7 +42,7 @@ void RolloutWorker::set_weights(const float* weights, std::int64_t count, std::i
 
 void RolloutWorker::restart_envs(std::uint64_t epoch) {
   batch_ = std::make_unique<env::EnvBatch>(scenario_, config_.num_envs,
-                                           learner::derive_seed(config_.seed, 0xE90C, epoch),
+                                           env::derive_seed(config_.seed, 0xE90C, epoch),
                                            static_cast<std::uint64_t>(config_.actor_id));
 }
 
@@ -88,6 +88,12 @@ void RolloutWorker::sample(learner::TrajectoryFragment& out) {
     std::memcpy(terminated_.data() + row, batch.terminated(), agents);
     std::memcpy(truncated_.data() + row, batch.truncated(), agents);
     std::fill_n(bootstrap_.data() + row, agents, 0.0f);
+    if (config_.max_steps_terminal) {
+      for (int a = 0; a < agents; ++a) {
+        terminated_[row + a] |= truncated_[row + a];
+        truncated_[row + a] = 0;
+      }
+    }
 
     // MAX_STEPS: bootstrap from V(final observation), one batched pass.
     gather_index_.clear();

@@ -12,11 +12,11 @@
 #include <memory>
 #include <vector>
 
-#include "actor_critic.h"
-#include "env_batch.h"
-#include "fragment.h"
-#include "random.h"
-#include "scenario.h"
+#include "env/env_batch.h"
+#include "env/rng.h"
+#include "env/scenario.h"
+#include "learner/actor_critic.h"
+#include "learner/fragment.h"
 
 namespace swarmrl::actor {
 
@@ -25,6 +25,9 @@ struct RolloutConfig {
   int fragment_length = 50;
   std::uint64_t seed = 0;
   int actor_id = 0;
+  // MAX_STEPS ends a segment as a terminal (no bootstrap) instead of a
+  // truncation (ppo.max_steps_end TERMINAL, RLlib 1.x).
+  bool max_steps_terminal = false;
 };
 
 class RolloutWorker {
@@ -45,8 +48,8 @@ class RolloutWorker {
   // seeds derive from (seed, actor id) with `epoch` mixed into the seed.
   void restart_envs(std::uint64_t epoch);
 
-  const learner::Rng& rng() const { return rng_; }
-  void set_rng_state(const learner::Rng::State& state) { rng_.set_state(state); }
+  const env::Rng& rng() const { return rng_; }
+  void set_rng_state(const env::Rng::State& state) { rng_.set_state(state); }
   int num_agents() const { return batch_->num_agents(); }
   int transitions_per_fragment_max() const { return config_.fragment_length * batch_->num_agents(); }
   const RolloutConfig& config() const { return config_; }
@@ -57,7 +60,7 @@ class RolloutWorker {
   RolloutConfig config_;
   std::unique_ptr<env::EnvBatch> batch_;
   learner::InferenceModel model_;
-  learner::Rng rng_;
+  env::Rng rng_;
   std::int64_t sequence_ = 0;
 
   // Step-major buffers of one fragment: [t * num_agents + agent].

@@ -4,10 +4,10 @@
 
 #include <vector>
 
-#include "coverage_env.h"
-#include "env_batch.h"
-#include "random_policy.h"
-#include "rng.h"
+#include "env/coverage_env.h"
+#include "env/env_batch.h"
+#include "env/random_policy.h"
+#include "env/rng.h"
 
 namespace {
 

@@ -6,10 +6,10 @@
 
 #include <vector>
 
-#include "actor_critic.h"
-#include "mlp.h"
-#include "random.h"
-#include "trainer.h"
+#include "env/rng.h"
+#include "learner/actor_critic.h"
+#include "learner/mlp.h"
+#include "learner/trainer.h"
 
 namespace swarmrl::learner {
 namespace {
@@ -17,9 +17,9 @@ namespace {
 constexpr int kObs = 135;  // paper scenario
 
 std::vector<float> random_input(int n, std::uint64_t seed) {
-  Rng rng(seed);
+  env::Rng rng(seed);
   std::vector<float> x(static_cast<std::size_t>(n) * kObs);
-  for (auto& v : x) v = rng.uniform_float();
+  for (auto& v : x) v = rng.uniform01_float();
   return x;
 }
 
@@ -27,7 +27,7 @@ void BM_MlpForward(benchmark::State& state) {
   const int batch = static_cast<int>(state.range(0));
   const Mlp mlp(kObs, {256, 256}, 4, Activation::kTanh);
   std::vector<float> params(mlp.num_params());
-  Rng rng(1);
+  env::Rng rng(1);
   mlp.init(params.data(), rng, 1.0f, 0.01f);
   const auto x = random_input(batch, 2);
   MlpWorkspace<float> ws(mlp, batch);
@@ -45,7 +45,7 @@ void BM_MlpForwardBackward(benchmark::State& state) {
   const int batch = static_cast<int>(state.range(0));
   const Mlp mlp(kObs, {256, 256}, 4, Activation::kTanh);
   std::vector<float> params(mlp.num_params()), grad(mlp.num_params());
-  Rng rng(1);
+  env::Rng rng(1);
   mlp.init(params.data(), rng, 1.0f, 0.01f);
   const auto x = random_input(batch, 2);
   std::vector<float> d_out(static_cast<std::size_t>(batch) * 4, 0.01f);

@@ -22,7 +22,7 @@
 #include <thread>
 #include <vector>
 
-#include "transport.h"
+#include "runtime/transport/transport.h"
 
 namespace {
 

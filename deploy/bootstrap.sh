@@ -13,8 +13,11 @@ packages=(
   # numerics, schema, command line, logs, JSON, figures
   libeigen3-dev libprotobuf-dev protobuf-compiler libcli11-dev libspdlog-dev nlohmann-json3-dev
   gnuplot-nox
-  # tests and benchmarks; iproute2 for the multi-host tests in network namespaces
-  libgtest-dev libgmock-dev libbenchmark-dev iproute2
+  # DDS-Security files (swarmrl security); openssl: a test's expired certificate
+  libssl-dev openssl
+  # tests and benchmarks; iproute2 for the multi-host tests in network namespaces;
+  # time (GNU time) for the CPU use in bench/sync_vs_async.sh
+  libgtest-dev libgmock-dev libbenchmark-dev iproute2 time
 )
 
 # Only with --deploy: containers without a Docker engine (deploy/podman-setup.sh).

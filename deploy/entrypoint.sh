@@ -4,8 +4,13 @@
 #   actor [ARGS]      swarmrl actor   --config ... --run ... --actor-id $SWARMRL_ACTOR_ID
 #                     (unset or "auto": the lowest free id, claimed in the runs volume)
 #   discovery [ARGS]  fastdds discovery -i 0 -l 0.0.0.0 -p 11811 (Fast DDS Discovery Server)
+#   mission [ARGS]    swarmrl mission --config ... --mission $SWARMRL_MISSION --episodes $SWARMRL_EPISODES
+#                     --seed $SWARMRL_SEED --log $SWARMRL_RUNS_DIR/$SWARMRL_MISSION/mission.jsonl
+#                     (a fielded mission waiting for UAVs started elsewhere: the uav containers)
+#   uav [ARGS]        swarmrl uav --config ... --mission ... --id $SWARMRL_UAV_ID --checkpoint $SWARMRL_CHECKPOINT
+#                     (SWARMRL_DETERMINISTIC=1: --deterministic for mission and uav)
 #   anything else     swarmrl ARGS (e.g. monitor, train, --help)
-# SWARMRL_ARGS: more arguments for learner and actor, split at spaces
+# SWARMRL_ARGS: more arguments for learner, actor, mission and uav, split at spaces
 #   (e.g. --set transport.profile="/etc/swarmrl/fastdds_loopback.xml").
 # ROS_DISCOVERY_SERVER, FASTDDS_DEFAULT_PROFILES_FILE, CYCLONEDDS_URI,
 # SWARMRL_DOMAIN_ID and SWARMRL_TRANSPORT pass through to swarmrl unchanged.
@@ -13,7 +18,8 @@ set -euo pipefail
 
 # compose passes unset variables as empty ones; the DDS vendors read an empty
 # ROS_DISCOVERY_SERVER or CYCLONEDDS_URI as a (bad) setting, so drop them.
-for var in ROS_DISCOVERY_SERVER FASTDDS_DEFAULT_PROFILES_FILE CYCLONEDDS_URI SWARMRL_DOMAIN_ID SWARMRL_TRANSPORT; do
+for var in ROS_DISCOVERY_SERVER FASTDDS_DEFAULT_PROFILES_FILE CYCLONEDDS_URI SWARMRL_DOMAIN_ID SWARMRL_TRANSPORT \
+  SWARMRL_SECURITY_DIR; do
   if [ -z "${!var:-}" ]; then unset "$var"; fi
 done
 
@@ -59,6 +65,18 @@ case "$role" in
     [ "$id" = auto ] && id=$(claim_actor_id)
     echo "swarmrl-entrypoint: actor id $id" >&2
     exec swarmrl actor --config "$config" --run "$run" --actor-id "$id" "${extra[@]}" "$@" ;;
+  mission)
+    mission=${SWARMRL_MISSION:-mission}
+    mkdir -p "$runs_dir/$mission"
+    [ "${SWARMRL_DETERMINISTIC:-0}" = 1 ] && extra+=(--deterministic)
+    exec swarmrl mission --config "$config" --mission "$mission" --episodes "${SWARMRL_EPISODES:-1}" \
+      --seed "${SWARMRL_SEED:-0}" --log "$runs_dir/$mission/mission.jsonl" "${extra[@]}" "$@" ;;
+  uav)
+    [ -n "${SWARMRL_UAV_ID:-}" ] || { echo "swarmrl-entrypoint: uav needs SWARMRL_UAV_ID (0, 1, ...)" >&2; exit 2; }
+    [ "${SWARMRL_DETERMINISTIC:-0}" = 1 ] && extra+=(--deterministic)
+    exec swarmrl uav --config "$config" --mission "${SWARMRL_MISSION:-mission}" --id "$SWARMRL_UAV_ID" \
+      --seed "${SWARMRL_SEED:-0}" --checkpoint "${SWARMRL_CHECKPOINT:-/etc/swarmrl/checkpoint/best.ckpt}" \
+      "${extra[@]}" "$@" ;;
   discovery)
     if [ $# -eq 0 ]; then set -- -i 0 -l 0.0.0.0 -p "${SWARMRL_DISCOVERY_PORT:-11811}"; fi
     exec fastdds discovery "$@" ;;

@@ -10,8 +10,10 @@ add_library(swarmrl_env STATIC
   layout.cpp
   random_policy.cpp
   region_partition.cpp
+  replan_planner.cpp
+  replan_policy.cpp
   rollout.cpp
   scenario.cpp
 )
-target_include_directories(swarmrl_env PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(swarmrl_env PUBLIC swarmrl_include)
 target_link_libraries(swarmrl_env PUBLIC swarmrl_proto PRIVATE nlohmann_json::nlohmann_json swarmrl_warnings swarmrl_optimize)

@@ -1,9 +1,9 @@
-#include "baseline_policy.h"
+#include "env/baseline_policy.h"
 
 #include <cmath>
 #include <cstdlib>
 
-#include "region_partition.h"
+#include "env/region_partition.h"
 
 namespace swarmrl::env {
 

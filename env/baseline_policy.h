@@ -10,8 +10,8 @@
 
 #include <vector>
 
-#include "lane_planner.h"
-#include "policy.h"
+#include "env/lane_planner.h"
+#include "env/policy.h"
 
 namespace swarmrl::env {
 

@@ -1,6 +1,6 @@
-#include "coverage_env.h"
+#include "env/coverage_env.h"
 
-#include "obs_layout.h"
+#include "env/obs_layout.h"
 
 #include <algorithm>
 #include <cmath>
@@ -11,24 +11,15 @@
 
 namespace swarmrl::env {
 
+// Names as the episode log and the reports spell them, in enum order.
 const char* end_reason_name(EndReason reason) {
-  switch (reason) {
-    case EndReason::None: return "NONE";
-    case EndReason::Complete: return "COMPLETE";
-    case EndReason::Inefficient: return "INEFFICIENT";
-    case EndReason::AllCrashed: return "ALL_CRASHED";
-    case EndReason::MaxSteps: return "MAX_STEPS";
-  }
-  return "NONE";
+  static constexpr const char* kNames[] = {"NONE", "COMPLETE", "INEFFICIENT", "ALL_CRASHED", "MAX_STEPS"};
+  return kNames[static_cast<int>(reason)];
 }
 
 const char* load_class_name(LoadClass load) {
-  switch (load) {
-    case LoadClass::Head: return "HEAD";
-    case LoadClass::Cross: return "CROSS";
-    case LoadClass::Tail: return "TAIL";
-  }
-  return "CROSS";
+  static constexpr const char* kNames[] = {"HEAD", "CROSS", "TAIL"};
+  return kNames[static_cast<int>(load)];
 }
 
 CoverageEnv::CoverageEnv(const Scenario& scenario)
@@ -81,21 +72,62 @@ void CoverageEnv::reset(std::uint64_t seed, float* obs) {
   std::copy(sampler_.obstacle().begin(), sampler_.obstacle().end(), obstacle_.begin());
   for (int i = 0; i < s.num_uavs; ++i) start_[i] = sampler_.start()[i];
 
-  // 3. Conditions, uniform in [condition_min, condition_max], 2 decimals.
+  // 3. Conditions, uniform in [condition_min, condition_max], 2 decimals
+  // (kept in whole hundredths).
   for (int i = 0; i < s.num_uavs; ++i) {
     const double c = rng_.uniform(s.condition_min, s.condition_max);
-    condition_[i] = std::round(c * 100.0) / 100.0;
+    condition_h_[i] = static_cast<int>(std::round(c * 100.0));
   }
 
-  // 4. Wind: a unit vector where the air moves to.
-  if (s.wind == WindMode::Cardinal) {
-    const auto k = rng_.uniform_int(4);
-    set_wind({static_cast<double>(kActionDx[k]), static_cast<double>(kActionDy[k])});
-  } else {
-    const double angle = 2.0 * std::numbers::pi * rng_.uniform01();
-    set_wind({std::cos(angle), std::sin(angle)});
-  }
+  // 4. Wind.
+  set_wind(draw_wind());
+  // 7. Dynamics: after draws 1-4, so a static config draws what it always did.
+  draw_dynamics();
   begin_episode(obs);
+}
+
+// Reset rule 4 (and the wind shift's new wind): a unit vector where the air
+// moves to, drawn as the `wind` parameter says.
+std::array<double, 2> CoverageEnv::draw_wind() {
+  if (scenario_.wind == WindMode::Cardinal) {
+    const auto k = rng_.uniform_int(4);
+    return {static_cast<double>(kActionDx[k]), static_cast<double>(kActionDy[k])};
+  }
+  const double angle = 2.0 * std::numbers::pi * rng_.uniform01();
+  return {std::cos(angle), std::sin(angle)};
+}
+
+// Reset rule 7 (ENV_SPEC.md "Dynamics"), draws only for the parts that are
+// on, in this order: wear-out thresholds (UAV 0 first), the sudden failure
+// (does it happen, which UAV, which step), the wind shift (does it happen,
+// which step, the new wind, redrawn until it differs from the first).
+void CoverageEnv::draw_dynamics() {
+  const Scenario& s = scenario_;
+  threshold_h_.fill(0);
+  if (s.wearout_on()) {
+    for (int i = 0; i < s.num_uavs; ++i) {
+      const int hi = std::min(s.wearout_max, condition_h_[i]);
+      threshold_h_[i] = static_cast<int>(rng_.uniform_int(static_cast<std::uint64_t>(hi) + 1));
+    }
+  }
+  sudden_failure_.reset();
+  if (s.sudden_failure_on() && rng_.uniform01() < s.sudden_failure_prob) {
+    SuddenFailure f;
+    f.uav = static_cast<int>(rng_.uniform_int(static_cast<std::uint64_t>(s.num_uavs)));
+    f.step = 1 + static_cast<int>(
+                     rng_.uniform_int(static_cast<std::uint64_t>(s.sudden_failure_last_step)));
+    sudden_failure_ = f;
+  }
+  wind_shift_.reset();
+  if (s.wind_shift_on() && rng_.uniform01() < s.wind_shift_prob) {
+    WindShift shift;
+    shift.step =
+        1 + static_cast<int>(rng_.uniform_int(static_cast<std::uint64_t>(s.wind_shift_last_step)));
+    do {
+      shift.wind = draw_wind();
+    } while (shift.wind == wind_);
+    wind_shift_ = shift;
+  }
 }
 
 void CoverageEnv::reset(const EpisodeSetup& setup, float* obs) {
@@ -110,9 +142,21 @@ void CoverageEnv::reset(const EpisodeSetup& setup, float* obs) {
     }
     return p.second * s.width + p.first;
   };
-  if (static_cast<int>(setup.obstacles.size()) != s.num_obstacles) bad("expected num_obstacles obstacles");
+  if (static_cast<int>(setup.obstacles.size()) != s.num_obstacles)
+    bad("expected num_obstacles obstacles");
   if (static_cast<int>(setup.starts.size()) != s.num_uavs) bad("expected num_uavs starts");
   if (static_cast<int>(setup.conditions.size()) != s.num_uavs) bad("expected num_uavs conditions");
+  if (!setup.thresholds.empty() && static_cast<int>(setup.thresholds.size()) != s.num_uavs) {
+    bad("expected num_uavs thresholds (or none)");
+  }
+  // Conditions and thresholds are whole hundredths from 0 to 1.
+  const auto hundredths = [&](double value, const char* what) {
+    const double scaled = std::round(value * 100.0);
+    if (!(value >= 0 && value <= 1) || std::abs(scaled - value * 100.0) > 1e-6) {
+      bad(std::string(what) + " " + std::to_string(value) + " is not whole hundredths from 0 to 1");
+    }
+    return static_cast<int>(scaled);
+  };
   std::fill(obstacle_.begin(), obstacle_.end(), 0);
   for (const auto& p : setup.obstacles) {
     const int c = cell_of(p, "obstacle");
@@ -125,10 +169,24 @@ void CoverageEnv::reset(const EpisodeSetup& setup, float* obs) {
     for (int j = 0; j < i; ++j) {
       if (start_[j] == start_[i]) bad("two UAVs share a start cell");
     }
-    condition_[i] = setup.conditions[i];
+    condition_h_[i] = hundredths(setup.conditions[i], "condition");
+    threshold_h_[i] = setup.thresholds.empty() ? 0 : hundredths(setup.thresholds[i], "threshold");
   }
-  const double norm = std::hypot(setup.wind[0], setup.wind[1]);
-  if (!(std::abs(norm - 1.0) < 1e-6)) bad("wind is not a unit vector");
+  const auto unit = [](const std::array<double, 2>& w) {
+    return std::abs(std::hypot(w[0], w[1]) - 1.0) < 1e-6;
+  };
+  if (!unit(setup.wind)) bad("wind is not a unit vector");
+  if (setup.sudden_failure) {
+    const SuddenFailure& f = *setup.sudden_failure;
+    if (f.uav < 0 || f.uav >= s.num_uavs) bad("sudden failure of a UAV that does not exist");
+    if (f.step < 1) bad("sudden failure step must be at least 1");
+  }
+  if (setup.wind_shift) {
+    if (setup.wind_shift->step < 1) bad("wind shift step must be at least 1");
+    if (!unit(setup.wind_shift->wind)) bad("wind shift's wind is not a unit vector");
+  }
+  sudden_failure_ = setup.sudden_failure;
+  wind_shift_ = setup.wind_shift;
   seed_ = 0;
   set_wind(setup.wind);
   begin_episode(obs);
@@ -148,15 +206,9 @@ void CoverageEnv::set_wind(std::array<double, 2> wind) {
 void CoverageEnv::begin_episode(float* obs) {
   const Scenario& s = scenario_;
   free_cells_ = cells_ - s.num_obstacles;
-  // 5. Visit counts: free cells 0, start cells 1. The unvisited list starts
-  // as every cell (copied from templates); obstacles are removed from it.
-  std::fill(count_.begin(), count_.end(), 0);
-  std::fill(base_map_.begin(), base_map_.end(), map_value_[0]);
-  std::copy(all_x_.begin(), all_x_.end(), unvisited_x_.begin());
-  std::copy(all_y_.begin(), all_y_.end(), unvisited_y_.begin());
-  std::copy(all_cells_.begin(), all_cells_.end(), unvisited_cell_.begin());
-  std::copy(all_cells_.begin(), all_cells_.end(), unvisited_slot_.begin());
-  unvisited_size_ = cells_;
+  // 5. Visit counts: free cells 0, start cells 1. Obstacles are removed from
+  // the unvisited list.
+  clear_grid();
   for (int c = 0; c < cells_; ++c) {
     if (obstacle_[c]) {
       base_map_[c] = 1.0f;
@@ -167,12 +219,14 @@ void CoverageEnv::begin_episode(float* obs) {
   for (int i = 0; i < kMaxUavs; ++i) {
     const bool exists = i < s.num_uavs;
     active_[i] = exists;
-    acted_[i] = crashed_[i] = 0;
+    acted_[i] = crashed_[i] = failed_[i] = external_pending_[i] = 0;
+    failure_[i] = FailureCause::None;
     last_action_[i] = -1;
     reward_[i] = uav_return_[i] = 0;
     history_[i].fill(-1);
     if (!exists) continue;
-    condition_f_[i] = static_cast<float>(condition_[i]);
+    start_condition_h_[i] = step_start_condition_h_[i] = condition_h_[i];
+    condition_f_[i] = static_cast<float>(condition(i));
     x_[i] = start_[i] % s.width;
     y_[i] = start_[i] / s.width;
     visit(start_[i]);
@@ -181,6 +235,99 @@ void CoverageEnv::begin_episode(float* obs) {
   steps_ = 0;
   reason_ = EndReason::None;
   if (obs) write_observations(obs);
+}
+
+// The unvisited list starts as every cell (copied from templates).
+void CoverageEnv::clear_grid() {
+  std::fill(count_.begin(), count_.end(), 0);
+  std::fill(base_map_.begin(), base_map_.end(), map_value_[0]);
+  std::copy(all_x_.begin(), all_x_.end(), unvisited_x_.begin());
+  std::copy(all_y_.begin(), all_y_.end(), unvisited_y_.begin());
+  std::copy(all_cells_.begin(), all_cells_.end(), unvisited_cell_.begin());
+  std::copy(all_cells_.begin(), all_cells_.end(), unvisited_slot_.begin());
+  unvisited_size_ = cells_;
+}
+
+void CoverageEnv::field_state(FieldState& out) const {
+  const int n = scenario_.num_uavs;
+  out.steps = steps_;
+  out.visits.resize(cells_);
+  for (int c = 0; c < cells_; ++c)
+    out.visits[c] = obstacle_[c] ? FieldState::kObstacleCell : count_[c];
+  out.x.resize(n);
+  out.y.resize(n);
+  out.active.resize(n);
+  out.conditions.resize(n);
+  out.history.resize(static_cast<std::size_t>(n) * kHistoryLength);
+  for (int i = 0; i < n; ++i) {
+    out.x[i] = x_[i];
+    out.y[i] = y_[i];
+    out.active[i] = active_[i];
+    out.conditions[i] = condition_h_[i];
+    for (int k = 0; k < kHistoryLength; ++k) out.history[i * kHistoryLength + k] = history_[i][k];
+  }
+  out.wind = wind_;
+}
+
+void CoverageEnv::restore_field(const FieldState& f) {
+  const Scenario& s = scenario_;
+  const int n = s.num_uavs;
+  const auto bad = [](const std::string& what) {
+    throw std::invalid_argument("CoverageEnv::restore_field: " + what);
+  };
+  const auto sized = [&](std::size_t size, std::size_t expected, const char* what) {
+    if (size != expected) {
+      bad(std::string(what) + " has " + std::to_string(size) + " entries, expected " +
+          std::to_string(expected));
+    }
+  };
+  sized(f.visits.size(), cells_, "visits");
+  sized(f.x.size(), n, "x");
+  sized(f.y.size(), n, "y");
+  sized(f.active.size(), n, "active");
+  sized(f.conditions.size(), n, "conditions");
+  sized(f.history.size(), static_cast<std::size_t>(n) * kHistoryLength, "history");
+  if (f.steps < 0) bad("negative step count");
+  if (std::abs(std::hypot(f.wind[0], f.wind[1]) - 1.0) > 1e-6) bad("wind is not a unit vector");
+  clear_grid();
+  int obstacles = 0;
+  for (int c = 0; c < cells_; ++c) {
+    const std::int32_t v = f.visits[c];
+    if (v < FieldState::kObstacleCell)
+      bad("visit count " + std::to_string(v) + " of cell " + std::to_string(c));
+    obstacle_[c] = v == FieldState::kObstacleCell;
+    count_[c] = std::max(v, 0);
+    if (obstacle_[c]) {
+      ++obstacles;
+      base_map_[c] = 1.0f;
+      remove_unvisited(c);
+    } else if (v > 0) {
+      base_map_[c] = map_value_[std::min<int>(v, s.max_visits)];
+      remove_unvisited(c);
+    }
+  }
+  free_cells_ = cells_ - obstacles;
+  for (int i = 0; i < n; ++i) {
+    if (f.x[i] < 0 || f.x[i] >= s.width || f.y[i] < 0 || f.y[i] >= s.height) {
+      bad("UAV " + std::to_string(i) + " is outside the grid");
+    }
+    if (f.conditions[i] < 0 || f.conditions[i] > 100)
+      bad("condition of UAV " + std::to_string(i) + " is not 0..100");
+    x_[i] = f.x[i];
+    y_[i] = f.y[i];
+    active_[i] = f.active[i] != 0;
+    condition_h_[i] = f.conditions[i];
+    condition_f_[i] = static_cast<float>(condition(i));
+    for (int k = 0; k < kHistoryLength; ++k) {
+      const std::int32_t a = f.history[i * kHistoryLength + k];
+      if (a < -1 || a >= kNumActions)
+        bad("history entry " + std::to_string(a) + " of UAV " + std::to_string(i));
+      history_[i][k] = static_cast<std::int8_t>(a);
+    }
+  }
+  set_wind(f.wind);
+  steps_ = f.steps;
+  reason_ = EndReason::None;
 }
 
 void CoverageEnv::visit(int cell) {
@@ -206,6 +353,15 @@ StepResult CoverageEnv::step(const std::int32_t* actions, float* obs, float* rew
   }
   const Scenario& s = scenario_;
   const int n = s.num_uavs;
+  for (int i = 0; i < n; ++i) {
+    if (!active_[i] || external_pending_[i]) continue;  // their entries are ignored, not read
+    const std::int32_t a = actions[i];
+    if (a < 0 || a >= kNumActions) {
+      throw std::invalid_argument("CoverageEnv::step: action " + std::to_string(a) + " of UAV " +
+                                  std::to_string(i) + ": expected 0 (N), 1 (E), 2 (S) or 3 (W)");
+    }
+  }
+  apply_external_failures();
 
   // 1. Targets.
   std::array<int, 4> tx{}, ty{};
@@ -214,13 +370,12 @@ StepResult CoverageEnv::step(const std::int32_t* actions, float* obs, float* rew
     crashed_[i] = 0;
     reward_[i] = 0;
     last_action_[i] = -1;
+    step_start_condition_h_[i] = condition_h_[i];
     if (!active_[i]) continue;
     const std::int32_t a = actions[i];
-    if (a < 0 || a >= kNumActions) {
-      throw std::invalid_argument("CoverageEnv::step: action " + std::to_string(a) + " of UAV " +
-                                  std::to_string(i) + ": expected 0 (N), 1 (E), 2 (S) or 3 (W)");
-    }
     last_action_[i] = a;
+    move_energy_cost_[i] = energy_cost_[a];
+    move_load_class_[i] = load_class_[a];
     tx[i] = x_[i] + kActionDx[a];
     ty[i] = y_[i] + kActionDy[a];
   }
@@ -246,18 +401,29 @@ StepResult CoverageEnv::step(const std::int32_t* actions, float* obs, float* rew
   }
   ++steps_;
 
+  // Dynamics, after the moves: wear, then failures. The failed UAVs still
+  // count in A for r_coop (num_flying), not in the end checks.
+  apply_wear();
+  const int num_flying = num_active;
+  num_active -= apply_failures();
+
   // 4-7. Rewards and the end of the episode.
   const int unvisited = unvisited_size_;
   reason_ = decide_end(unvisited, num_active, over_visited);
-  assign_rewards(unvisited, num_active, reason_);
+  assign_rewards(unvisited, num_flying, reason_);
 
-  // 6. Movement histories of the survivors.
+  // 6. Movement histories of the survivors of the crash rule (a UAV that
+  // failed after its move flew that move).
   for (int i = 0; i < n; ++i) {
     if (!acted_[i] || crashed_[i]) continue;
     auto& h = history_[i];
     for (int k = kHistoryLength - 1; k > 0; --k) h[k] = h[k - 1];
     h[0] = static_cast<std::int8_t>(last_action_[i]);
   }
+
+  // Dynamics "Wind shift": step T flew the old wind; the observation after it
+  // and every later step see the new one.
+  if (wind_shift_ && steps_ == wind_shift_->step) set_wind(wind_shift_->wind);
 
   if (rewards) {
     for (int i = 0; i < n; ++i) rewards[i] = static_cast<float>(reward_[i]);
@@ -274,6 +440,74 @@ StepResult CoverageEnv::step(const std::int32_t* actions, float* obs, float* rew
                       reason_ == EndReason::AllCrashed;
   result.truncated = reason_ == EndReason::MaxSteps;
   return result;
+}
+
+void CoverageEnv::fail_externally(int uav) {
+  if (uav < 0 || uav >= scenario_.num_uavs) {
+    throw std::out_of_range("CoverageEnv::fail_externally: UAV " + std::to_string(uav) +
+                            " does not exist; expected 0 to " +
+                            std::to_string(scenario_.num_uavs - 1));
+  }
+  if (done()) throw std::logic_error("CoverageEnv::fail_externally: the episode has ended");
+  if (!active_[uav]) {
+    throw std::logic_error("CoverageEnv::fail_externally: UAV " + std::to_string(uav) +
+                           " is no longer active (crashed or failed)");
+  }
+  external_pending_[uav] = 1;
+}
+
+// ENV_SPEC.md "Dynamics", "External failures": at the start of the step,
+// before rule 1, the UAV becomes inactive for the whole step.
+void CoverageEnv::apply_external_failures() {
+  for (int i = 0; i < scenario_.num_uavs; ++i) {
+    failed_[i] = 0;
+    if (!external_pending_[i]) continue;
+    external_pending_[i] = 0;
+    active_[i] = 0;
+    failed_[i] = 1;
+    failure_[i] = FailureCause::External;
+  }
+}
+
+// ENV_SPEC.md "Dynamics", "Wear": after the move (rule 3), each UAV that
+// moved loses wear_<class> hundredths for the load class of its move, never
+// going below 0.
+void CoverageEnv::apply_wear() {
+  const Scenario& s = scenario_;
+  if (!s.wear_on()) return;
+  for (int i = 0; i < s.num_uavs; ++i) {
+    if (!acted_[i] || crashed_[i]) continue;
+    const LoadClass load = move_load_class_[i];
+    const int wear = load == LoadClass::Head
+                         ? s.wear_head
+                         : (load == LoadClass::Cross ? s.wear_cross : s.wear_tail);
+    condition_h_[i] = std::max(0, condition_h_[i] - wear);
+    condition_f_[i] = static_cast<float>(condition(i));
+  }
+}
+
+// ENV_SPEC.md "Dynamics", "Wear-out failures" then "Sudden failures", after
+// the wear: a UAV that moved fails by wear-out if its condition is now below
+// its threshold; the scheduled UAV fails in step T if it is still active and
+// moved. A failed UAV becomes inactive at once. Returns how many failed.
+int CoverageEnv::apply_failures() {
+  const int n = scenario_.num_uavs;
+  int count = 0;
+  const auto fail = [&](int i, FailureCause cause) {
+    active_[i] = 0;
+    failed_[i] = 1;
+    failure_[i] = cause;
+    ++count;
+  };
+  for (int i = 0; i < n; ++i) {
+    if (acted_[i] && !crashed_[i] && condition_h_[i] < threshold_h_[i])
+      fail(i, FailureCause::Wearout);
+  }
+  if (sudden_failure_ && steps_ == sudden_failure_->step) {
+    const int i = sudden_failure_->uav;
+    if (acted_[i] && !crashed_[i] && active_[i]) fail(i, FailureCause::Sudden);
+  }
+  return count;
 }
 
 // Step rule 2, decided for all UAVs at once from the targets and the positions
@@ -312,8 +546,12 @@ EndReason CoverageEnv::decide_end(int unvisited, int num_active, bool over_visit
 }
 
 // Step rule 5 (and the sparse end rewards of rule 7): U = unvisited free
-// cells after the move, A = active UAVs after the crashes.
-void CoverageEnv::assign_rewards(int unvisited, int num_active, EndReason reason) {
+// cells after the move, A = num_flying = active UAVs after the crashes and
+// before the failures. The usage reward's good/bad test uses the condition
+// at the step's start ("Wear"). A UAV that failed after its move gets its
+// step reward, plus r_wearout for a wear-out; the end rewards of rule 7 go
+// to the still-active UAVs only, so not to it.
+void CoverageEnv::assign_rewards(int unvisited, int num_flying, EndReason reason) {
   const Scenario& s = scenario_;
   const double fail = s.r_fail_base - unvisited;
   for (int i = 0; i < s.num_uavs; ++i) {
@@ -322,17 +560,17 @@ void CoverageEnv::assign_rewards(int unvisited, int num_active, EndReason reason
     if (crashed_[i]) {
       r = fail;
     } else {
-      const int a = last_action_[i];
       r = count_[y_[i] * s.width + x_[i]] == 1 ? s.r_new : s.r_revisit;
-      const bool cross = load_class_[a] == LoadClass::Cross;
-      if (good(i)) {
+      const bool cross = move_load_class_[i] == LoadClass::Cross;
+      if (good_at_step_start(i)) {
         r += cross ? s.r_usage_good_cross : s.r_usage_good_aligned;
       } else {
         r += cross ? s.r_usage_bad_cross : s.r_usage_bad_aligned;
       }
-      if (num_active > 1) r += s.r_coop;
-      if (reason == EndReason::Complete) r += s.r_complete;
-      if (reason == EndReason::Inefficient) r += fail;
+      if (num_flying > 1) r += s.r_coop;
+      if (failure_[i] == FailureCause::Wearout && failed_[i]) r += s.r_wearout;
+      if (active_[i] && reason == EndReason::Complete) r += s.r_complete;
+      if (active_[i] && reason == EndReason::Inefficient) r += fail;
     }
     reward_[i] = r;
     uav_return_[i] += r;
@@ -442,8 +680,7 @@ void CoverageEnv::write_observation(int i, float* o) const {
 }
 
 double CoverageEnv::coverage() const {
-  return free_cells_ == 0 ? 1.0
-                          : static_cast<double>(free_cells_ - unvisited_size_) / free_cells_;
+  return free_cells_ == 0 ? 1.0 : static_cast<double>(free_cells_ - unvisited_size_) / free_cells_;
 }
 
 std::vector<int> CoverageEnv::visit_histogram() const {

@@ -1,27 +1,44 @@
-// The coverage mission of ENV_SPEC.md: reset(seed) and step(actions), writing
+// The coverage mission of docs/environment.md: reset(seed) and step(actions), writing
 // observations straight into caller-owned float buffers. Every rule has one
 // home: reset rules in reset() and LayoutSampler, crashes in
 // resolve_crashes(), end reasons in decide_end(), rewards in
-// assign_rewards(), observations in write_observation().
+// assign_rewards(), observations in write_observation(); the "Dynamics" in
+// draw_dynamics() (reset 7), apply_external_failures(), apply_wear(),
+// apply_failures() and the wind shift at the end of step().
 #pragma once
 
 #include <array>
 #include <cstdint>
+#include <optional>
 #include <utility>
 #include <vector>
 
-#include "layout.h"
-#include "rng.h"
-#include "scenario.h"
+#include "env/field_state.h"
+#include "env/layout.h"
+#include "env/rng.h"
+#include "env/scenario.h"
 
 namespace swarmrl::env {
 
 enum class EndReason { None, Complete, Inefficient, AllCrashed, MaxSteps };
 const char* end_reason_name(EndReason reason);  // "NONE", "COMPLETE", ...
 
-// Load class of a move against the wind (ENV_SPEC.md "Geometry").
+// Load class of a move against the wind (docs/environment.md "Geometry").
 enum class LoadClass { Head, Cross, Tail };
 const char* load_class_name(LoadClass load);  // "HEAD", "CROSS", "TAIL"
+
+// Why a UAV failed (ENV_SPEC.md "Dynamics"); crashes are not failures.
+enum class FailureCause : std::uint8_t { None, Wearout, Sudden, External };
+
+// The dynamics' schedule of a mission (reset rule 7), hidden from the UAVs.
+struct SuddenFailure {
+  int uav = 0;
+  int step = 1;  // T, 1-based
+};
+struct WindShift {
+  int step = 1;                      // T: step T still flies the old wind
+  std::array<double, 2> wind{1, 0};  // the new wind, a unit vector
+};
 
 struct StepResult {
   bool terminated = false;  // COMPLETE, INEFFICIENT or ALL_CRASHED
@@ -38,8 +55,13 @@ constexpr std::array<int, 4> kActionDy = {1, 0, -1, 0};
 struct EpisodeSetup {
   std::vector<std::pair<int, int>> obstacles;  // (x, y)
   std::vector<std::pair<int, int>> starts;     // (x, y) per UAV
-  std::vector<double> conditions;              // per UAV
+  std::vector<double> conditions;              // per UAV, whole hundredths from 0 to 1
   std::array<double, 2> wind{1.0, 0.0};        // unit vector
+  // Dynamics: wear-out thresholds per UAV (whole hundredths; empty: all 0,
+  // never), the sudden failure and the wind shift (none if unset).
+  std::vector<double> thresholds;
+  std::optional<SuddenFailure> sudden_failure;
+  std::optional<WindShift> wind_shift;
 };
 
 class CoverageEnv {
@@ -59,6 +81,16 @@ class CoverageEnv {
   // before the step). Throws std::logic_error once the episode has ended.
   StepResult step(const std::int32_t* actions, float* obs, float* rewards);
 
+  // ENV_SPEC.md "External failures": fails active UAV `uav` from outside (a
+  // lost process or link). It takes effect at the start of the next step():
+  // the UAV is inactive for that whole step (action -1, no move, no reward,
+  // not in A for r_coop) and failed_last_step(uav) is true after it. Throws
+  // std::out_of_range for a bad index, std::logic_error if the episode has
+  // ended or the UAV is no longer active. Calling it twice before the step
+  // is one failure. No draw: the mission stays deterministic.
+  void fail_externally(int uav);
+  bool external_failure_pending(int uav) const { return external_pending_[uav] != 0; }
+
   // The observation of every UAV (also of inactive ones: from its last
   // position) for the current state.
   void write_observations(float* obs) const;
@@ -67,6 +99,14 @@ class CoverageEnv {
   // sets this for speed). Default true: every row is written.
   void set_observe_inactive(bool observe) { observe_inactive_ = observe; }
   void write_observation(int uav, float* obs) const;
+
+  // A fielded mission (env/field_state.h): the observable state, and setting
+  // it on this env so that write_observation() sees what the mission's env
+  // sees. restore_field() throws std::invalid_argument for sizes or values
+  // that do not fit the scenario; it is not an episode start (step() after
+  // it is not supported: rewards and dynamics are not restored).
+  void field_state(FieldState& out) const;
+  void restore_field(const FieldState& field);
 
   const Scenario& scenario() const { return scenario_; }
   int num_uavs() const { return scenario_.num_uavs; }
@@ -77,10 +117,22 @@ class CoverageEnv {
 
   bool active(int i) const { return active_[i] != 0; }
   std::pair<int, int> position(int i) const { return {x_[i], y_[i]}; }
-  std::pair<int, int> start(int i) const { return {start_[i] % scenario_.width, start_[i] / scenario_.width}; }
-  double condition(int i) const { return condition_[i]; }
-  bool good(int i) const { return condition_[i] >= scenario_.good_condition; }
-  std::array<double, 2> wind() const { return wind_; }
+  std::pair<int, int> start(int i) const {
+    return {start_[i] % scenario_.width, start_[i] / scenario_.width};
+  }
+  // Condition now (after the last step's wear), kept in whole hundredths.
+  int condition_hundredths(int i) const { return condition_h_[i]; }
+  double condition(int i) const { return condition_h_[i] / 100.0; }
+  double start_condition(int i) const { return start_condition_h_[i] / 100.0; }  // at reset
+  bool good(int i) const { return condition(i) >= scenario_.good_condition; }
+  std::array<double, 2> wind() const { return wind_; }  // the wind of the next step
+  // The hidden dynamics of this mission (reset rule 7).
+  double threshold(int i) const { return threshold_h_[i] / 100.0; }
+  const std::optional<SuddenFailure>& sudden_failure() const { return sudden_failure_; }
+  const std::optional<WindShift>& wind_shift() const { return wind_shift_; }
+  // Why UAV i failed in this mission (None: it did not fail).
+  FailureCause failure(int i) const { return failure_[i]; }
+  bool failed(int i) const { return failure_[i] != FailureCause::None; }
   int visits(int cell) const { return count_[cell]; }
   bool obstacle(int cell) const { return obstacle_[cell] != 0; }
   int unvisited_cells() const { return unvisited_size_; }
@@ -94,25 +146,45 @@ class CoverageEnv {
   const std::array<std::int8_t, kHistoryLength>& history(int i) const { return history_[i]; }
 
   // About the last step:
-  bool acted_last_step(int i) const { return acted_[i] != 0; }   // active at its start
+  bool acted_last_step(int i) const { return acted_[i] != 0; }  // active at its start
   bool crashed_last_step(int i) const { return crashed_[i] != 0; }
-  int last_action(int i) const { return last_action_[i]; }        // -1 if it did not act
+  // Failed in the last step: by wear-out, suddenly (both after moving) or
+  // externally (at the step's start, without acting).
+  bool failed_last_step(int i) const { return failed_[i] != 0; }
+  // Condition at the start of the last step, and good/bad by it (what the
+  // usage reward of the step used): wear comes after the move.
+  double step_start_condition(int i) const { return step_start_condition_h_[i] / 100.0; }
+  bool good_at_step_start(int i) const {
+    return step_start_condition(i) >= scenario_.good_condition;
+  }
+  // Energy cost and load class of the last step's move under the wind it was
+  // flown in (a wind shift after step T changes energy_cost(), not these).
+  double move_energy_cost(int i) const { return move_energy_cost_[i]; }
+  LoadClass move_load_class(int i) const { return move_load_class_[i]; }
+  int last_action(int i) const { return last_action_[i]; }  // -1 if it did not act
   double last_reward(int i) const { return reward_[i]; }
   double uav_return(int i) const { return uav_return_[i]; }
-  double episode_return() const { return episode_return_; }       // sum over UAVs
+  double episode_return() const { return episode_return_; }  // sum over UAVs
 
-  // Energy cost (1 - cos(angle(wind, move))) / 2 and load class of an action.
+  // Energy cost (1 - cos(angle(wind, move))) / 2 and load class of an action
+  // under the current wind.
   double energy_cost(int action) const { return energy_cost_[action]; }
   LoadClass load_class(int action) const { return load_class_[action]; }
 
  private:
-  void begin_episode(float* obs);  // reset rules 5-6 from obstacle_, start_, condition_, wind_
+  void begin_episode(float* obs);  // reset rules 5-6 from obstacle_, start_, condition_h_, wind_
+  void clear_grid();               // visit counts 0, every cell unvisited
+  std::array<double, 2> draw_wind();
   void set_wind(std::array<double, 2> wind);
+  void draw_dynamics();
+  void apply_external_failures();
+  void apply_wear();
+  int apply_failures();
   void visit(int cell);
   void remove_unvisited(int cell);
   void resolve_crashes(const std::array<int, 4>& tx, const std::array<int, 4>& ty);
   EndReason decide_end(int unvisited, int num_active, bool over_visited) const;
-  void assign_rewards(int unvisited, int num_active, EndReason reason);
+  void assign_rewards(int unvisited, int num_flying, EndReason reason);
   int closest_unvisited(int x, int y) const;
   float map_value(int x, int y, int self) const;
 
@@ -136,7 +208,7 @@ class CoverageEnv {
   // UAVs.
   std::array<int, 4> x_{}, y_{}, start_{};
   std::array<std::uint8_t, 4> active_{};
-  std::array<double, 4> condition_{};
+  std::array<int, 4> condition_h_{}, start_condition_h_{}, step_start_condition_h_{};
   std::array<float, 4> condition_f_{};
   std::array<std::array<std::int8_t, kHistoryLength>, 4> history_{};
   std::array<double, 2> wind_{};
@@ -144,8 +216,17 @@ class CoverageEnv {
   std::array<double, 4> energy_cost_{};
   std::array<LoadClass, 4> load_class_{};
 
+  // Dynamics of the mission: thresholds, schedules, failures so far.
+  std::array<int, 4> threshold_h_{};
+  std::optional<SuddenFailure> sudden_failure_;
+  std::optional<WindShift> wind_shift_;
+  std::array<FailureCause, 4> failure_{};
+  std::array<std::uint8_t, 4> external_pending_{};
+
   // Last step and episode.
-  std::array<std::uint8_t, 4> acted_{}, crashed_{};
+  std::array<std::uint8_t, 4> acted_{}, crashed_{}, failed_{};
+  std::array<double, 4> move_energy_cost_{};
+  std::array<LoadClass, 4> move_load_class_{};
   std::array<int, 4> last_action_{};
   std::array<double, 4> reward_{}, uav_return_{};
   double episode_return_ = 0;

@@ -1,9 +1,9 @@
-#include "env_batch.h"
+#include "env/env_batch.h"
 
 #include <algorithm>
 #include <cstring>
 
-#include "rng.h"
+#include "env/rng.h"
 
 namespace swarmrl::env {
 
@@ -57,7 +57,9 @@ void EnvBatch::step(const std::int32_t* actions) {
     for (int u = 0; u < num_uavs_; ++u) {
       const int a = base + u;
       const bool acted = env.acted_last_step(u);
-      const bool terminated = acted && (env.crashed_last_step(u) || result.terminated);
+      // A failure ends the UAV's trajectory like a crash (ENV_SPEC.md "Dynamics").
+      const bool terminated =
+          acted && (env.crashed_last_step(u) || env.failed_last_step(u) || result.terminated);
       const bool truncated = acted && !terminated && result.truncated;
       acted_[a] = acted;
       terminated_[a] = terminated;

@@ -10,18 +10,18 @@
 #include <cstdint>
 #include <vector>
 
-#include "coverage_env.h"
+#include "env/coverage_env.h"
 
 namespace swarmrl::env {
 
-// One finished episode (ENV_SPEC.md "end" line).
+// One finished episode (docs/environment.md "end" line).
 struct EpisodeSummary {
-  int env = 0;               // index in the batch
-  std::uint64_t seed = 0;    // the episode's reset seed
-  double episode_return = 0; // sum over UAVs of all their rewards
-  int length = 0;            // steps
+  int env = 0;                // index in the batch
+  std::uint64_t seed = 0;     // the episode's reset seed
+  double episode_return = 0;  // sum over UAVs of all their rewards
+  int length = 0;             // steps
   EndReason reason = EndReason::None;
-  double coverage = 0;       // visited free cells / free cells
+  double coverage = 0;  // visited free cells / free cells
 };
 
 class EnvBatch {
@@ -45,10 +45,12 @@ class EnvBatch {
   const float* rewards() const { return rewards_.data(); }
   // Agent was active at the start of the last step (it produced a transition).
   const std::uint8_t* acted() const { return acted_.data(); }
-  // Agent's trajectory ended terminally in the last step: it crashed, or its
-  // episode ended COMPLETE / INEFFICIENT / ALL_CRASHED while it was active.
+  // Agent's trajectory ended terminally in the last step: it crashed or failed
+  // (wear-out, sudden), or its episode ended COMPLETE / INEFFICIENT /
+  // ALL_CRASHED while it was active. (External failures are not offered here:
+  // the batch has no call for them, so training never sees one.)
   const std::uint8_t* terminated() const { return terminated_.data(); }
-  // Agent's episode hit MAX_STEPS while it was active (and it did not crash).
+  // Agent's episode hit MAX_STEPS while it was active (and it did not crash or fail).
   const std::uint8_t* truncated() const { return truncated_.data(); }
   // For agents with terminated or truncated set in the last step: the
   // observation of the state before the auto-reset (for bootstrapping).

@@ -1,4 +1,4 @@
-#include "episode_log.h"
+#include "env/episode_log.h"
 
 namespace swarmrl::env {
 namespace {
@@ -16,6 +16,14 @@ void write_scenario(JsonWriter& j, const Scenario& s) {
   j.field("r_usage_bad_aligned", s.r_usage_bad_aligned);
   j.field("r_usage_bad_cross", s.r_usage_bad_cross);
   j.field("r_fail_base", s.r_fail_base).field("r_complete", s.r_complete);
+  j.field("wear_head", s.wear_head)
+      .field("wear_cross", s.wear_cross)
+      .field("wear_tail", s.wear_tail);
+  j.field("wearout_max", s.wearout_max / 100.0).field("r_wearout", s.r_wearout);
+  j.field("sudden_failure_prob", s.sudden_failure_prob);
+  j.field("sudden_failure_last_step", s.sudden_failure_last_step);
+  j.field("wind_shift_prob", s.wind_shift_prob)
+      .field("wind_shift_last_step", s.wind_shift_last_step);
   j.end_object();
 }
 
@@ -57,6 +65,17 @@ void EpisodeLogWriter::on_begin(const CoverageEnv& env, int episode, const float
   for (int i = 0; i < s.num_uavs; ++i) j.value(env.condition(i));
   j.end_array();
   j.key("wind").begin_array().value(env.wind()[0]).value(env.wind()[1]).end_array();
+  // Dynamics (always present; empty or 0 when off). Thresholds in the unit of
+  // conditions (hundredths / 100).
+  j.key("thresholds").begin_array();
+  for (int i = 0; i < s.num_uavs; ++i) j.value(env.threshold(i));
+  j.end_array();
+  j.key("sudden_failure").begin_array();
+  if (const auto& f = env.sudden_failure()) j.value(f->uav).value(f->step);
+  j.end_array();
+  j.key("wind_shift").begin_array();
+  if (const auto& w = env.wind_shift()) j.value(w->step).value(w->wind[0]).value(w->wind[1]);
+  j.end_array();
   if (log_obs_) write_obs(env, obs);
   j.end_object();
   flush_line();
@@ -81,6 +100,12 @@ void EpisodeLogWriter::on_step(const CoverageEnv& env, const StepResult& result,
   j.key("crashed").begin_array();
   for (int i = 0; i < n; ++i) j.value(env.crashed_last_step(i));
   j.end_array();
+  j.key("conditions").begin_array();  // after the step's wear
+  for (int i = 0; i < n; ++i) j.value(env.condition(i));
+  j.end_array();
+  j.key("failed").begin_array();
+  for (int i = 0; i < n; ++i) j.value(env.failed_last_step(i));
+  j.end_array();
   j.field("terminated", result.terminated).field("truncated", result.truncated);
   j.field("reason", end_reason_name(result.reason));
   if (log_obs_) write_obs(env, obs);
@@ -91,9 +116,14 @@ void EpisodeLogWriter::on_step(const CoverageEnv& env, const StepResult& result,
 void EpisodeLogWriter::on_end(const CoverageEnv& env, int /*episode*/) {
   JsonWriter& j = json_;
   j.begin_object().field("type", "end").field("reason", end_reason_name(env.end_reason()));
-  j.field("steps", env.steps()).field("return", env.episode_return()).field("coverage", env.coverage());
+  j.field("steps", env.steps())
+      .field("return", env.episode_return())
+      .field("coverage", env.coverage());
   j.key("visit_histogram").begin_array();
   for (int v : env.visit_histogram()) j.value(v);
+  j.end_array();
+  j.key("failed").begin_array();  // at some point in the mission
+  for (int i = 0; i < env.num_uavs(); ++i) j.value(env.failed(i));
   j.end_array();
   j.end_object();
   flush_line();

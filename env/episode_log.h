@@ -1,4 +1,4 @@
-// The episode log of ENV_SPEC.md ("Episode log", JSON Lines): one "episode"
+// The episode log of docs/environment.md ("Episode log", JSON Lines): one "episode"
 // line at reset, one "step" line per step, one "end" line. Keys in the spec's
 // order; floats (observations) in their shortest float32 round-trip form,
 // doubles (rewards, conditions, wind, return) in their shortest double form.
@@ -6,8 +6,8 @@
 
 #include <ostream>
 
-#include "json_writer.h"
-#include "rollout.h"
+#include "env/json_writer.h"
+#include "env/rollout.h"
 
 namespace swarmrl::env {
 

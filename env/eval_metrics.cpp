@@ -1,4 +1,4 @@
-#include "eval_metrics.h"
+#include "env/eval_metrics.h"
 
 #include <cmath>
 #include <cstdio>
@@ -6,25 +6,26 @@
 
 namespace swarmrl::env {
 
-void EvalMetrics::on_step(const CoverageEnv& env, const StepResult& /*result*/, const float* /*obs*/) {
+void EvalMetrics::on_step(const CoverageEnv& env, const StepResult& /*result*/,
+                          const float* /*obs*/) {
   const int n = env.num_uavs();
   bool any_good = false, any_bad = false;
   double lo = 2, hi = -1;
   for (int i = 0; i < n; ++i) {
     if (!env.acted_last_step(i)) continue;
-    (env.good(i) ? any_good : any_bad) = true;
-    lo = std::min(lo, env.condition(i));
-    hi = std::max(hi, env.condition(i));
+    (env.good_at_step_start(i) ? any_good : any_bad) = true;
+    lo = std::min(lo, env.step_start_condition(i));
+    hi = std::max(hi, env.step_start_condition(i));
   }
   const bool counts_for_wind_load = any_good && any_bad && hi - lo >= 0.5 - 1e-9;
   for (int i = 0; i < n; ++i) {
     if (env.crashed_last_step(i)) crashed_this_mission_ = true;
     if (!env.acted_last_step(i) || env.crashed_last_step(i)) continue;  // no move
-    const int a = env.last_action(i);
-    const bool good = env.good(i);
-    (good ? energy_good_ : energy_bad_) += env.energy_cost(a);
+    const bool good = env.good_at_step_start(i);
+    (good ? energy_good_ : energy_bad_) += env.move_energy_cost(i);
     (good ? moves_good_ : moves_bad_) += 1;
-    if (counts_for_wind_load) (good ? load_good_ : load_bad_)[static_cast<int>(env.load_class(a))] += 1;
+    if (counts_for_wind_load)
+      (good ? load_good_ : load_bad_)[static_cast<int>(env.move_load_class(i))] += 1;
   }
 }
 
@@ -40,6 +41,28 @@ void EvalMetrics::on_end(const CoverageEnv& env, int /*episode*/) {
   crashed_this_mission_ = false;
   return_sum_ += env.episode_return();
   histograms_.push_back(env.visit_histogram());
+
+  // Dynamics.
+  const int n = env.num_uavs();
+  int available = 0;
+  bool failed = false, wore_out = false;
+  for (int i = 0; i < n; ++i) {
+    available += env.active(i);
+    failed |= env.failed(i);
+    wore_out |= env.failure(i) == FailureCause::Wearout;
+    const double loss = env.start_condition(i) - env.condition(i);
+    if (env.start_condition(i) >= env.scenario().good_condition) {
+      loss_good_ += loss;
+      ++uavs_good_;
+    } else {
+      loss_bad_ += loss;
+      ++uavs_bad_;
+    }
+  }
+  available_sum_ += static_cast<double>(available) / n;
+  failed_missions_ += failed;
+  wearout_missions_ += wore_out;
+  complete_after_failure_ += failed && r == EndReason::Complete;
 }
 
 EvalReport EvalMetrics::report() const {
@@ -77,6 +100,15 @@ EvalReport EvalMetrics::report() const {
   rep.wind_load_good = normalise(load_good_);
   if (moves_good_ > 0) rep.mean_energy_cost_good = energy_good_ / moves_good_;
   if (moves_bad_ > 0) rep.mean_energy_cost_bad = energy_bad_ / moves_bad_;
+  rep.availability = available_sum_ / m;
+  rep.failure_rate = failed_missions_ / m;
+  rep.wearout_rate = wearout_missions_ / m;
+  if (failed_missions_ > 0) {
+    rep.full_coverage_rate_after_failure =
+        static_cast<double>(complete_after_failure_) / failed_missions_;
+  }
+  if (uavs_bad_ > 0) rep.mean_condition_loss_bad = loss_bad_ / static_cast<double>(uavs_bad_);
+  if (uavs_good_ > 0) rep.mean_condition_loss_good = loss_good_ / static_cast<double>(uavs_good_);
   return rep;
 }
 
@@ -102,6 +134,12 @@ std::string report_json(const EvalReport& r) {
   j["mean_energy_cost_good"] = optional(r.mean_energy_cost_good);
   j["mean_energy_cost_bad"] = optional(r.mean_energy_cost_bad);
   j["mean_return"] = r.mean_return;
+  j["availability"] = r.availability;
+  j["failure_rate"] = r.failure_rate;
+  j["wearout_rate"] = r.wearout_rate;
+  j["full_coverage_rate_after_failure"] = optional(r.full_coverage_rate_after_failure);
+  j["mean_condition_loss_bad"] = optional(r.mean_condition_loss_bad);
+  j["mean_condition_loss_good"] = optional(r.mean_condition_loss_good);
   return j.dump(2) + "\n";
 }
 
@@ -109,7 +147,7 @@ std::string report_table(const EvalReport& r) {
   std::string out;
   char line[256];
   const auto row = [&](const char* name, const std::string& value) {
-    std::snprintf(line, sizeof line, "%-24s %s\n", name, value.c_str());
+    std::snprintf(line, sizeof line, "%-33s %s\n", name, value.c_str());
     out += line;
   };
   const auto num = [](double v, const char* fmt = "%.4f") {
@@ -126,17 +164,22 @@ std::string report_table(const EvalReport& r) {
   row("mean_return", num(r.mean_return, "%.2f"));
   row("mean_energy_cost_good", opt(r.mean_energy_cost_good));
   row("mean_energy_cost_bad", opt(r.mean_energy_cost_bad));
+  row("availability", num(r.availability));
+  row("failure_rate", num(r.failure_rate));
+  row("wearout_rate", num(r.wearout_rate));
+  row("full_coverage_rate_after_failure", opt(r.full_coverage_rate_after_failure));
+  row("mean_condition_loss_bad", opt(r.mean_condition_loss_bad));
+  row("mean_condition_loss_good", opt(r.mean_condition_loss_good));
   out += "\nwind load (share of moves)   HEAD    CROSS   TAIL\n";
-  std::snprintf(line, sizeof line, "  bad UAVs                  %6.3f  %6.3f  %6.3f\n", r.wind_load_bad[0],
-                r.wind_load_bad[1], r.wind_load_bad[2]);
+  std::snprintf(line, sizeof line, "  bad UAVs                  %6.3f  %6.3f  %6.3f\n",
+                r.wind_load_bad[0], r.wind_load_bad[1], r.wind_load_bad[2]);
   out += line;
-  std::snprintf(line, sizeof line, "  good UAVs                 %6.3f  %6.3f  %6.3f\n", r.wind_load_good[0],
-                r.wind_load_good[1], r.wind_load_good[2]);
+  std::snprintf(line, sizeof line, "  good UAVs                 %6.3f  %6.3f  %6.3f\n",
+                r.wind_load_good[0], r.wind_load_good[1], r.wind_load_good[2]);
   out += line;
   out += "\ncell visits   mean      std\n";
   for (std::size_t v = 0; v < r.visit_histogram_mean.size(); ++v) {
-    std::snprintf(line, sizeof line, "  %-10s %7.2f  %7.2f\n",
-                  std::to_string(v).c_str(),
+    std::snprintf(line, sizeof line, "  %-10s %7.2f  %7.2f\n", std::to_string(v).c_str(),
                   r.visit_histogram_mean[v], r.visit_histogram_std[v]);
     out += line;
   }

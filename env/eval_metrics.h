@@ -1,4 +1,4 @@
-// The evaluation metrics of ENV_SPEC.md ("Evaluation metrics", paper section
+// The evaluation metrics of docs/environment.md ("Evaluation metrics", paper section
 // 2.3), accumulated from the same episodes a rollout logs.
 //
 // Definitions where the spec leaves a choice:
@@ -9,7 +9,15 @@
 // - visit_histogram_std is the population standard deviation (divide by N);
 // - crash_rate: share of missions in which at least one UAV crashed;
 // - mean_steps_complete, mean_energy_cost_*: null (nullopt) without any
-//   COMPLETE mission / move of that group.
+//   COMPLETE mission / move of that group;
+// - good/bad of a move and the energy cost and load class of a move are
+//   those of the step's start (its usage reward's test and the wind it flew);
+// Dynamics (ENV_SPEC.md "Dynamics", "Evaluation adds"):
+// - a failure is a wear-out, sudden or external failure, not a crash;
+// - availability: mean over missions of the share of UAVs still active at
+//   the end (neither crashed nor failed);
+// - mean_condition_loss_bad/good: mean over all UAVs of all missions that
+//   started bad/good of start condition - end condition; null without any.
 #pragma once
 
 #include <array>
@@ -17,7 +25,7 @@
 #include <string>
 #include <vector>
 
-#include "rollout.h"
+#include "env/rollout.h"
 
 namespace swarmrl::env {
 
@@ -25,12 +33,18 @@ struct EvalReport {
   int missions = 0;
   double full_coverage_rate = 0;
   std::vector<double> visit_histogram_mean, visit_histogram_std;  // v = 0..max_visits+1
-  std::array<double, 3> wind_load_bad{}, wind_load_good{};         // HEAD, CROSS, TAIL; sum 1 (or all 0)
+  std::array<double, 3> wind_load_bad{}, wind_load_good{};  // HEAD, CROSS, TAIL; sum 1 (or all 0)
   std::optional<double> mean_steps_complete;
   double crash_rate = 0;
   double inefficient_rate = 0;
   std::optional<double> mean_energy_cost_good, mean_energy_cost_bad;
   double mean_return = 0;
+  // Dynamics; zero (loss) or null (after-failure rate) on static missions.
+  double availability = 0;
+  double failure_rate = 0;
+  double wearout_rate = 0;
+  std::optional<double> full_coverage_rate_after_failure;  // null: no mission had a failure
+  std::optional<double> mean_condition_loss_bad, mean_condition_loss_good;  // null: no such UAV
 };
 
 class EvalMetrics final : public EpisodeSink {
@@ -49,12 +63,18 @@ class EvalMetrics final : public EpisodeSink {
   std::array<long long, 3> load_bad_{}, load_good_{};
   double energy_good_ = 0, energy_bad_ = 0;
   long long moves_good_ = 0, moves_bad_ = 0;
+  double available_sum_ = 0;
+  int failed_missions_ = 0, wearout_missions_ = 0, complete_after_failure_ = 0;
+  double loss_bad_ = 0, loss_good_ = 0;
+  long long uavs_bad_ = 0, uavs_good_ = 0;
 };
 
 // report.json: keys missions, full_coverage_rate, visit_histogram_mean,
 // visit_histogram_std, wind_load {bad, good: {HEAD, CROSS, TAIL}},
 // mean_steps_complete, crash_rate, inefficient_rate, mean_energy_cost_good,
-// mean_energy_cost_bad, mean_return.
+// mean_energy_cost_bad, mean_return, availability, failure_rate, wearout_rate,
+// full_coverage_rate_after_failure, mean_condition_loss_bad,
+// mean_condition_loss_good.
 std::string report_json(const EvalReport& report);
 // A readable table of the same numbers.
 std::string report_table(const EvalReport& report);

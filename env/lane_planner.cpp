@@ -1,4 +1,4 @@
-#include "lane_planner.h"
+#include "env/lane_planner.h"
 
 #include <algorithm>
 #include <array>
@@ -54,10 +54,17 @@ std::vector<int> walk_in_order(int width, int height, const std::vector<bool>& i
 
 std::vector<int> plan_lanes(int width, int height, const std::vector<bool>& in_region, int start,
                             LaneAxis axis) {
+  return plan_lanes(width, height, in_region, in_region, start, axis);
+}
+
+std::vector<int> plan_lanes(int width, int height, const std::vector<bool>& in_region,
+                            const std::vector<bool>& targets, int start, LaneAxis axis) {
   // Lane l, position p -> cell; lanes are rows (AlongX) or columns (AlongY).
   const int lanes = axis == LaneAxis::AlongX ? height : width;
   const int length = axis == LaneAxis::AlongX ? width : height;
-  const auto cell = [&](int l, int p) { return axis == LaneAxis::AlongX ? l * width + p : p * width + l; };
+  const auto cell = [&](int l, int p) {
+    return axis == LaneAxis::AlongX ? l * width + p : p * width + l;
+  };
   std::vector<int> best;
   for (int variant = 0; variant < 4; ++variant) {
     const bool lanes_reversed = variant & 1;
@@ -67,12 +74,12 @@ std::vector<int> plan_lanes(int width, int height, const std::vector<bool>& in_r
     for (int i = 0; i < lanes; ++i) {
       const int l = lanes_reversed ? lanes - 1 - i : i;
       bool any = false;
-      for (int p = 0; p < length; ++p) any = any || in_region[cell(l, p)];
+      for (int p = 0; p < length; ++p) any = any || targets[cell(l, p)];
       if (!any) continue;
       const bool reversed = (lane_number % 2 == 1) != first_reversed;
       for (int j = 0; j < length; ++j) {
         const int p = reversed ? length - 1 - j : j;
-        if (in_region[cell(l, p)]) order.push_back(cell(l, p));
+        if (targets[cell(l, p)]) order.push_back(cell(l, p));
       }
       ++lane_number;
     }

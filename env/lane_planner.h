@@ -1,6 +1,7 @@
 // Boustrophedon coverage of one region: lanes along a fixed axis, visited in
 // order with breadth-first shortest-path detours inside the region (around
-// obstacles and other regions), starting from the UAV's start cell.
+// obstacles and other regions), starting from the UAV's start cell. The
+// re-planner covers only the region's unvisited cells, crossing visited ones.
 #pragma once
 
 #include <vector>
@@ -15,5 +16,11 @@ enum class LaneAxis { AlongX, AlongY };  // lanes run east-west / north-south
 // direction) the shortest walk is chosen.
 std::vector<int> plan_lanes(int width, int height, const std::vector<bool>& in_region, int start,
                             LaneAxis axis);
+
+// The same covering only the cells of `targets` (within the region): lanes are
+// laid over the targets alone, the paths between them cross any region cell.
+// No targets: the walk is {start}.
+std::vector<int> plan_lanes(int width, int height, const std::vector<bool>& in_region,
+                            const std::vector<bool>& targets, int start, LaneAxis axis);
 
 }  // namespace swarmrl::env

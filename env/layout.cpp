@@ -1,4 +1,4 @@
-#include "layout.h"
+#include "env/layout.h"
 
 #include <algorithm>
 

@@ -1,4 +1,4 @@
-// Reset rules 1 and 2 of ENV_SPEC.md: obstacles whose free cells form one
+// Reset rules 1 and 2 of docs/environment.md: obstacles whose free cells form one
 // 4-connected region, and start cells on distinct, randomly ordered sides.
 // Used by CoverageEnv::reset and by Scenario validation (a layout must exist).
 #pragma once
@@ -7,7 +7,7 @@
 #include <cstdint>
 #include <vector>
 
-#include "rng.h"
+#include "env/rng.h"
 
 namespace swarmrl::env {
 

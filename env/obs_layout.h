@@ -1,9 +1,9 @@
-// Where each part of a UAV's observation starts (ENV_SPEC.md "Observation of
+// Where each part of a UAV's observation starts (docs/environment.md "Observation of
 // UAV i"), for code that reads observations outside the env: the learner's
 // action mask. CoverageEnv::write_observation writes the parts in this order.
 #pragma once
 
-#include "scenario.h"
+#include "env/scenario.h"
 
 namespace swarmrl::env {
 

@@ -4,7 +4,7 @@
 
 #include <cstdint>
 
-#include "coverage_env.h"
+#include "env/coverage_env.h"
 
 namespace swarmrl::env {
 

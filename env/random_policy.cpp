@@ -1,4 +1,4 @@
-#include "random_policy.h"
+#include "env/random_policy.h"
 
 namespace swarmrl::env {
 

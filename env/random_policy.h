@@ -3,8 +3,8 @@
 
 #include <cstdint>
 
-#include "policy.h"
-#include "rng.h"
+#include "env/policy.h"
+#include "env/rng.h"
 
 namespace swarmrl::env {
 

@@ -1,4 +1,4 @@
-#include "rollout.h"
+#include "env/rollout.h"
 
 namespace swarmrl::env {
 

@@ -8,9 +8,9 @@
 #include <cstdint>
 #include <vector>
 
-#include "coverage_env.h"
-#include "policy.h"
-#include "rng.h"
+#include "env/coverage_env.h"
+#include "env/policy.h"
+#include "env/rng.h"
 
 namespace swarmrl::env {
 

@@ -1,10 +1,10 @@
-#include "scenario.h"
+#include "env/scenario.h"
 
 #include <algorithm>
 #include <cmath>
 #include <sstream>
 
-#include "layout.h"
+#include "env/layout.h"
 
 namespace swarmrl::env {
 namespace {
@@ -31,6 +31,26 @@ void require_finite(const char* field, double value) {
   }
 }
 
+double probability(const char* field, double value) {
+  if (!(value >= 0 && value <= 1)) {
+    throw ScenarioError(field_value(field, value) + ": expected a probability from 0 to 1");
+  }
+  return value;
+}
+
+// A value from 0 to 1 with at most 2 decimals, as whole hundredths.
+int hundredths(const char* field, double value) {
+  if (!(value >= 0 && value <= 1)) {
+    throw ScenarioError(field_value(field, value) + ": expected a condition from 0 to 1");
+  }
+  const double scaled = std::round(value * 100.0);
+  if (std::abs(scaled - value * 100.0) > 1e-6) {
+    throw ScenarioError(field_value(field, value) +
+                        ": expected at most 2 decimals (whole hundredths of condition)");
+  }
+  return static_cast<int>(scaled);
+}
+
 }  // namespace
 
 const char* wind_mode_name(WindMode mode) {
@@ -48,8 +68,8 @@ Scenario Scenario::from_config(const pb::EnvConfig& config) {
   const int cells = s.width * s.height;
   if (cells < s.num_uavs) {
     throw ScenarioError(field_value("num_uavs", s.num_uavs) + ": a " + std::to_string(s.width) +
-                        "x" + std::to_string(s.height) + " grid has only " +
-                        std::to_string(cells) + " cells; expected at most one UAV per cell");
+                        "x" + std::to_string(s.height) + " grid has only " + std::to_string(cells) +
+                        " cells; expected at most one UAV per cell");
   }
   require_int("num_obstacles", config.num_obstacles(), 0, cells - s.num_uavs);
   s.num_obstacles = config.num_obstacles();
@@ -79,8 +99,12 @@ Scenario Scenario::from_config(const pb::EnvConfig& config) {
   s.good_condition = config.good_condition();
 
   switch (config.wind()) {
-    case pb::CARDINAL: s.wind = WindMode::Cardinal; break;
-    case pb::CONTINUOUS: s.wind = WindMode::Continuous; break;
+    case pb::CARDINAL:
+      s.wind = WindMode::Cardinal;
+      break;
+    case pb::CONTINUOUS:
+      s.wind = WindMode::Continuous;
+      break;
     default:
       throw ScenarioError(field_value("wind", static_cast<int>(config.wind())) +
                           ": expected CARDINAL or CONTINUOUS");
@@ -107,6 +131,33 @@ Scenario Scenario::from_config(const pb::EnvConfig& config) {
   s.r_usage_bad_cross = config.r_usage_bad_cross();
   s.r_fail_base = config.r_fail_base();
   s.r_complete = config.r_complete();
+
+  // Dynamics (ENV_SPEC.md "Dynamics").
+  const std::pair<const char*, int> wear[] = {{"wear_head", config.wear_head()},
+                                              {"wear_cross", config.wear_cross()},
+                                              {"wear_tail", config.wear_tail()}};
+  for (const auto& [name, value] : wear) {
+    if (value < 0 || value > 100) {
+      throw ScenarioError(field_value(name, value) +
+                          ": expected a whole number of hundredths of condition from 0 to 100");
+    }
+  }
+  s.wear_head = config.wear_head();
+  s.wear_cross = config.wear_cross();
+  s.wear_tail = config.wear_tail();
+  s.wearout_max = hundredths("wearout_max", config.wearout_max());
+  require_finite("r_wearout", config.r_wearout());
+  s.r_wearout = config.r_wearout();
+  s.sudden_failure_prob = probability("sudden_failure_prob", config.sudden_failure_prob());
+  s.wind_shift_prob = probability("wind_shift_prob", config.wind_shift_prob());
+  const int default_last_step = std::max(1, cells / s.num_uavs);
+  require_int("sudden_failure_last_step", config.sudden_failure_last_step(), 0, 1'000'000'000);
+  require_int("wind_shift_last_step", config.wind_shift_last_step(), 0, 1'000'000'000);
+  s.sudden_failure_last_step = config.sudden_failure_last_step() == 0
+                                   ? default_last_step
+                                   : config.sudden_failure_last_step();
+  s.wind_shift_last_step =
+      config.wind_shift_last_step() == 0 ? default_last_step : config.wind_shift_last_step();
 
   // A layout must exist: try a bounded number of draws with a fixed seed.
   LayoutSampler sampler(s.width, s.height, s.num_uavs, s.num_obstacles);

@@ -1,11 +1,11 @@
-// The scenario parameters of ENV_SPEC.md's table, read from the protobuf
+// The scenario parameters of docs/environment.md's table, read from the protobuf
 // config and validated once, so the environment never sees a bad value.
 #pragma once
 
 #include <stdexcept>
 #include <string>
 
-#include "swarmrl.pb.h"
+#include "idl/swarmrl.pb.h"
 
 namespace swarmrl::env {
 
@@ -44,8 +44,28 @@ struct Scenario {
   double r_fail_base = -100;
   double r_complete = 0;
 
+  // ENV_SPEC.md "Dynamics"; defaults are off. Wear and wearout_max are in
+  // hundredths of condition, as condition is kept.
+  int wear_head = 0, wear_cross = 0, wear_tail = 0;
+  int wearout_max = 0;
+  double r_wearout = 0;
+  double sudden_failure_prob = 0;
+  int sudden_failure_last_step = 50;  // resolved: never 0 here
+  double wind_shift_prob = 0;
+  int wind_shift_last_step = 50;  // resolved: never 0 here
+
+  // Parts of the dynamics that are on (each draws at reset only if on).
+  bool wear_on() const { return wear_head > 0 || wear_cross > 0 || wear_tail > 0; }
+  bool wearout_on() const { return wearout_max > 0; }
+  bool sudden_failure_on() const { return sudden_failure_prob > 0; }
+  bool wind_shift_on() const { return wind_shift_prob > 0; }
+  bool dynamics_on() const {
+    return wear_on() || wearout_on() || sudden_failure_on() || wind_shift_on();
+  }
+
   // Validates every field (throws ScenarioError) and resolves max_steps 0 to
-  // 2 * width * height. Also checks that a layout exists: obstacles must leave
+  // 2 * width * height and the *_last_step 0 to width * height / num_uavs (at
+  // least 1). Also checks that a layout exists: obstacles must leave
   // a connected free space with start cells for every UAV.
   static Scenario from_config(const pb::EnvConfig& config);
   // The `paper` scenario (all defaults).

@@ -1,4 +1,4 @@
-#include "config_io.h"
+#include "idl/config_io.h"
 
 #include <google/protobuf/descriptor.h>
 #include <google/protobuf/io/coded_stream.h>
@@ -32,6 +32,17 @@ class CollectingErrors : public gp::io::ErrorCollector {
   std::string source_;
   std::string errors_;
 };
+
+// TextFormat's static ParseFieldValueFromString logs its error through
+// protobuf's logger ("[libprotobuf ERROR ...]"); a parser that records its
+// errors says nothing, and the caller's message names what was expected.
+bool parse_field_value(const std::string& text, const gp::FieldDescriptor* field,
+                       gp::Message* message) {
+  CollectingErrors errors("--set");
+  gp::TextFormat::Parser parser;
+  parser.RecordErrorsTo(&errors);
+  return parser.ParseFieldValueFromString(text, field, message);
+}
 
 void resolve_message(gp::Message& message) {
   const gp::Descriptor* descriptor = message.GetDescriptor();
@@ -149,7 +160,7 @@ void apply_override(pb::Config& config, const std::string& assignment) {
       while (std::getline(items, item, ',')) {
         if (item.empty()) continue;
         std::unique_ptr<gp::Message> scratch(message->New());
-        if (!gp::TextFormat::ParseFieldValueFromString(item, field, scratch.get())) {
+        if (!parse_field_value(item, field, scratch.get())) {
           throw ConfigError("--set " + path + ": '" + item + "' is not a valid " +
                             field->type_name() + " list item");
         }
@@ -168,7 +179,7 @@ void apply_override(pb::Config& config, const std::string& assignment) {
       }
       return;
     }
-    if (!gp::TextFormat::ParseFieldValueFromString(value, field, message)) {
+    if (!parse_field_value(value, field, message)) {
       std::string expected = field->type_name();
       if (field->cpp_type() == gp::FieldDescriptor::CPPTYPE_ENUM) {
         expected = "one of";

@@ -8,7 +8,7 @@
 #include <string>
 #include <vector>
 
-#include "swarmrl.pb.h"
+#include "idl/swarmrl.pb.h"
 
 namespace swarmrl::config {
 

@@ -9,17 +9,21 @@ add_library(swarmrl_learner STATIC
   checkpoint.cpp
   fragment.cpp
   gae.cpp
+  memory_estimate.cpp
+  memory_limit.cpp
   mlp.cpp
   ppo_loss.cpp
   progress_line.cpp
   run_dir.cpp
+  tensorboard_writer.cpp
+  parallel_pair.cpp
   trainer.cpp
   training_session.cpp
 )
-target_include_directories(swarmrl_learner PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(swarmrl_learner PUBLIC swarmrl_include)
 # swarmrl_optimize is PUBLIC: every TU that sees Eigen types of this library
 # must agree on -march (Eigen's alignment and vector width depend on it).
-target_link_libraries(swarmrl_learner PUBLIC Eigen3::Eigen swarmrl_proto swarmrl_config swarmrl_env swarmrl_optimize
+target_link_libraries(swarmrl_learner PUBLIC Eigen3::Eigen swarmrl_proto swarmrl_config swarmrl_env swarmrl_optimize Threads::Threads
   PRIVATE swarmrl_warnings)
 # GCC 12s AVX-512 intrinsics trip -Wmaybe-uninitialized (and, at -O2 with
 # sanitizers, -Wuninitialized) inside Eigen's packet

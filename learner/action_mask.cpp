@@ -1,11 +1,11 @@
-#include "action_mask.h"
+#include "learner/action_mask.h"
 
 #include <cmath>
 #include <cstdlib>
 
-#include "coverage_env.h"
+#include "env/coverage_env.h"
 
-#include "swarmrl.pb.h"
+#include "idl/swarmrl.pb.h"
 
 namespace swarmrl::learner {
 namespace {
@@ -68,14 +68,8 @@ void ActionMask::apply(const float* obs, int n, float* logits) const {
 }
 
 const char* mask_mode_name(MaskMode mode) {
-  switch (mode) {
-    case MaskMode::kBlockedCells:
-      return "BLOCKED_CELLS";
-    case MaskMode::kShield:
-      return "SHIELD";
-    default:
-      return "NO_MASK";
-  }
+  static constexpr const char* kNames[] = {"NO_MASK", "BLOCKED_CELLS", "SHIELD"};  // enum order
+  return kNames[static_cast<int>(mode)];
 }
 
 }  // namespace swarmrl::learner

@@ -5,7 +5,7 @@
 // being a constant, no gradient.
 #pragma once
 
-#include "obs_layout.h"
+#include "env/obs_layout.h"
 
 namespace swarmrl::pb {
 class ModelConfig;

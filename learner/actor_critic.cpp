@@ -1,25 +1,20 @@
-#include "actor_critic.h"
+#include "learner/actor_critic.h"
 
 #include <stdexcept>
 #include <string>
 
-#include "random.h"
-#include "scenario.h"
-#include "swarmrl.pb.h"
+#include "env/rng.h"
+#include "env/scenario.h"
+#include "idl/swarmrl.pb.h"
 
 namespace swarmrl::learner {
 
 ModelSpec ModelSpec::from_config(const pb::Config& config) {
   const env::Scenario scenario = env::Scenario::from_config(config.env());
-  ModelSpec spec = from_config(config.model(), scenario.obs_size(), env::kNumActions);
-  spec.mask = ActionMask::from_config(config.model(), env::ObsLayout::of(scenario));
-  return spec;
-}
-
-ModelSpec ModelSpec::from_config(const pb::ModelConfig& model, int obs_size, int num_actions) {
+  const pb::ModelConfig& model = config.model();
   ModelSpec spec;
-  spec.obs_size = obs_size;
-  spec.num_actions = num_actions;
+  spec.obs_size = scenario.obs_size();
+  spec.num_actions = env::kNumActions;
   if (model.hidden_sizes_size() > 0) {
     spec.hidden_sizes.assign(model.hidden_sizes().begin(), model.hidden_sizes().end());
   }
@@ -30,6 +25,7 @@ ModelSpec ModelSpec::from_config(const pb::ModelConfig& model, int obs_size, int
     }
   }
   spec.activation = model.activation() == pb::RELU ? Activation::kRelu : Activation::kTanh;
+  spec.mask = ActionMask::from_config(model, env::ObsLayout::of(scenario));
   return spec;
 }
 
@@ -38,11 +34,11 @@ ActorCritic::ActorCritic(const ModelSpec& spec)
       policy_(spec.obs_size, spec.hidden_sizes, spec.num_actions, spec.activation),
       value_(spec.obs_size, spec.hidden_sizes, 1, spec.activation) {}
 
-std::vector<float> ActorCritic::initial_params(std::uint64_t seed) const {
+std::vector<float> ActorCritic::initial_params(std::uint64_t seed, float logits_std, float value_std) const {
   std::vector<float> params(static_cast<std::size_t>(num_params()));
-  Rng rng(derive_seed(seed, 0x1417));
-  policy_.init(params.data(), rng, 1.0f, 0.01f);
-  value_.init(params.data() + value_offset(), rng, 1.0f, 1.0f);
+  env::Rng rng(env::derive_seed(seed, 0x1417));
+  policy_.init(params.data(), rng, 1.0f, logits_std);
+  value_.init(params.data() + value_offset(), rng, 1.0f, value_std);
   return params;
 }
 

@@ -6,8 +6,8 @@
 #include <cstdint>
 #include <vector>
 
-#include "action_mask.h"
-#include "mlp.h"
+#include "learner/action_mask.h"
+#include "learner/mlp.h"
 
 namespace swarmrl::pb {
 class Config;
@@ -23,11 +23,10 @@ struct ModelSpec {
   Activation activation = Activation::kTanh;
   ActionMask mask;  // applied to the policy's logits wherever they are computed
 
-  // The model of a resolved config: observation size and mask layout from
-  // config.env, hidden sizes, activation and mask from config.model.
+  // The model of a resolved config, the only factory: observation size and
+  // mask layout from config.env, hidden sizes, activation and mask from
+  // config.model. Throws std::invalid_argument / ScenarioError naming the field.
   static ModelSpec from_config(const pb::Config& config);
-  // The network alone (no mask), for observations that are not the env's.
-  static ModelSpec from_config(const pb::ModelConfig& model, int obs_size, int num_actions);
 };
 
 class ActorCritic {
@@ -41,9 +40,10 @@ class ActorCritic {
   std::int64_t num_params() const { return policy_.num_params() + value_.num_params(); }
   std::int64_t value_offset() const { return policy_.num_params(); }
 
-  // Fresh parameters, RLlib-style normc: hidden 1.0, policy output 0.01,
-  // value output 1.0.
-  std::vector<float> initial_params(std::uint64_t seed) const;
+  // Fresh parameters, RLlib-style normc: hidden layers 1.0, the policy's
+  // logits layer `logits_std`, the value output `value_std` (PpoConfig's
+  // logits_init_std, value_init_std).
+  std::vector<float> initial_params(std::uint64_t seed, float logits_std = 0.01f, float value_std = 1.0f) const;
 
  private:
   ModelSpec spec_;

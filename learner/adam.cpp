@@ -1,4 +1,4 @@
-#include "adam.h"
+#include "learner/adam.h"
 
 #include <Eigen/Core>
 

@@ -1,9 +1,9 @@
-#include "categorical.h"
+#include "learner/categorical.h"
 
 #include <algorithm>
 #include <cmath>
 
-#include "random.h"
+#include "env/rng.h"
 
 namespace swarmrl::learner {
 
@@ -30,8 +30,8 @@ Scalar kl_divergence(const Scalar* log_p, const Scalar* log_q, int n) {
   return kl;
 }
 
-int sample_action(const float* log_probs, int n, Rng& rng) {
-  const float u = rng.uniform_float();
+int sample_action(const float* log_probs, int n, env::Rng& rng) {
+  const float u = rng.uniform01_float();
   float cdf = 0.0f;
   for (int i = 0; i < n; ++i) {
     cdf += std::exp(log_probs[i]);

@@ -5,9 +5,11 @@
 
 #include <cstdint>
 
-namespace swarmrl::learner {
-
+namespace swarmrl::env {
 class Rng;
+}
+
+namespace swarmrl::learner {
 
 // log softmax of one column of `n` logits.
 template <typename Scalar>
@@ -22,7 +24,7 @@ template <typename Scalar>
 Scalar kl_divergence(const Scalar* log_p, const Scalar* log_q, int n);
 
 // Samples an action by inverse CDF with one uniform draw of `rng`.
-int sample_action(const float* log_probs, int n, Rng& rng);
+int sample_action(const float* log_probs, int n, env::Rng& rng);
 
 // The most probable action (lowest index on ties).
 int greedy_action(const float* logits, int n);

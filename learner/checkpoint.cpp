@@ -1,4 +1,4 @@
-#include "checkpoint.h"
+#include "learner/checkpoint.h"
 
 #include <fcntl.h>
 #include <unistd.h>
@@ -10,8 +10,8 @@
 #include <sstream>
 #include <vector>
 
-#include "config_io.h"
-#include "trainer.h"
+#include "idl/config_io.h"
+#include "learner/trainer.h"
 
 namespace swarmrl::learner {
 namespace {
@@ -137,7 +137,7 @@ void store_trainer_state(const Trainer& trainer, pb::Checkpoint& checkpoint) {
 
 void restore_trainer_state(const pb::Checkpoint& checkpoint, Trainer& trainer) {
   if (checkpoint.rng_state_size() < 4) throw CheckpointError("checkpoint: trainer RNG state missing");
-  Rng::State rng{};
+  env::Rng::State rng{};
   for (int i = 0; i < 4; ++i) rng[i] = checkpoint.rng_state(i);
   trainer.restore({checkpoint.weights().begin(), checkpoint.weights().end()},
                   {checkpoint.adam_m().begin(), checkpoint.adam_m().end()},

@@ -9,7 +9,7 @@
 #include <stdexcept>
 #include <string>
 
-#include "swarmrl.pb.h"
+#include "idl/swarmrl.pb.h"
 
 namespace swarmrl::learner {
 

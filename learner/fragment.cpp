@@ -1,4 +1,4 @@
-#include "fragment.h"
+#include "learner/fragment.h"
 
 namespace swarmrl::learner {
 

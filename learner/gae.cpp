@@ -1,10 +1,10 @@
-#include "gae.h"
+#include "learner/gae.h"
 
 namespace swarmrl::learner {
 
 bool compute_gae(std::size_t n, const float* rewards, const float* values,
                  const std::uint8_t* terminated, const std::uint8_t* truncated,
-                 const float* bootstrap_values, float gamma, float lambda, float* advantages,
+                 const float* bootstrap_values, float gamma, float lambda, float reward_scale, float* advantages,
                  float* value_targets) {
   if (n == 0) return true;
   if (!terminated[n - 1] && !truncated[n - 1]) return false;
@@ -20,7 +20,7 @@ bool compute_gae(std::size_t n, const float* rewards, const float* values,
     } else {
       next_value = values[k + 1];
     }
-    const double delta = rewards[k] + gamma * next_value - values[k];
+    const double delta = double{reward_scale} * rewards[k] + gamma * next_value - values[k];
     const double advantage = delta + (end ? 0.0 : double{gamma} * lambda * next_advantage);
     advantages[k] = static_cast<float>(advantage);
     value_targets[k] = static_cast<float>(advantage + values[k]);

@@ -1,10 +1,10 @@
-#include "mlp.h"
+#include "learner/mlp.h"
 
 #include <cmath>
 #include <stdexcept>
 #include <string>
 
-#include "random.h"
+#include "env/rng.h"
 
 namespace swarmrl::learner {
 
@@ -29,7 +29,7 @@ std::int64_t Mlp::macs_per_sample() const {
   return macs;
 }
 
-void Mlp::init(float* params, Rng& rng, float hidden_std, float output_std) const {
+void Mlp::init(float* params, env::Rng& rng, float hidden_std, float output_std) const {
   for (int l = 0; l < num_layers(); ++l) {
     const int in = layer_in(l);
     const int out = layer_out(l);

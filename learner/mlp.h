@@ -14,9 +14,11 @@
 #include <cstdint>
 #include <vector>
 
-namespace swarmrl::learner {
-
+namespace swarmrl::env {
 class Rng;
+}
+
+namespace swarmrl::learner {
 
 enum class Activation { kTanh, kRelu };
 
@@ -43,7 +45,7 @@ class Mlp {
   // RLlib's "normc" initialisation: each output unit's weight row is normal
   // with norm `hidden_std` (hidden layers) or `output_std` (output layer);
   // biases 0.
-  void init(float* params, Rng& rng, float hidden_std, float output_std) const;
+  void init(float* params, env::Rng& rng, float hidden_std, float output_std) const;
 
  private:
   std::vector<int> sizes_{1, 1};

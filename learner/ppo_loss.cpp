@@ -1,11 +1,11 @@
-#include "ppo_loss.h"
+#include "learner/ppo_loss.h"
 
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
 #include <vector>
 
-#include "categorical.h"
+#include "learner/categorical.h"
 
 namespace swarmrl::learner {
 
@@ -22,6 +22,9 @@ PpoLossStats ppo_loss(const PpoMinibatch<Scalar>& batch, const Scalar* logits,
   const Scalar c_vf = static_cast<Scalar>(params.vf_loss_coeff);
   const Scalar c_ent = static_cast<Scalar>(params.entropy_coeff);
   const Scalar vf_clip = static_cast<Scalar>(params.vf_clip_param);
+  if (params.vf_clip == VfClipMode::kValueChange && batch.old_values == nullptr) {
+    throw std::invalid_argument("ppo_loss: VALUE_CHANGE clipping needs the behaviour values");
+  }
 
   Scalar log_p[kMaxActions];
   Scalar old_log_p[kMaxActions];
@@ -57,11 +60,31 @@ PpoLossStats ppo_loss(const PpoMinibatch<Scalar>& batch, const Scalar* logits,
                        c_ent * p * (log_p[j] + h));
     }
 
-    // Value loss, RLlib's clip of the squared error: no gradient once clipped.
     const Scalar err = values[t] - batch.value_targets[t];
     const Scalar sq = err * err;
-    const Scalar vf = std::min(sq, vf_clip);
-    d_values[t] = sq < vf_clip ? inv_m * c_vf * Scalar(2) * err : Scalar(0);
+    Scalar vf;
+    if (params.vf_clip == VfClipMode::kSquaredError) {
+      // Clip of the squared error: no gradient once clipped.
+      vf = std::min(sq, vf_clip);
+      d_values[t] = sq < vf_clip ? inv_m * c_vf * Scalar(2) * err : Scalar(0);
+    } else {
+      // Clip of the value change: the larger of the unclipped and the clipped
+      // error; the clipped branch has no gradient where the clip is active
+      // (V_old is a constant of the batch).
+      const Scalar v_old = batch.old_values[t];
+      const Scalar change = values[t] - v_old;
+      const Scalar clipped_change = std::clamp(change, -vf_clip, vf_clip);
+      const Scalar err_clipped = v_old + clipped_change - batch.value_targets[t];
+      const Scalar sq_clipped = err_clipped * err_clipped;
+      if (sq >= sq_clipped) {
+        vf = sq;
+        d_values[t] = inv_m * c_vf * Scalar(2) * err;
+      } else {
+        vf = sq_clipped;
+        const bool active = change != clipped_change;
+        d_values[t] = active ? Scalar(0) : inv_m * c_vf * Scalar(2) * err_clipped;
+      }
+    }
 
     sum_surrogate += surrogate;
     sum_vf += vf;

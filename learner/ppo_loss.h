@@ -3,7 +3,9 @@
 //
 //   r_t      = exp(log pi(a_t|s_t) - log pi_old(a_t|s_t))
 //   L_clip   = mean_t min(r_t A_t, clip(r_t, 1 - eps, 1 + eps) A_t)
-//   L_vf     = mean_t min((V(s_t) - R_t)^2, vf_clip_param)      (RLlib's clip)
+//   L_vf     = mean_t min((V(s_t) - R_t)^2, vf_clip_param)      (SQUARED_ERROR, RLlib >= 1.11)
+//          or  mean_t max((V - R_t)^2, (V_old + clip(V - V_old, -c, c) - R_t)^2)
+//                                                   (VALUE_CHANGE, RLlib <= 1.10, PPO2)
 //   L_kl     = mean_t KL(pi_old(.|s_t) || pi(.|s_t))
 //   H        = mean_t entropy(pi(.|s_t))
 //   loss     = -L_clip + vf_loss_coeff * L_vf + kl_coeff * L_kl - entropy_coeff * H
@@ -15,12 +17,16 @@
 
 namespace swarmrl::learner {
 
+// What vf_clip_param clips (docs/ppo.md).
+enum class VfClipMode { kSquaredError, kValueChange };
+
 struct PpoLossParams {
   double clip_param = 0.3;
   double vf_clip_param = 10.0;
   double vf_loss_coeff = 1.0;
   double entropy_coeff = 0.0;
   double kl_coeff = 0.2;
+  VfClipMode vf_clip = VfClipMode::kSquaredError;
 };
 
 template <typename Scalar>
@@ -32,6 +38,7 @@ struct PpoMinibatch {
   const Scalar* old_logits = nullptr;     // num_actions x size, column per sample
   const Scalar* advantages = nullptr;     // size (already standardised)
   const Scalar* value_targets = nullptr;  // size
+  const Scalar* old_values = nullptr;     // size, behaviour V(s_t); read by kValueChange only
 };
 
 struct PpoLossStats {

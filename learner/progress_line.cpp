@@ -1,4 +1,4 @@
-#include "progress_line.h"
+#include "learner/progress_line.h"
 
 #include <unistd.h>
 

@@ -1,14 +1,15 @@
-#include "run_dir.h"
+#include "learner/run_dir.h"
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <sstream>
 #include <stdexcept>
 
-#include "checkpoint.h"
-#include "config_io.h"
+#include "idl/config_io.h"
+#include "learner/checkpoint.h"
 
 namespace swarmrl::learner {
 namespace fs = std::filesystem;
@@ -41,23 +42,6 @@ void write_text_atomically(const std::string& path, const std::string& text) {
 
 }  // namespace
 
-void MetricsRow::set(const std::string& column, double value) {
-  for (auto& [name, v] : columns_) {
-    if (name == column) {
-      v = value;
-      return;
-    }
-  }
-  columns_.emplace_back(column, value);
-}
-
-double MetricsRow::get(const std::string& column, double missing) const {
-  for (const auto& [name, v] : columns_) {
-    if (name == column) return v;
-  }
-  return missing;
-}
-
 RunDirectory::RunDirectory(std::string path, bool resume) : path_(std::move(path)) {
   std::error_code ec;
   if (!resume && (fs::exists(path_ + "/progress.csv") || fs::exists(path_ + "/checkpoints/latest.ckpt"))) {
@@ -79,23 +63,38 @@ RunDirectory::RunDirectory(std::string path, bool resume) : path_(std::move(path
   }
 }
 
+std::string RunDirectory::prepare(const std::string& path, bool resume, const pb::Config& resolved) {
+  RunDirectory dir(path, resume);
+  dir.write_config(resolved);
+  return path + "/config.pbtxt";
+}
+
 void RunDirectory::write_config(const pb::Config& resolved) {
   write_text_atomically(path_ + "/config.pbtxt", config::to_text(resolved));
 }
 
+void RunDirectory::write_resources(const std::string& json) {
+  write_text_atomically(path_ + "/resources.json", json);
+}
+
 void RunDirectory::append_metrics(const MetricsRow& row) {
+  std::vector<std::pair<std::string, double>> columns;
+  row.visit([&columns](const char* name, double value) { columns.emplace_back(name, value); });
+  const auto value_of = [&columns](const std::string& name) {
+    for (const auto& [n, v] : columns) {
+      if (n == name) return v;
+    }
+    return std::nan("");  // a column of the header this row does not have
+  };
   const std::string csv_path = path_ + "/progress.csv";
   std::ofstream csv(csv_path, std::ios::app);
   if (!csv) throw std::runtime_error("cannot append to '" + csv_path + "'");
   if (csv_columns_.empty()) {
-    for (const auto& [name, v] : row.columns()) csv_columns_.push_back(name);
+    for (const auto& [name, v] : columns) csv_columns_.push_back(name);
     for (std::size_t i = 0; i < csv_columns_.size(); ++i) csv << (i ? "," : "") << csv_columns_[i];
     csv << "\n";
   }
-  for (std::size_t i = 0; i < csv_columns_.size(); ++i) {
-    const double nan = std::nan("");
-    csv << (i ? "," : "") << number(row.get(csv_columns_[i], nan));
-  }
+  for (std::size_t i = 0; i < csv_columns_.size(); ++i) csv << (i ? "," : "") << number(value_of(csv_columns_[i]));
   csv << "\n";
 
   const std::string jsonl_path = path_ + "/result.jsonl";
@@ -103,11 +102,16 @@ void RunDirectory::append_metrics(const MetricsRow& row) {
   if (!jsonl) throw std::runtime_error("cannot append to '" + jsonl_path + "'");
   jsonl << "{";
   bool first = true;
-  for (const auto& [name, v] : row.columns()) {
+  for (const auto& [name, v] : columns) {
     jsonl << (first ? "" : ",") << "\"" << name << "\":" << json_number(v);
     first = false;
   }
   jsonl << "}\n";
+
+  if (!events_) events_ = std::make_unique<TensorBoardWriter>(path_);
+  const double wall_time =
+      std::chrono::duration<double>(std::chrono::system_clock::now().time_since_epoch()).count();
+  events_->write_scalars(row.training.training_iteration, wall_time, columns);
 }
 
 void RunDirectory::save_checkpoint(const pb::Checkpoint& checkpoint, int iteration, bool is_best,

@@ -1,30 +1,22 @@
-// The files of one training run, runs/NAME/ (DESIGN.md): the resolved
-// config, progress.csv and result.jsonl (one row per iteration, RLlib-style
-// column names) and checkpoints/ (best.ckpt, latest.ckpt, the last few by
-// iteration).
+// The files of one training run, runs/NAME/ (docs/design.md): the resolved
+// config, its memory estimate (resources.json), progress.csv and
+// result.jsonl (one row per iteration, RLlib-style column names), TensorBoard
+// events (events.out.tfevents.*) and checkpoints/ (best.ckpt, latest.ckpt,
+// the last few by iteration).
 #pragma once
 
 #include <cstdint>
 #include <fstream>
+#include <memory>
 #include <string>
 #include <utility>
 #include <vector>
 
-#include "swarmrl.pb.h"
+#include "idl/swarmrl.pb.h"
+#include "learner/metrics_row.h"
+#include "learner/tensorboard_writer.h"
 
 namespace swarmrl::learner {
-
-// One row of training metrics: ordered (column, value) pairs. A producer
-// adds columns by calling set(); the first row written fixes the CSV header.
-class MetricsRow {
- public:
-  void set(const std::string& column, double value);
-  const std::vector<std::pair<std::string, double>>& columns() const { return columns_; }
-  double get(const std::string& column, double missing = 0.0) const;
-
- private:
-  std::vector<std::pair<std::string, double>> columns_;
-};
 
 class RunDirectory {
  public:
@@ -32,14 +24,23 @@ class RunDirectory {
   // directory that already holds a run (progress.csv or checkpoints).
   RunDirectory(std::string path, bool resume);
 
+  // What `swarmrl train` does before it starts the learner and actor
+  // processes: the same checks as the constructor, then the resolved config
+  // written to path/config.pbtxt, whose path it returns (every child reads it).
+  static std::string prepare(const std::string& path, bool resume, const pb::Config& resolved);
+
   const std::string& path() const { return path_; }
   std::string checkpoint_dir() const { return path_ + "/checkpoints"; }
   std::string latest_checkpoint() const { return checkpoint_dir() + "/latest.ckpt"; }
   std::string best_checkpoint() const { return checkpoint_dir() + "/best.ckpt"; }
 
   void write_config(const pb::Config& resolved);
+  // path/resources.json: the memory estimate of the run (learner/memory_estimate.h).
+  void write_resources(const std::string& json);
   // Appends to progress.csv (header from the first row's columns when the
-  // file is new) and result.jsonl.
+  // file is new; a resumed run keeps its header), result.jsonl (every
+  // column of the row) and the run's TensorBoard events file (every column
+  // a scalar at step training_iteration; a new file per session).
   void append_metrics(const MetricsRow& row);
 
   // latest.ckpt always; iteration_NNNNNN.ckpt every `every` iterations
@@ -49,6 +50,7 @@ class RunDirectory {
  private:
   std::string path_;
   std::vector<std::string> csv_columns_;
+  std::unique_ptr<TensorBoardWriter> events_;  // opened with the first row
 };
 
 }  // namespace swarmrl::learner

@@ -1,4 +1,4 @@
-#include "trainer.h"
+#include "learner/trainer.h"
 
 #include <algorithm>
 #include <cmath>
@@ -7,8 +7,8 @@
 #include <stdexcept>
 #include <string>
 
-#include "gae.h"
-#include "swarmrl.pb.h"
+#include "idl/swarmrl.pb.h"
+#include "learner/gae.h"
 
 namespace swarmrl::learner {
 namespace {
@@ -35,6 +35,12 @@ PpoParams PpoParams::from_config(const pb::PpoConfig& ppo) {
   p.num_epochs = ppo.num_epochs();
   p.standardize_advantages = ppo.standardize_advantages();
   p.grad_clip = ppo.grad_clip();
+  p.vf_clip = ppo.vf_clip() == pb::PpoConfig::VALUE_CHANGE ? VfClip::kValueChange : VfClip::kSquaredError;
+  p.count_steps_by = ppo.count_steps_by() == pb::PpoConfig::ENV_STEPS ? StepCount::kEnvSteps : StepCount::kAgentSteps;
+  p.max_steps_terminal = ppo.max_steps_end() == pb::PpoConfig::TERMINAL;
+  p.logits_init_std = ppo.logits_init_std();
+  p.value_init_std = ppo.value_init_std();
+  p.reward_scale = ppo.reward_scale();
   require(p.lr > 0 && std::isfinite(p.lr), "ppo.lr: expected a positive number, got " + std::to_string(p.lr));
   require(p.gamma >= 0 && p.gamma <= 1, "ppo.gamma: expected 0 to 1, got " + std::to_string(p.gamma));
   require(p.lambda >= 0 && p.lambda <= 1, "ppo.lambda: expected 0 to 1, got " + std::to_string(p.lambda));
@@ -49,25 +55,45 @@ PpoParams PpoParams::from_config(const pb::PpoConfig& ppo) {
           "ppo.minibatch_size: expected 1 to 1048576, got " + std::to_string(p.minibatch_size));
   require(p.num_epochs > 0, "ppo.num_epochs: expected > 0, got " + std::to_string(p.num_epochs));
   require(p.grad_clip >= 0, "ppo.grad_clip: expected >= 0 (0: off)");
+  require(pb::PpoConfig::VfClip_IsValid(ppo.vf_clip()),
+          "ppo.vf_clip: expected SQUARED_ERROR or VALUE_CHANGE, got " + std::to_string(ppo.vf_clip()));
+  require(pb::PpoConfig::StepCount_IsValid(ppo.count_steps_by()),
+          "ppo.count_steps_by: expected AGENT_STEPS or ENV_STEPS, got " + std::to_string(ppo.count_steps_by()));
+  require(pb::PpoConfig::MaxStepsEnd_IsValid(ppo.max_steps_end()),
+          "ppo.max_steps_end: expected BOOTSTRAP or TERMINAL, got " + std::to_string(ppo.max_steps_end()));
+  require(p.logits_init_std > 0 && p.logits_init_std <= 10,
+          "ppo.logits_init_std: expected > 0 and <= 10 (RLlib: 0.01), got " + std::to_string(p.logits_init_std));
+  require(p.value_init_std > 0 && p.value_init_std <= 10,
+          "ppo.value_init_std: expected > 0 and <= 10 (RLlib: 0.01 or 1.0), got " + std::to_string(p.value_init_std));
+  require(p.reward_scale > 0 && std::isfinite(p.reward_scale),
+          "ppo.reward_scale: expected a positive number (1: rewards as the env gives them), got " +
+              std::to_string(p.reward_scale));
   return p;
 }
 
-Trainer::Trainer(const ModelSpec& spec, const PpoParams& params, std::uint64_t seed)
+std::int64_t PpoParams::counted_steps(const TrajectoryFragment& fragment) const {
+  return count_steps_by == StepCount::kEnvSteps ? fragment.env_steps : static_cast<std::int64_t>(fragment.size());
+}
+
+Trainer::Trainer(const ModelSpec& spec, const PpoParams& params, std::uint64_t seed, int threads)
     : model_(spec),
       params_(params),
-      weights_(model_.initial_params(seed)),
+      weights_(model_.initial_params(seed, static_cast<float>(params.logits_init_std),
+                                     static_cast<float>(params.value_init_std))),
       grad_(weights_.size(), 0.0f),
       adam_(weights_.size(), params.lr),
-      rng_(derive_seed(seed, 0x7EA1)),
+      rng_(env::derive_seed(seed, 0x7EA1)),
       kl_coeff_(params.kl_coeff),
       policy_ws_(model_.policy(), params.minibatch_size),
-      value_ws_(model_.value(), params.minibatch_size) {
+      value_ws_(model_.value(), params.minibatch_size),
+      nets_(threads > 1) {
   const int m = params.minibatch_size;
   mb_obs_.resize(static_cast<std::size_t>(m) * spec.obs_size);
   mb_logp_.resize(m);
   mb_logits_.resize(static_cast<std::size_t>(m) * spec.num_actions);
   mb_adv_.resize(m);
   mb_targets_.resize(m);
+  mb_values_.resize(m);
   mb_actions_.resize(m);
   d_logits_.resize(static_cast<std::size_t>(m) * spec.num_actions);
   d_values_.resize(m);
@@ -75,7 +101,7 @@ Trainer::Trainer(const ModelSpec& spec, const PpoParams& params, std::uint64_t s
 
 void Trainer::restore(std::vector<float> weights, std::vector<float> adam_m,
                       std::vector<float> adam_v, std::int64_t adam_steps, double kl_coeff,
-                      const Rng::State& rng_state, std::int64_t policy_version) {
+                      const env::Rng::State& rng_state, std::int64_t policy_version) {
   if (static_cast<std::int64_t>(weights.size()) != model_.num_params()) {
     throw std::invalid_argument("weights: " + std::to_string(weights.size()) +
                                 " parameters, the model has " + std::to_string(model_.num_params()));
@@ -135,7 +161,7 @@ TrainStats Trainer::train(const std::vector<TrajectoryFragment>& fragments) {
     }
     require(compute_gae(k, f.rewards.data(), f.values.data(), f.terminated.data(), f.truncated.data(),
                         f.bootstrap_values.data(), static_cast<float>(params_.gamma),
-                        static_cast<float>(params_.lambda), advantages_.data() + at, targets_.data() + at),
+                        static_cast<float>(params_.lambda), static_cast<float>(params_.reward_scale), advantages_.data() + at, targets_.data() + at),
             "fragment of actor " + std::to_string(f.actor_id) +
                 ": its last transition ends no segment (neither terminated nor truncated)");
     std::copy(f.obs.begin(), f.obs.end(), obs_.begin() + at * spec.obs_size);
@@ -220,15 +246,22 @@ void Trainer::gather_minibatch(const std::uint32_t* indices, int m) {
     mb_logp_[i] = logp_[j];
     mb_adv_[i] = advantages_[j];
     mb_targets_[i] = targets_[j];
+    mb_values_[i] = values_[j];
   }
 }
 
 PpoLossStats Trainer::update_minibatch(int m) {
   const float* policy_params = weights_.data();
   const float* value_params = weights_.data() + model_.value_offset();
-  mlp_forward(model_.policy(), policy_params, mb_obs_.data(), m, policy_ws_);
-  model_.spec().mask.apply(mb_obs_.data(), m, policy_ws_.output());  // as the actors sampled
-  mlp_forward(model_.value(), value_params, mb_obs_.data(), m, value_ws_);
+  // The two nets share only the (read-only) minibatch: side by side.
+  auto policy_forward = [&] {
+    mlp_forward(model_.policy(), policy_params, mb_obs_.data(), m, policy_ws_);
+    model_.spec().mask.apply(mb_obs_.data(), m, policy_ws_.output());  // as the actors sampled
+  };
+  auto value_forward = [&] {
+    mlp_forward(model_.value(), value_params, mb_obs_.data(), m, value_ws_);
+  };
+  nets_.run(policy_forward, value_forward);
 
   PpoMinibatch<float> batch;
   batch.size = m;
@@ -238,7 +271,9 @@ PpoLossStats Trainer::update_minibatch(int m) {
   batch.old_logits = mb_logits_.data();
   batch.advantages = mb_adv_.data();
   batch.value_targets = mb_targets_.data();
+  batch.old_values = mb_values_.data();
   PpoLossParams loss_params;
+  loss_params.vf_clip = params_.vf_clip;
   loss_params.clip_param = params_.clip_param;
   loss_params.vf_clip_param = params_.vf_clip_param;
   loss_params.vf_loss_coeff = params_.vf_loss_coeff;
@@ -247,10 +282,19 @@ PpoLossStats Trainer::update_minibatch(int m) {
   const PpoLossStats s = ppo_loss(batch, policy_ws_.output(), value_ws_.output(), loss_params,
                                   d_logits_.data(), d_values_.data());
 
-  std::fill(grad_.begin(), grad_.end(), 0.0f);
-  mlp_backward(model_.policy(), policy_params, mb_obs_.data(), m, d_logits_.data(), policy_ws_, grad_.data());
-  mlp_backward(model_.value(), value_params, mb_obs_.data(), m, d_values_.data(), value_ws_,
-               grad_.data() + model_.value_offset());
+  float* const policy_grad = grad_.data();
+  float* const value_grad = grad_.data() + model_.value_offset();
+  auto policy_backward = [&] {
+    std::fill(policy_grad, value_grad, 0.0f);
+    mlp_backward(model_.policy(), policy_params, mb_obs_.data(), m, d_logits_.data(), policy_ws_,
+                 policy_grad);
+  };
+  auto value_backward = [&] {
+    std::fill(value_grad, grad_.data() + grad_.size(), 0.0f);
+    mlp_backward(model_.value(), value_params, mb_obs_.data(), m, d_values_.data(), value_ws_,
+                 value_grad);
+  };
+  nets_.run(policy_backward, value_backward);
   last_grad_norm_ = clip_grad_norm(grad_.data(), grad_.size(), params_.grad_clip);
   adam_.step(weights_.data(), grad_.data());
   return s;

@@ -8,18 +8,25 @@
 #include <cstdint>
 #include <vector>
 
-#include "actor_critic.h"
-#include "adam.h"
-#include "fragment.h"
-#include "mlp.h"
-#include "ppo_loss.h"
-#include "random.h"
+#include "env/rng.h"
+#include "learner/actor_critic.h"
+#include "learner/adam.h"
+#include "learner/fragment.h"
+#include "learner/mlp.h"
+#include "learner/parallel_pair.h"
+#include "learner/ppo_loss.h"
+#include "learner/train_stats.h"
 
 namespace swarmrl::pb {
 class PpoConfig;
 }
 
 namespace swarmrl::learner {
+
+// What ppo.train_batch_size counts (idl/swarmrl.proto PpoConfig.count_steps_by).
+enum class StepCount { kAgentSteps, kEnvSteps };
+// What ppo.vf_clip_param clips (PpoConfig.vf_clip); see ppo_loss.h.
+using VfClip = VfClipMode;
 
 struct PpoParams {
   double lr = 5e-5;
@@ -36,30 +43,28 @@ struct PpoParams {
   int num_epochs = 30;
   bool standardize_advantages = true;
   double grad_clip = 0.0;
+  VfClip vf_clip = VfClip::kSquaredError;
+  StepCount count_steps_by = StepCount::kAgentSteps;
+  bool max_steps_terminal = false;  // PpoConfig.max_steps_end TERMINAL (the actors apply it)
+  double logits_init_std = 0.01;
+  double value_init_std = 1.0;
+  double reward_scale = 1.0;
+
+  // The steps of `fragment` that count towards train_batch_size.
+  std::int64_t counted_steps(const TrajectoryFragment& fragment) const;
+  // Counted steps per env step of an env with `num_uavs` UAVs, at most.
+  int steps_per_env_step(int num_uavs) const { return count_steps_by == StepCount::kEnvSteps ? 1 : num_uavs; }
 
   // From a resolved config.ppo; throws std::invalid_argument naming the field.
   static PpoParams from_config(const pb::PpoConfig& ppo);
 };
 
-// Statistics of one iteration (means over its minibatch updates).
-struct TrainStats {
-  std::int64_t num_samples = 0;   // agent-steps trained on
-  int num_updates = 0;            // minibatch gradient steps
-  double policy_loss = 0.0;
-  double vf_loss = 0.0;
-  double kl = 0.0;
-  double entropy = 0.0;
-  double total_loss = 0.0;
-  double clip_fraction = 0.0;
-  double grad_norm = 0.0;
-  double kl_coeff = 0.0;          // after this iteration's adaptation
-  double vf_explained_var = 0.0;  // of the behaviour values, before the update
-  double advantage_mean = 0.0;    // before standardisation
-};
 
 class Trainer {
  public:
-  Trainer(const ModelSpec& spec, const PpoParams& params, std::uint64_t seed);
+  // threads: 1, or 2 to run the policy and the value net of each minibatch
+  // update side by side (trainer.learner_threads; the same result bit for bit).
+  Trainer(const ModelSpec& spec, const PpoParams& params, std::uint64_t seed, int threads = 1);
 
   // One PPO iteration on `fragments` (all of them: the caller decides which
   // fragments belong to this iteration). Throws std::invalid_argument if a
@@ -72,11 +77,11 @@ class Trainer {
   std::int64_t policy_version() const { return policy_version_; }
   double kl_coeff() const { return kl_coeff_; }
   const Adam& adam() const { return adam_; }
-  const Rng& rng() const { return rng_; }
+  const env::Rng& rng() const { return rng_; }
 
   // Restores the state a checkpoint holds; throws if sizes do not match.
   void restore(std::vector<float> weights, std::vector<float> adam_m, std::vector<float> adam_v,
-               std::int64_t adam_steps, double kl_coeff, const Rng::State& rng_state,
+               std::int64_t adam_steps, double kl_coeff, const env::Rng::State& rng_state,
                std::int64_t policy_version);
 
   // Floating-point operations of the GEMMs of one minibatch update
@@ -92,7 +97,7 @@ class Trainer {
   std::vector<float> weights_;
   std::vector<float> grad_;
   Adam adam_;
-  Rng rng_;
+  env::Rng rng_;
   double kl_coeff_;
   std::int64_t policy_version_ = 0;
   double last_grad_norm_ = 0.0;
@@ -102,10 +107,11 @@ class Trainer {
   std::vector<std::int32_t> actions_;
   std::vector<std::uint32_t> order_;
   // One minibatch, gathered contiguous.
-  std::vector<float> mb_obs_, mb_logp_, mb_logits_, mb_adv_, mb_targets_;
+  std::vector<float> mb_obs_, mb_logp_, mb_logits_, mb_adv_, mb_targets_, mb_values_;
   std::vector<std::int32_t> mb_actions_;
   std::vector<float> d_logits_, d_values_;
   MlpWorkspace<float> policy_ws_, value_ws_;
+  ParallelPair nets_;  // last: its worker touches the members above only inside run()
 };
 
 }  // namespace swarmrl::learner

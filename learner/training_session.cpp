@@ -1,36 +1,27 @@
-#include "training_session.h"
+#include "learner/training_session.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <limits>
 #include <stdexcept>
 #include <string>
 
-#include "checkpoint.h"
-#include "config_io.h"
-#include "scenario.h"
+#include "env/scenario.h"
+#include "idl/config_io.h"
+#include "learner/checkpoint.h"
+#include "learner/memory_limit.h"
 
 namespace swarmrl::learner {
 namespace {
 constexpr std::size_t kEpisodeWindow = 100;
 }
 
-TrainingSession::TrainingSession(const pb::Config& resolved, int obs_size, int num_actions,
-                                 const SessionOptions& options)
+TrainingSession::TrainingSession(const pb::Config& resolved, const ModelSpec& spec, const SessionOptions& options)
     : config_(resolved) {
-  ModelSpec spec = ModelSpec::from_config(config_.model(), obs_size, num_actions);
-  if (config_.model().action_mask() != pb::ModelConfig::NO_MASK) {
-    // The mask reads the env's observation layout.
-    const env::ObsLayout layout = env::ObsLayout::of(env::Scenario::from_config(config_.env()));
-    spec.mask = ActionMask::from_config(config_.model(), layout);
-    if (layout.size() != obs_size) {
-      throw std::invalid_argument("model.action_mask: " + std::string(mask_mode_name(spec.mask.mode())) +
-                                  " needs the env's observations (size " + std::to_string(layout.size()) +
-                                  "), not observations of size " + std::to_string(obs_size));
-    }
-  }
   const PpoParams params = PpoParams::from_config(config_.ppo());
-  trainer_ = std::make_unique<Trainer>(spec, params, config_.trainer().seed());
+  trainer_ = std::make_unique<Trainer>(spec, params, config_.trainer().seed(),
+                                       config_.trainer().learner_threads());
   run_dir_ = std::make_unique<RunDirectory>(options.run_dir, options.resume);
   if (options.resume) {
     const pb::Checkpoint ckpt = read_checkpoint(run_dir_->latest_checkpoint());
@@ -47,6 +38,9 @@ TrainingSession::TrainingSession(const pb::Config& resolved, int obs_size, int n
     }
   }
   run_dir_->write_config(config_);
+  const auto limit = available_memory();
+  run_dir_->write_resources(resources_json(estimate_memory(config_, spec, options.memory_plan),
+                                           limit ? limit->bytes : -1, limit ? limit->source : "unknown"));
   if (options.progress) progress_ = std::make_unique<ProgressLine>(stderr);
   start_ = std::chrono::steady_clock::now();
   last_iteration_end_ = start_;
@@ -64,7 +58,7 @@ bool TrainingSession::done() const {
   return false;
 }
 
-pb::Checkpoint TrainingSession::make_checkpoint(const std::vector<Rng::State>& worker_rngs) const {
+pb::Checkpoint TrainingSession::make_checkpoint(const std::vector<env::Rng::State>& worker_rngs) const {
   pb::Checkpoint ckpt;
   *ckpt.mutable_config() = config_;
   ckpt.set_config_hash(config::config_hash(config_));
@@ -81,9 +75,10 @@ pb::Checkpoint TrainingSession::make_checkpoint(const std::vector<Rng::State>& w
 }
 
 MetricsRow TrainingSession::train_iteration(const std::vector<TrajectoryFragment>& fragments,
-                                            const MetricsRow& extra,
-                                            const std::vector<Rng::State>& worker_rngs) {
+                                            const std::optional<TransportMetrics>& transport,
+                                            const std::vector<env::Rng::State>& worker_rngs) {
   const auto t0 = std::chrono::steady_clock::now();
+  const std::int64_t trained_version = trainer_->policy_version();
   const TrainStats stats = trainer_->train(fragments);
   const double learn_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   ++iteration_;
@@ -118,30 +113,37 @@ MetricsRow TrainingSession::train_iteration(const std::vector<TrajectoryFragment
   const double elapsed = elapsed_s();
   // Agent-steps per second of wall time of this iteration (sampling + learning).
   const auto now = std::chrono::steady_clock::now();
-  const double iteration_s = std::chrono::duration<double>(now - last_iteration_end_).count();
+  const auto iteration_start = last_iteration_end_;
+  const double iteration_s = std::chrono::duration<double>(now - iteration_start).count();
   last_iteration_end_ = now;
   MetricsRow row;
-  row.set("training_iteration", iteration_);
-  row.set("timesteps_total", static_cast<double>(timesteps_total_));
-  row.set("episode_reward_mean", reward_mean);
-  row.set("episode_len_mean", len_mean);
-  row.set("episodes_this_iter", episodes_this_iter);
-  row.set("full_coverage_rate", coverage_rate);
-  row.set("kl", stats.kl);
-  row.set("entropy", stats.entropy);
-  row.set("kl_coeff", stats.kl_coeff);
-  row.set("vf_loss", stats.vf_loss);
-  row.set("policy_loss", stats.policy_loss);
-  row.set("steps_per_s", stats.num_samples / std::max(iteration_s, 1e-9));
-  row.set("time_total_s", elapsed);
-  row.set("learn_time_s", learn_s);
-  row.set("env_steps_total", static_cast<double>(env_steps_total_));
-  row.set("episodes_total", static_cast<double>(episodes_total_));
-  row.set("vf_explained_var", stats.vf_explained_var);
-  row.set("clip_fraction", stats.clip_fraction);
-  row.set("grad_norm", stats.grad_norm);
-  row.set("policy_version", static_cast<double>(trainer_->policy_version()));
-  for (const auto& [name, value] : extra.columns()) row.set(name, value);
+  TrainingMetrics& m = row.training;
+  m.training_iteration = iteration_;
+  m.timesteps_total = timesteps_total_;
+  m.episode_reward_mean = reward_mean;
+  m.episode_len_mean = len_mean;
+  m.episodes_this_iter = episodes_this_iter;
+  m.full_coverage_rate = coverage_rate;
+  m.update = stats;
+  m.steps_per_s = stats.num_samples / std::max(iteration_s, 1e-9);
+  m.time_total_s = elapsed;
+  m.learn_time_s = learn_s;
+  m.env_steps_total = env_steps_total_;
+  m.episodes_total = episodes_total_;
+  m.policy_version = trainer_->policy_version();
+  if (!fragments.empty()) {
+    double lag_sum = 0;
+    for (const auto& f : fragments) {
+      const std::int64_t lag = trained_version - f.policy_version;
+      lag_sum += static_cast<double>(lag);
+      m.policy_lag_max = std::max(m.policy_lag_max, static_cast<int>(lag));
+    }
+    m.policy_lag_mean = lag_sum / static_cast<double>(fragments.size());
+  }
+  const double wall_s = std::max(iteration_s, 1e-9);
+  m.sample_time_share = std::chrono::duration<double>(t0 - iteration_start).count() / wall_s;
+  m.learn_time_share = learn_s / wall_s;
+  row.transport = transport;
   run_dir_->append_metrics(row);
 
   const bool is_best = !std::isnan(reward_mean) && reward_mean > best_reward_;
@@ -155,7 +157,7 @@ MetricsRow TrainingSession::train_iteration(const std::vector<TrajectoryFragment
     info.iteration = iteration_;
     info.iterations = t.iterations();
     info.timesteps = timesteps_total_;
-    info.steps_per_s = row.get("steps_per_s");
+    info.steps_per_s = m.steps_per_s;
     info.reward_mean = reward_mean;
     info.coverage_rate = coverage_rate;
     info.kl = stats.kl;

@@ -10,15 +10,18 @@
 #include <cstdint>
 #include <deque>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
-#include "fragment.h"
-#include "progress_line.h"
-#include "random.h"
-#include "run_dir.h"
-#include "swarmrl.pb.h"
-#include "trainer.h"
+#include "env/rng.h"
+#include "idl/swarmrl.pb.h"
+#include "learner/fragment.h"
+#include "learner/memory_estimate.h"
+#include "learner/metrics_row.h"
+#include "learner/progress_line.h"
+#include "learner/run_dir.h"
+#include "learner/trainer.h"
 
 namespace swarmrl::learner {
 
@@ -26,14 +29,15 @@ struct SessionOptions {
   std::string run_dir;      // runs/NAME
   bool resume = false;      // continue from run_dir/checkpoints/latest.ckpt
   bool progress = true;     // print the progress line on stderr
+  MemoryPlan memory_plan;   // for RUN/resources.json (default: train --local)
 };
 
 class TrainingSession {
  public:
-  // `resolved`: the resolved config (iterations, time budget, seed, ppo and
-  // model sections are read from it); `obs_size`, `num_actions`: the spaces
-  // of its env. Throws on a bad config or an unusable checkpoint.
-  TrainingSession(const pb::Config& resolved, int obs_size, int num_actions, const SessionOptions& options);
+  // `resolved`: the resolved config (iterations, time budget, seed, ppo
+  // section); `spec`: the model to train (ModelSpec::from_config(resolved),
+  // or a hand-made one in tests). Throws on an unusable checkpoint.
+  TrainingSession(const pb::Config& resolved, const ModelSpec& spec, const SessionOptions& options);
 
   Trainer& trainer() { return *trainer_; }
   const std::vector<float>& weights() const { return trainer_->weights(); }
@@ -45,19 +49,20 @@ class TrainingSession {
   bool done() const;  // iteration limit reached or time budget spent
   const RunDirectory& run_dir() const { return *run_dir_; }
   // Rollout RNG states stored by the checkpoint resumed from (empty if fresh).
-  const std::vector<Rng::State>& resumed_worker_rngs() const { return resumed_worker_rngs_; }
+  const std::vector<env::Rng::State>& resumed_worker_rngs() const { return resumed_worker_rngs_; }
 
-  // Trains one iteration on `fragments`; `extra` columns are appended to the
-  // row (e.g. the DDS learner's dropped-message counters); `worker_rngs`
-  // go into the checkpoint. Returns the row written.
-  MetricsRow train_iteration(const std::vector<TrajectoryFragment>& fragments, const MetricsRow& extra,
-                             const std::vector<Rng::State>& worker_rngs);
+  // Trains one iteration on `fragments`; `transport` (the DDS learner's
+  // batch, actor and drop counts) joins the row; `worker_rngs` go into the
+  // checkpoint. Returns the row written.
+  MetricsRow train_iteration(const std::vector<TrajectoryFragment>& fragments,
+                             const std::optional<TransportMetrics>& transport,
+                             const std::vector<env::Rng::State>& worker_rngs);
 
   // Ends the progress line; prints where the run is.
   void finish();
 
  private:
-  pb::Checkpoint make_checkpoint(const std::vector<Rng::State>& worker_rngs) const;
+  pb::Checkpoint make_checkpoint(const std::vector<env::Rng::State>& worker_rngs) const;
 
   pb::Config config_;
   std::unique_ptr<Trainer> trainer_;
@@ -71,7 +76,7 @@ class TrainingSession {
   std::int64_t episodes_total_ = 0;
   double best_reward_ = -1e300;
   std::deque<EpisodeStats> window_;  // last 100 episodes (RLlib's smoothing)
-  std::vector<Rng::State> resumed_worker_rngs_;
+  std::vector<env::Rng::State> resumed_worker_rngs_;
 };
 
 }  // namespace swarmrl::learner

@@ -1,5 +1,6 @@
 add_subdirectory(idl)
-add_subdirectory(cli)
+add_subdirectory(app)
+add_subdirectory(architecture)
 add_subdirectory(learner)
 add_subdirectory(actor)
 add_subdirectory(env)

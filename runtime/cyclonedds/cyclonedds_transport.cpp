@@ -1,9 +1,11 @@
-#include "cyclonedds_transport.h"
+#include "runtime/cyclonedds/internal/cyclonedds_transport.h"
 
 #include <cstdlib>
 
-#include "domain_config.h"
-#include "endpoints.h"
+#include "runtime/cyclonedds/internal/domain_config.h"
+#include "runtime/cyclonedds/internal/endpoints.h"
+#include "runtime/security/identity_check.h"
+#include "runtime/transport/vendor_log.h"
 
 namespace swarmrl::transport {
 
@@ -18,118 +20,91 @@ namespace swarmrl::cyclonedds {
 
 namespace {
 
-struct TopicInfo {
-  const char* name;
-  const dds_topic_descriptor_t* descriptor;
-};
+// The OMG builtin plugins as participant QoS properties (Cyclone DDS 0.10:
+// dds.sec.*; Debian's libddsc finds the libraries in its libddsc0debian/
+// folder by their short names), on the files of one identity, each checked
+// by check_identity() first.
+void enable_security(dds_qos_t* qos, const security::IdentityFiles& files) {
+  const auto set = [qos](const char* name, const std::string& value) {
+    dds_qset_prop(qos, name, value.c_str());
+  };
+  set("dds.sec.auth.library.path", "dds_security_auth");
+  set("dds.sec.auth.library.init", "init_authentication");
+  set("dds.sec.auth.library.finalize", "finalize_authentication");
+  set("dds.sec.crypto.library.path", "dds_security_crypto");
+  set("dds.sec.crypto.library.init", "init_crypto");
+  set("dds.sec.crypto.library.finalize", "finalize_crypto");
+  set("dds.sec.access.library.path", "dds_security_ac");
+  set("dds.sec.access.library.init", "init_access_control");
+  set("dds.sec.access.library.finalize", "finalize_access_control");
+  set("dds.sec.auth.identity_ca", "file:" + files.identity_ca);
+  set("dds.sec.auth.identity_certificate", "file:" + files.identity_certificate);
+  set("dds.sec.auth.private_key", "file:" + files.private_key);
+  set("dds.sec.access.permissions_ca", "file:" + files.permissions_ca);
+  set("dds.sec.access.governance", "file:" + files.governance);
+  set("dds.sec.access.permissions", "file:" + files.permissions);
+}
 
-TopicInfo topic_info(Topic which) {
-  switch (which) {
-    case Topic::weights:
-      return {transport::kWeightsTopic, &swarmrl_wire_PolicyWeights_desc};
-    case Topic::trajectories:
-      return {transport::kTrajectoriesTopic, &swarmrl_wire_TrajectoryFragment_desc};
-    case Topic::actor_status:
-      return {transport::kActorStatusTopic, &swarmrl_wire_ActorStatus_desc};
-    case Topic::progress:
-      return {transport::kProgressTopic, &swarmrl_wire_TrainingProgress_desc};
-    case Topic::control:
-      break;
-  }
-  return {transport::kControlTopic, &swarmrl_wire_Control_desc};
+std::optional<security::IdentityFiles> checked_identity(
+    const transport::TransportOptions& options) {
+  if (options.security_dir.empty()) return std::nullopt;
+  return security::check_identity(options.security_dir, options.security_identity, "cyclonedds");
 }
 
 }  // namespace
 
 CycloneTransport::CycloneTransport(const transport::TransportOptions& options)
     : options_(options),
-      domain_(Domain::acquire(options.domain, domain_config(options, std::getenv("CYCLONEDDS_URI")))) {
+      security_files_(
+          checked_identity(options)),  // before the domain: nothing starts on a bad file
+      // Before the domain: what Cyclone logs while it starts is ours too.
+      log_route_(log_sink(), transport::process_of(options.participant_name, options.partition)),
+      domain_(
+          Domain::acquire(options.domain, domain_config(options, std::getenv("CYCLONEDDS_URI")))) {
   Qos pp_qos;
   dds_qset_entity_name(pp_qos.get(), options_.participant_name.c_str());
-  participant_ = Entity(check_entity(dds_create_participant(static_cast<dds_domainid_t>(options_.domain), pp_qos.get(), nullptr),
-                                     "creating a participant on domain " + std::to_string(options_.domain)));
+  const bool secure = security_files_.has_value();
+  if (secure) enable_security(pp_qos.get(), *security_files_);
+  participant_ = Entity(check_entity(
+      dds_create_participant(static_cast<dds_domainid_t>(options_.domain), pp_qos.get(), nullptr),
+      "creating a participant on domain " + std::to_string(options_.domain) +
+          (secure ? " with DDS-Security identity '" + options_.security_identity + "' of " +
+                        options_.security_dir
+                  : std::string())));
   Qos partition;
   partition_qos(options_.partition, partition);
-  publisher_ = Entity(check_entity(dds_create_publisher(participant_.get(), partition.get(), nullptr),
-                                   "creating the publisher of partition '" + options_.partition + "'"));
-  subscriber_ = Entity(check_entity(dds_create_subscriber(participant_.get(), partition.get(), nullptr),
-                                    "creating the subscriber of partition '" + options_.partition + "'"));
+  publisher_ =
+      Entity(check_entity(dds_create_publisher(participant_.get(), partition.get(), nullptr),
+                          "creating the publisher of partition '" + options_.partition + "'"));
+  subscriber_ =
+      Entity(check_entity(dds_create_subscriber(participant_.get(), partition.get(), nullptr),
+                          "creating the subscriber of partition '" + options_.partition + "'"));
 }
 
-dds_entity_t CycloneTransport::topic(Topic which) {
+dds_entity_t CycloneTransport::topic(TopicKind kind, const dds_topic_descriptor_t* descriptor) {
   std::lock_guard lock(mutex_);
-  auto it = topics_.find(which);
+  auto it = topics_.find(kind);
   if (it != topics_.end()) return it->second.get();
-  const TopicInfo info = topic_info(which);
-  Entity created(check_entity(dds_create_topic(participant_.get(), info.descriptor, info.name, nullptr, nullptr),
-                              std::string("creating topic ") + info.name));
+  const char* name = transport::topic_name(kind);
+  Entity created(
+      check_entity(dds_create_topic(participant_.get(), descriptor, name, nullptr, nullptr),
+                   std::string("creating topic ") + name));
   const dds_entity_t handle = created.get();
-  topics_.emplace(which, std::move(created));
+  topics_.emplace(kind, std::move(created));
   return handle;
 }
 
-Entity CycloneTransport::make_writer(Topic which) {
+Entity CycloneTransport::make_endpoint(transport::Endpoint side, TopicKind kind,
+                                       const dds_topic_descriptor_t* descriptor) {
+  const bool writer = side == transport::Endpoint::writer;
   Qos qos;
-  writer_qos(which, options_, qos);
-  const dds_entity_t t = topic(which);
-  return Entity(check_entity(dds_create_writer(publisher_.get(), t, qos.get(), nullptr),
-                             std::string("creating a writer of ") + topic_info(which).name));
-}
-
-Entity CycloneTransport::make_reader(Topic which) {
-  Qos qos;
-  reader_qos(which, options_, qos);
-  const dds_entity_t t = topic(which);
-  return Entity(check_entity(dds_create_reader(subscriber_.get(), t, qos.get(), nullptr),
-                             std::string("creating a reader of ") + topic_info(which).name));
-}
-
-std::unique_ptr<transport::Writer<transport::PolicyWeights>> CycloneTransport::make_weights_writer() {
-  return std::make_unique<CycloneWriter<transport::PolicyWeights, swarmrl_wire_PolicyWeights>>(
-      make_writer(Topic::weights));
-}
-
-std::unique_ptr<transport::Reader<transport::PolicyWeights>> CycloneTransport::make_weights_reader() {
-  return std::make_unique<CycloneReader<transport::PolicyWeights, swarmrl_wire_PolicyWeights>>(
-      participant_.get(), make_reader(Topic::weights));
-}
-
-std::unique_ptr<transport::Writer<transport::TrajectoryFragment>> CycloneTransport::make_trajectory_writer() {
-  return std::make_unique<CycloneWriter<transport::TrajectoryFragment, swarmrl_wire_TrajectoryFragment>>(
-      make_writer(Topic::trajectories));
-}
-
-std::unique_ptr<transport::Reader<transport::TrajectoryFragment>> CycloneTransport::make_trajectory_reader() {
-  return std::make_unique<CycloneReader<transport::TrajectoryFragment, swarmrl_wire_TrajectoryFragment>>(
-      participant_.get(), make_reader(Topic::trajectories));
-}
-
-std::unique_ptr<transport::Writer<transport::ActorStatus>> CycloneTransport::make_actor_status_writer() {
-  return std::make_unique<CycloneWriter<transport::ActorStatus, swarmrl_wire_ActorStatus>>(
-      make_writer(Topic::actor_status));
-}
-
-std::unique_ptr<transport::ActorStatusReader> CycloneTransport::make_actor_status_reader() {
-  return std::make_unique<CycloneActorStatusReader>(participant_.get(), make_reader(Topic::actor_status));
-}
-
-std::unique_ptr<transport::Writer<transport::TrainingProgress>> CycloneTransport::make_progress_writer() {
-  return std::make_unique<CycloneWriter<transport::TrainingProgress, swarmrl_wire_TrainingProgress>>(
-      make_writer(Topic::progress));
-}
-
-std::unique_ptr<transport::Reader<transport::TrainingProgress>> CycloneTransport::make_progress_reader() {
-  return std::make_unique<CycloneReader<transport::TrainingProgress, swarmrl_wire_TrainingProgress>>(
-      participant_.get(), make_reader(Topic::progress));
-}
-
-std::unique_ptr<transport::Writer<transport::Control>> CycloneTransport::make_control_writer() {
-  return std::make_unique<CycloneWriter<transport::Control, swarmrl_wire_Control>>(make_writer(Topic::control));
-}
-
-std::unique_ptr<transport::Reader<transport::Control>> CycloneTransport::make_control_reader() {
-  return std::make_unique<CycloneReader<transport::Control, swarmrl_wire_Control>>(participant_.get(),
-                                                                                   make_reader(Topic::control));
+  (writer ? writer_qos : reader_qos)(kind, options_, qos);
+  const dds_entity_t t = topic(kind, descriptor);
+  const dds_entity_t created = writer ? dds_create_writer(publisher_.get(), t, qos.get(), nullptr)
+                                      : dds_create_reader(subscriber_.get(), t, qos.get(), nullptr);
+  return Entity(check_entity(
+      created, std::string(writer ? "creating a writer of " : "creating a reader of ") +
+                   transport::topic_name(kind)));
 }
 
 }  // namespace swarmrl::cyclonedds

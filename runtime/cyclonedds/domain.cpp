@@ -1,4 +1,4 @@
-#include "domain.h"
+#include "runtime/cyclonedds/internal/domain.h"
 
 #include <map>
 #include <mutex>

@@ -1,4 +1,4 @@
-#include "domain_config.h"
+#include "runtime/cyclonedds/internal/domain_config.h"
 
 #include <algorithm>
 #include <cmath>

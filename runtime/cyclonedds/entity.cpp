@@ -1,4 +1,4 @@
-#include "entity.h"
+#include "runtime/cyclonedds/internal/entity.h"
 
 namespace swarmrl::cyclonedds {
 

@@ -6,8 +6,8 @@
 
 #include <fastdds/dds/subscriber/DataReaderListener.hpp>
 
-#include "endpoints.h"
-#include "swarmPubSubTypes.h"
+#include "runtime/fastdds/internal/endpoints.h"
+#include "runtime/transport/typed_transport.h"
 
 namespace swarmrl::transport {
 std::unique_ptr<Transport> make_fastdds_transport(const TransportOptions& options);
@@ -17,21 +17,16 @@ namespace swarmrl::fastdds {
 
 namespace {
 
-using transport::ActorStatus;
-using transport::Control;
-using transport::PolicyWeights;
-using transport::TrainingProgress;
-using transport::TrajectoryFragment;
-
-// Lost-liveliness bookkeeping of the actor_status reader: which writer
-// (publication handle) speaks for which actor, and the actors lost since the
-// last take_lost_actors(). Fed from the listener (a DDS thread) and take().
+// Lost-liveliness bookkeeping of a keyed liveliness reader (actor_status,
+// uav_health): which writer (publication handle) speaks for which id, and
+// the ids lost since the last take_lost(). Fed from the listener (a DDS
+// thread) and take().
 class LivelinessTracker final : public dds::DataReaderListener {
  public:
-  void seen(const dds::InstanceHandle_t& writer, std::int32_t actor_id) {
+  void seen(const dds::InstanceHandle_t& writer, std::int32_t id) {
     std::lock_guard lock(mutex_);
-    writers_[writer] = actor_id;
-    reported_.erase(actor_id);
+    writers_[writer] = id;
+    reported_.erase(id);
   }
   std::vector<std::int32_t> take_lost() {
     std::lock_guard lock(mutex_);
@@ -40,10 +35,12 @@ class LivelinessTracker final : public dds::DataReaderListener {
     return out;
   }
 
-  void on_liveliness_changed(dds::DataReader*, const dds::LivelinessChangedStatus& status) override {
+  void on_liveliness_changed(dds::DataReader*,
+                             const dds::LivelinessChangedStatus& status) override {
     if (status.not_alive_count_change > 0) lose(status.last_publication_handle);
   }
-  void on_subscription_matched(dds::DataReader*, const dds::SubscriptionMatchedStatus& status) override {
+  void on_subscription_matched(dds::DataReader*,
+                               const dds::SubscriptionMatchedStatus& status) override {
     if (status.current_count_change < 0) lose(status.last_publication_handle);
   }
 
@@ -67,23 +64,25 @@ struct TrackerHolder {
   std::unique_ptr<LivelinessTracker> tracker = std::make_unique<LivelinessTracker>();
 };
 
-class StatusReader final
-    : private TrackerHolder,
-      public FastddsReader<ActorStatus, wire::ActorStatus, transport::ActorStatusReader> {
+// `Base`: the interface (transport::ActorStatusReader, UavHealthReader).
+template <class Msg, class Base>
+class LivelinessReader final : private TrackerHolder, public FastddsReader<Msg, Base> {
  public:
-  StatusReader(std::shared_ptr<Participant> participant, dds::Topic* topic, const dds::DataReaderQos& qos)
+  LivelinessReader(std::shared_ptr<Participant> participant, dds::Topic* topic,
+                   const dds::DataReaderQos& qos)
       : TrackerHolder(),
-        FastddsReader(std::move(participant), topic, qos, tracker.get(),
-                      dds::StatusMask::liveliness_changed() << dds::StatusMask::subscription_matched()) {}
-  std::vector<std::int32_t> take_lost_actors() override { return tracker->take_lost(); }
+        FastddsReader<Msg, Base>(std::move(participant), topic, qos, tracker.get(),
+                                 dds::StatusMask::liveliness_changed()
+                                     << dds::StatusMask::subscription_matched()) {}
+  std::vector<std::int32_t> take_lost() override { return tracker->take_lost(); }
 
  protected:
-  void on_sample(const dds::SampleInfo& info, const ActorStatus& status) override {
-    tracker->seen(info.publication_handle, status.actor_id);
+  void on_sample(const dds::SampleInfo& info, const Msg& sample) override {
+    tracker->seen(info.publication_handle, transport::instance_key(sample));
   }
 };
 
-class FastddsTransport final : public transport::Transport {
+class FastddsTransport final : public transport::TypedTransport<FastddsTransport> {
  public:
   explicit FastddsTransport(const transport::TransportOptions& options)
       : options_(options), participant_(std::make_shared<Participant>(options)) {}
@@ -91,61 +90,23 @@ class FastddsTransport final : public transport::Transport {
   std::string vendor() const override { return "fastdds"; }
   const transport::TransportOptions& options() const override { return options_; }
 
-  std::unique_ptr<transport::Writer<PolicyWeights>> make_weights_writer() override {
-    return writer<PolicyWeights, wire::PolicyWeights, wire::PolicyWeightsPubSubType>(
-        transport::kWeightsTopic, TopicKind::weights);
+  template <class Msg>
+  std::unique_ptr<transport::Writer<Msg>> writer() {
+    return std::make_unique<FastddsWriter<Msg>>(participant_, topic_of<Msg>(*participant_),
+                                                writer_qos(transport::kTopicOf<Msg>, options_));
   }
-  std::unique_ptr<transport::Reader<PolicyWeights>> make_weights_reader() override {
-    return reader<PolicyWeights, wire::PolicyWeights, wire::PolicyWeightsPubSubType>(
-        transport::kWeightsTopic, TopicKind::weights);
+  template <class Msg>
+  std::unique_ptr<transport::Reader<Msg>> reader() {
+    return std::make_unique<FastddsReader<Msg>>(participant_, topic_of<Msg>(*participant_),
+                                                reader_qos(transport::kTopicOf<Msg>, options_));
   }
-  std::unique_ptr<transport::Writer<TrajectoryFragment>> make_trajectory_writer() override {
-    return writer<TrajectoryFragment, wire::TrajectoryFragment, wire::TrajectoryFragmentPubSubType>(
-        transport::kTrajectoriesTopic, TopicKind::trajectories);
-  }
-  std::unique_ptr<transport::Reader<TrajectoryFragment>> make_trajectory_reader() override {
-    return reader<TrajectoryFragment, wire::TrajectoryFragment, wire::TrajectoryFragmentPubSubType>(
-        transport::kTrajectoriesTopic, TopicKind::trajectories);
-  }
-  std::unique_ptr<transport::Writer<ActorStatus>> make_actor_status_writer() override {
-    return writer<ActorStatus, wire::ActorStatus, wire::ActorStatusPubSubType>(
-        transport::kActorStatusTopic, TopicKind::actor_status);
-  }
-  std::unique_ptr<transport::ActorStatusReader> make_actor_status_reader() override {
-    auto* topic = participant_->topic(transport::kActorStatusTopic,
-                                      dds::TypeSupport(new wire::ActorStatusPubSubType()));
-    return std::make_unique<StatusReader>(participant_, topic,
-                                          reader_qos(TopicKind::actor_status, options_));
-  }
-  std::unique_ptr<transport::Writer<TrainingProgress>> make_progress_writer() override {
-    return writer<TrainingProgress, wire::TrainingProgress, wire::TrainingProgressPubSubType>(
-        transport::kProgressTopic, TopicKind::progress);
-  }
-  std::unique_ptr<transport::Reader<TrainingProgress>> make_progress_reader() override {
-    return reader<TrainingProgress, wire::TrainingProgress, wire::TrainingProgressPubSubType>(
-        transport::kProgressTopic, TopicKind::progress);
-  }
-  std::unique_ptr<transport::Writer<Control>> make_control_writer() override {
-    return writer<Control, wire::Control, wire::ControlPubSubType>(transport::kControlTopic,
-                                                                   TopicKind::control);
-  }
-  std::unique_ptr<transport::Reader<Control>> make_control_reader() override {
-    return reader<Control, wire::Control, wire::ControlPubSubType>(transport::kControlTopic,
-                                                                   TopicKind::control);
+  template <class Msg, class Base>
+  std::unique_ptr<Base> liveliness_reader() {
+    return std::make_unique<LivelinessReader<Msg, Base>>(
+        participant_, topic_of<Msg>(*participant_), reader_qos(transport::kTopicOf<Msg>, options_));
   }
 
  private:
-  template <class Msg, class Wire, class PubSub>
-  std::unique_ptr<transport::Writer<Msg>> writer(const char* name, TopicKind kind) {
-    auto* topic = participant_->topic(name, dds::TypeSupport(new PubSub()));
-    return std::make_unique<FastddsWriter<Msg, Wire>>(participant_, topic, writer_qos(kind, options_));
-  }
-  template <class Msg, class Wire, class PubSub>
-  std::unique_ptr<transport::Reader<Msg>> reader(const char* name, TopicKind kind) {
-    auto* topic = participant_->topic(name, dds::TypeSupport(new PubSub()));
-    return std::make_unique<FastddsReader<Msg, Wire>>(participant_, topic, reader_qos(kind, options_));
-  }
-
   transport::TransportOptions options_;
   std::shared_ptr<Participant> participant_;
 };

@@ -1,14 +1,18 @@
-#include "participant.h"
+#include "runtime/fastdds/internal/participant.h"
 
 #include <cstdlib>
 #include <memory>
 
-#include <fastdds/dds/domain/DomainParticipantFactory.hpp>
 #include <fastdds/rtps/attributes/ServerAttributes.h>
 #include <fastdds/rtps/common/Locator.h>
-#include <fastrtps/utils/IPLocator.h>
 #include <fastdds/rtps/transport/UDPv4TransportDescriptor.h>
 #include <fastdds/rtps/transport/shared_mem/SharedMemTransportDescriptor.h>
+#include <fastrtps/utils/IPLocator.h>
+#include <fastdds/dds/domain/DomainParticipantFactory.hpp>
+
+#include "runtime/security/discovery_server.h"
+#include "runtime/security/identity_check.h"
+#include "runtime/transport/vendor_log.h"
 
 namespace swarmrl::fastdds {
 
@@ -64,6 +68,47 @@ void restrict_to_loopback(dds::DomainParticipantQos& qos) {
   qos.wire_protocol().default_unicast_locator_list.push_back(local);
 }
 
+// The OMG builtin plugins (Fast DDS 2.9 property names) on the files of one
+// identity, each checked by check_identity() first. Fast DDS takes only
+// "file://" URIs (Cyclone takes "file:").
+void enable_security(dds::DomainParticipantQos& qos, const transport::TransportOptions& options) {
+  const auto files =
+      security::check_identity(options.security_dir, options.security_identity, "fastdds");
+  auto& props = qos.properties().properties();
+  const auto set = [&props](const char* name, const std::string& value) {
+    props.emplace_back(name, value);
+  };
+  set("dds.sec.auth.plugin", "builtin.PKI-DH");
+  set("dds.sec.auth.builtin.PKI-DH.identity_ca", "file://" + files.identity_ca);
+  set("dds.sec.auth.builtin.PKI-DH.identity_certificate", "file://" + files.identity_certificate);
+  set("dds.sec.auth.builtin.PKI-DH.private_key", "file://" + files.private_key);
+  set("dds.sec.access.plugin", "builtin.Access-Permissions");
+  set("dds.sec.access.builtin.Access-Permissions.permissions_ca", "file://" + files.permissions_ca);
+  set("dds.sec.access.builtin.Access-Permissions.governance", "file://" + files.governance);
+  set("dds.sec.access.builtin.Access-Permissions.permissions", "file://" + files.permissions);
+  set("dds.sec.crypto.plugin", "builtin.AES-GCM-GMAC");
+}
+
+// With security, any Discovery Server role (from options.discovery_server or
+// from a profile: CLIENT, SUPER_CLIENT, SERVER, BACKUP) is refused: Fast DDS
+// 2.9.1 never authenticates through one (security/discovery_server.h).
+void refuse_discovery_server(const dds::DomainParticipantQos& qos,
+                             const transport::TransportOptions& options,
+                             const std::string& profile) {
+  using eprosima::fastrtps::rtps::DiscoveryProtocol_t;
+  const auto protocol = qos.wire_protocol().builtin.discovery_config.discoveryProtocol;
+  if (protocol != DiscoveryProtocol_t::CLIENT && protocol != DiscoveryProtocol_t::SUPER_CLIENT &&
+      protocol != DiscoveryProtocol_t::SERVER && protocol != DiscoveryProtocol_t::BACKUP) {
+    return;
+  }
+  const std::string setting =
+      options.discovery_server.empty()
+          ? "the Fast DDS profile '" + profile + "' (a Discovery Server discoveryProtocol)"
+          : "discovery server '" + options.discovery_server + "'";
+  throw TransportError("fastdds: " + security::discovery_server_refusal(
+                                         setting, "security dir '" + options.security_dir + "'"));
+}
+
 }  // namespace
 
 dds::DomainParticipantQos participant_qos(const transport::TransportOptions& options) {
@@ -85,13 +130,15 @@ dds::DomainParticipantQos participant_qos(const transport::TransportOptions& opt
     qos = factory->get_default_participant_qos();
   } else {
     if (!options.shared_memory && !options.udp) {
-      throw TransportError("fastdds: shared_memory and udp both off; expected at least one transport");
+      throw TransportError(
+          "fastdds: shared_memory and udp both off; expected at least one transport");
     }
     qos.transport().use_builtin_transports = false;
     if (options.shared_memory) {
       if (options.shm_segment_bytes < 1024 * 1024 || options.shm_segment_bytes > (1LL << 31)) {
-        throw TransportError("fastdds: shm_segment_bytes " + std::to_string(options.shm_segment_bytes) +
-                             " out of range; expected 1 MiB .. 2 GiB, larger than the largest sample");
+        throw TransportError(
+            "fastdds: shm_segment_bytes " + std::to_string(options.shm_segment_bytes) +
+            " out of range; expected 1 MiB .. 2 GiB, larger than the largest sample");
       }
       auto shm = std::make_shared<eprosima::fastdds::rtps::SharedMemTransportDescriptor>();
       // Bigger than the largest sample (8 MB weights); the 512 KiB default drops them.
@@ -127,16 +174,28 @@ dds::DomainParticipantQos participant_qos(const transport::TransportOptions& opt
     discovery.discoveryProtocol = eprosima::fastrtps::rtps::DiscoveryProtocol_t::CLIENT;
     discovery.m_DiscoveryServers = servers;
   }
+  if (!options.security_dir.empty()) {
+    refuse_discovery_server(qos, options, profile);
+    enable_security(qos, options);
+  }
   qos.name(options.participant_name);
   return qos;
 }
 
-Participant::Participant(const transport::TransportOptions& options) {
+Participant::Participant(const transport::TransportOptions& options)
+    : security_identity_(options.security_dir.empty() ? std::string() : options.security_identity) {
   auto* factory = dds::DomainParticipantFactory::get_instance();
-  participant_ = factory->create_participant(options.domain, participant_qos(options));
+  const dds::DomainParticipantQos qos = participant_qos(options);  // checks the identity first
+  log_route_.emplace(log_sink(),
+                     transport::process_of(options.participant_name, options.partition));
+  participant_ = factory->create_participant(options.domain, qos);
   if (participant_ == nullptr) {
     throw TransportError("fastdds: cannot create a participant on domain " +
-                         std::to_string(options.domain));
+                         std::to_string(options.domain) +
+                         (options.security_dir.empty()
+                              ? std::string()
+                              : " with DDS-Security identity '" + options.security_identity +
+                                    "' of " + options.security_dir));
   }
   dds::PublisherQos pub_qos = dds::PUBLISHER_QOS_DEFAULT;
   pub_qos.partition().push_back(options.partition.c_str());
@@ -157,6 +216,12 @@ Participant::~Participant() {
   dds::DomainParticipantFactory::get_instance()->delete_participant(participant_);
 }
 
+std::string Participant::refusal_hint(const char* action) const {
+  if (security_identity_.empty()) return {};
+  return " (refused by access control: the DDS-Security permissions of '" + security_identity_ +
+         "' do not allow it to " + action + " this topic)";
+}
+
 dds::Topic* Participant::topic(const std::string& name, dds::TypeSupport type) {
   std::lock_guard lock(mutex_);
   auto it = topics_.find(name);
@@ -165,7 +230,8 @@ dds::Topic* Participant::topic(const std::string& name, dds::TypeSupport type) {
       participant_->find_type(type.get_type_name()).empty()) {
     throw TransportError("fastdds: cannot register type " + type.get_type_name());
   }
-  dds::Topic* topic = participant_->create_topic(name, type.get_type_name(), dds::TOPIC_QOS_DEFAULT);
+  dds::Topic* topic =
+      participant_->create_topic(name, type.get_type_name(), dds::TOPIC_QOS_DEFAULT);
   if (topic == nullptr) throw TransportError("fastdds: cannot create topic " + name);
   topics_.emplace(name, topic);
   return topic;

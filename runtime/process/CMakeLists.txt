@@ -5,17 +5,21 @@ add_library(swarmrl_process_core STATIC
   batch_assembler.cpp
   distributed_train.cpp
   fragment_codec.cpp
+  learner_follower.cpp
+  mission_codec.cpp
   monitor_view.cpp
+  random_id.cpp
   shutdown_watchdog.cpp
+  stop_rule.cpp
   stop_signals.cpp
   supervisor.cpp
   transport_config.cpp
 )
-target_include_directories(swarmrl_process_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(swarmrl_process_core
-  PUBLIC swarmrl_transport swarmrl_config swarmrl_learner Threads::Threads
+  PUBLIC swarmrl_transport swarmrl_security swarmrl_config swarmrl_learner Threads::Threads
   PRIVATE swarmrl_warnings)
 
-add_library(swarmrl_process STATIC learner_process.cpp actor_process.cpp)
+add_library(swarmrl_process STATIC learner_process.cpp actor_process.cpp mission_process.cpp
+  uav_process.cpp)
 target_link_libraries(swarmrl_process PUBLIC swarmrl_process_core swarmrl_actor swarmrl_learner swarmrl_env
   PRIVATE swarmrl_warnings)

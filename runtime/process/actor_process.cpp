@@ -1,4 +1,4 @@
-#include "actor_process.h"
+#include "runtime/process/actor_process.h"
 
 #include <unistd.h>
 
@@ -7,13 +7,16 @@
 #include <optional>
 #include <thread>
 
-#include "actor_critic.h"
-#include "batch_assembler.h"
-#include "config_io.h"
-#include "fragment_codec.h"
-#include "rollout_worker.h"
-#include "scenario.h"
-#include "shutdown_watchdog.h"
+#include "actor/rollout_worker.h"
+#include "env/scenario.h"
+#include "idl/config_io.h"
+#include "learner/actor_critic.h"
+#include "learner/trainer.h"
+#include "runtime/process/batch_assembler.h"
+#include "runtime/process/fragment_codec.h"
+#include "runtime/process/learner_follower.h"
+#include "runtime/process/shutdown_watchdog.h"
+#include "runtime/process/stop_rule.h"
 
 namespace swarmrl::process {
 
@@ -30,9 +33,11 @@ std::string host_name() {
 
 }  // namespace
 
-int run_actor(const pb::Config& resolved, const ActorSettings& settings, const std::atomic<bool>& stop) {
+int run_actor(const pb::Config& resolved, const ActorSettings& settings,
+              const std::atomic<bool>& stop) {
   if (settings.actor_id < 0) {
-    throw std::invalid_argument("--actor-id " + std::to_string(settings.actor_id) + ": expected >= 0");
+    throw std::invalid_argument("--actor-id " + std::to_string(settings.actor_id) +
+                                ": expected >= 0");
   }
   const env::Scenario scenario = env::Scenario::from_config(resolved.env());
   const auto spec = learner::ModelSpec::from_config(resolved);
@@ -42,13 +47,16 @@ int run_actor(const pb::Config& resolved, const ActorSettings& settings, const s
   rollout.fragment_length = resolved.actor().fragment_length();
   rollout.seed = resolved.trainer().seed();
   rollout.actor_id = settings.actor_id;
+  const learner::PpoParams ppo = learner::PpoParams::from_config(resolved.ppo());
+  rollout.max_steps_terminal = ppo.max_steps_terminal;
   actor::RolloutWorker worker(scenario, spec, rollout);
 
   const RunIdentity identity{settings.run, config::config_hash(resolved)};
   const bool sync = resolved.trainer().mode() == pb::SYNC;
   // The learner's quota uses the configured num_envs of every actor.
-  const int quota = fragments_per_actor(resolved.ppo().train_batch_size(), std::max(1, resolved.actor().num_actors()),
-                                        resolved.actor().num_envs(), rollout.fragment_length, scenario.num_uavs);
+  const int quota = fragments_per_actor(
+      ppo.train_batch_size, std::max(1, resolved.actor().num_actors()), resolved.actor().num_envs(),
+      rollout.fragment_length, ppo.steps_per_env_step(scenario.num_uavs));
 
   ShutdownWatchdog watchdog;  // outlives the transport objects below
   auto transport = transport::make_transport(settings.transport);
@@ -68,8 +76,13 @@ int run_actor(const pb::Config& resolved, const ActorSettings& settings, const s
   auto last_status = Clock::now() - 10s;
   auto rate_start = Clock::now();
   std::uint64_t rate_steps = 0;
-  std::uint64_t dropped_weights = 0;
   std::uint64_t latest_seen = 0;
+  // A learner is gone once its participant's lease (twice the liveliness lease) has run out.
+  LearnerFollower follower(
+      identity, num_params,
+      std::chrono::duration_cast<Clock::duration>(
+          std::chrono::duration<double>(2.0 * settings.transport.liveliness_lease_s)));
+  std::uint64_t logged_other_learner = 0;
 
   const auto publish_status = [&](bool force) {
     if (!force && Clock::now() - last_status < 1s) return;
@@ -79,36 +92,65 @@ int run_actor(const pb::Config& resolved, const ActorSettings& settings, const s
       rate_steps = status.steps_total;
       rate_start = Clock::now();
     }
-    status.policy_version = static_cast<std::uint64_t>(std::max<std::int64_t>(0, worker.policy_version()));
-    status.policy_lag = static_cast<std::int32_t>(latest_seen - std::min(latest_seen, status.policy_version));
+    status.policy_version =
+        static_cast<std::uint64_t>(std::max<std::int64_t>(0, worker.policy_version()));
+    status.policy_lag =
+        static_cast<std::int32_t>(latest_seen - std::min(latest_seen, status.policy_version));
+    status.learner_id = follower.followed();
+    status.dropped_weights = follower.dropped();
+    status.other_learner_weights = follower.other_learner();
     status_writer->write(status);
     last_status = Clock::now();
   };
-  bool control_stop = false;
-  const auto should_stop = [&] {
-    transport::Control c;
-    while (control->take(c, 0ms)) {
-      if (c.run_id == identity.run_id && c.command == transport::ControlCommand::stop) control_stop = true;
-    }
-    return stop.load() || control_stop;
-  };
+  StopRule should_stop(*control, identity.run_id, stop,
+                       [&follower] { return follower.followed(); });
   // The newest valid weights sample, if one arrived within `timeout`.
-  const auto poll_weights = [&](std::chrono::milliseconds timeout) -> std::optional<transport::PolicyWeights> {
+  const auto poll_weights =
+      [&](std::chrono::milliseconds timeout) -> std::optional<transport::PolicyWeights> {
     std::optional<transport::PolicyWeights> newest;
     transport::PolicyWeights w;
     auto wait = timeout;
     while (weights->take(w, wait)) {
       wait = 0ms;
-      if (w.run_id != identity.run_id || w.config_hash != identity.config_hash ||
-          static_cast<std::int64_t>(w.params.size()) != num_params || weights_checksum(w.params) != w.checksum) {
-        ++dropped_weights;
-        std::fprintf(stderr, "swarmrl actor %d: dropped weights (run '%s', %zu params; expected run '%s', %lld)\n",
-                     settings.actor_id, w.run_id.c_str(), w.params.size(), identity.run_id.c_str(),
-                     static_cast<long long>(num_params));
-        continue;
+      const std::uint64_t sender = w.learner_id;
+      const std::uint64_t was_following = follower.followed();
+      const WeightsVerdict verdict = follower.offer(w, weights->matched(), Clock::now());
+      if (verdict == WeightsVerdict::use) {
+        if (was_following != 0 && was_following != sender) {
+          std::fprintf(stderr,
+                       "swarmrl actor %d: learner %016llx is gone; following learner %016llx\n",
+                       settings.actor_id, static_cast<unsigned long long>(was_following),
+                       static_cast<unsigned long long>(sender));
+        }
+        latest_seen = std::max(latest_seen, w.policy_version);
+        newest = std::move(w);
+      } else if (verdict == WeightsVerdict::other_learner) {
+        if (sender != logged_other_learner) {
+          std::fprintf(
+              stderr,
+              "swarmrl actor %d: a second learner of run '%s' (id %016llx) publishes weights; "
+              "following learner %016llx, which is still alive\n",
+              settings.actor_id, identity.run_id.c_str(), static_cast<unsigned long long>(sender),
+              static_cast<unsigned long long>(follower.followed()));
+          logged_other_learner = sender;
+        }
+      } else {
+        std::fprintf(stderr,
+                     "swarmrl actor %d: dropped weights (run '%s', %zu params, version %llu: %s)\n",
+                     settings.actor_id, w.run_id.c_str(), w.params.size(),
+                     static_cast<unsigned long long>(w.policy_version), verdict_name(verdict));
       }
-      latest_seen = std::max(latest_seen, w.policy_version);
-      newest = std::move(w);
+    }
+    if (!newest) {
+      const std::uint64_t was_following = follower.followed();
+      newest = follower.take_over(weights->matched(), Clock::now());
+      if (newest) {
+        std::fprintf(stderr,
+                     "swarmrl actor %d: learner %016llx is gone; following learner %016llx\n",
+                     settings.actor_id, static_cast<unsigned long long>(was_following),
+                     static_cast<unsigned long long>(newest->learner_id));
+        latest_seen = std::max(latest_seen, newest->policy_version);
+      }
     }
     return newest;
   };
@@ -134,7 +176,8 @@ int run_actor(const pb::Config& resolved, const ActorSettings& settings, const s
     }
     worker.sample(fragment);
     status.steps_total += static_cast<std::uint64_t>(fragment.env_steps);
-    const auto message = to_message(fragment, identity);
+    auto message = to_message(fragment, identity);
+    message.learner_id = follower.followed();
     // Retry a blocked write (back-pressure, learner restarting) until it goes
     // through, newer weights start a new order (sync), or we are told to stop.
     bool sent = false;
@@ -156,9 +199,12 @@ int run_actor(const pb::Config& resolved, const ActorSettings& settings, const s
   watchdog.arm(10s, 0, "actor");  // never hang while leaving
   status.state = transport::ActorState::stopping;
   publish_status(true);
-  if (dropped_weights) {
-    std::fprintf(stderr, "swarmrl actor %d: dropped %llu weights samples\n", settings.actor_id,
-                 static_cast<unsigned long long>(dropped_weights));
+  if (follower.dropped() || follower.other_learner()) {
+    std::fprintf(stderr,
+                 "swarmrl actor %d: dropped %llu invalid weights samples, ignored %llu of a second "
+                 "learner\n",
+                 settings.actor_id, static_cast<unsigned long long>(follower.dropped()),
+                 static_cast<unsigned long long>(follower.other_learner()));
   }
   return 0;
 }

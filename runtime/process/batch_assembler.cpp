@@ -1,4 +1,4 @@
-#include "batch_assembler.h"
+#include "runtime/process/batch_assembler.h"
 
 #include <algorithm>
 #include <limits>
@@ -6,9 +6,9 @@
 namespace swarmrl::process {
 
 int fragments_per_actor(std::int64_t train_batch_size, int num_actors, int num_envs, int fragment_length,
-                        int num_uavs) {
+                        int steps_per_env_step) {
   const std::int64_t per_fragment =
-      std::max<std::int64_t>(1, static_cast<std::int64_t>(num_envs) * fragment_length * num_uavs);
+      std::max<std::int64_t>(1, static_cast<std::int64_t>(num_envs) * fragment_length * steps_per_env_step);
   const std::int64_t per_round = per_fragment * std::max(1, num_actors);
   return static_cast<int>(std::max<std::int64_t>(1, (train_batch_size + per_round - 1) / per_round));
 }
@@ -23,6 +23,7 @@ void BatchAssembler::begin(std::int64_t version, const std::set<int>& expected) 
       ++it;
     } else {
       transitions_ -= static_cast<std::int64_t>(it->second.size());
+      env_steps_ -= it->second.env_steps;
       per_actor_[it->first.first]--;
       it = fragments_.erase(it);
     }
@@ -42,6 +43,7 @@ bool BatchAssembler::offer(learner::TrajectoryFragment&& f) {
   if (fragments_.count(key)) return false;  // duplicate
   per_actor_[f.actor_id]++;
   transitions_ += static_cast<std::int64_t>(f.size());
+  env_steps_ += f.env_steps;
   fragments_.emplace(key, std::move(f));
   return true;
 }
@@ -54,7 +56,7 @@ void BatchAssembler::actor_lost(int actor_id) {
 void BatchAssembler::actor_joined(int actor_id) { expected_.insert(actor_id); }
 
 bool BatchAssembler::complete() const {
-  if (!rules_.sync) return transitions_ >= rules_.train_batch_size;
+  if (!rules_.sync) return counted_steps() >= rules_.train_batch_size;
   if (expected_.empty()) return false;
   for (const int actor : expected_) {
     const auto it = per_actor_.find(actor);
@@ -80,6 +82,7 @@ std::vector<learner::TrajectoryFragment> BatchAssembler::take_batch(VersionDiff&
   fragments_.clear();
   per_actor_.clear();
   transitions_ = 0;
+  env_steps_ = 0;
   return batch;
 }
 

@@ -6,7 +6,8 @@
 //          actor lost mid-iteration stops being expected: the batch completes
 //          from the others.
 //   async: fragments at most `max_policy_lag` versions old, until the batch
-//          holds train_batch_size transitions; same ordering.
+//          holds train_batch_size steps; same ordering.
+// Steps are transitions (agent-steps) or env steps, as ppo.count_steps_by says.
 // Pure bookkeeping: no transport, no clock.
 #pragma once
 
@@ -15,7 +16,7 @@
 #include <set>
 #include <vector>
 
-#include "fragment.h"
+#include "learner/fragment.h"
 
 namespace swarmrl::process {
 
@@ -24,12 +25,14 @@ struct AssemblyRules {
   int fragments_per_actor = 1;  // sync quota per actor and version
   std::int64_t train_batch_size = 4000;
   int max_policy_lag = 2;       // async
+  bool count_env_steps = false; // train_batch_size counts env steps, not transitions
 };
 
 // Sync quota: fragments each of `num_actors` actors contributes per iteration
-// so that the batch reaches train_batch_size transitions with every UAV alive.
+// so that the batch reaches train_batch_size steps with every UAV alive;
+// `steps_per_env_step`: num_uavs when counting agent-steps, 1 for env steps.
 int fragments_per_actor(std::int64_t train_batch_size, int num_actors, int num_envs,
-                        int fragment_length, int num_uavs);
+                        int fragment_length, int steps_per_env_step);
 
 struct VersionDiff {
   int min = 0;
@@ -51,6 +54,7 @@ class BatchAssembler {
 
   bool complete() const;
   std::int64_t transitions() const { return transitions_; }
+  std::int64_t counted_steps() const { return rules_.count_env_steps ? env_steps_ : transitions_; }
   const std::set<int>& expected() const { return expected_; }
   // The batch in (actor id, fragment seq) order, and the version differences
   // of its fragments; resets the assembler.
@@ -63,6 +67,7 @@ class BatchAssembler {
   std::map<std::pair<int, std::int64_t>, learner::TrajectoryFragment> fragments_;
   std::map<int, int> per_actor_;
   std::int64_t transitions_ = 0;
+  std::int64_t env_steps_ = 0;
 };
 
 }  // namespace swarmrl::process

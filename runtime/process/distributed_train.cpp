@@ -1,4 +1,4 @@
-#include "distributed_train.h"
+#include "runtime/process/distributed_train.h"
 
 #include <unistd.h>
 
@@ -6,7 +6,7 @@
 #include <cstdio>
 #include <stdexcept>
 
-#include "supervisor.h"
+#include "runtime/process/supervisor.h"
 
 namespace swarmrl::process {
 
@@ -26,9 +26,7 @@ int run_distributed_training(const DistributedTrainRequest& r, const std::atomic
   if (r.actors < 1 || r.actors > 256) {
     throw std::invalid_argument("--actors " + std::to_string(r.actors) + ": expected 1 to 256");
   }
-  std::vector<std::string> common{"--config", r.config_path};
-  for (const auto& o : r.overrides) common.insert(common.end(), {"--set", o});
-  common.insert(common.end(), {"--set", "actor.num_actors=" + std::to_string(r.actors), "--run", r.run});
+  std::vector<std::string> common{"--config", r.config_path, "--run", r.run};
   common.insert(common.end(), r.transport_args.begin(), r.transport_args.end());
 
   Supervisor supervisor(self_executable());

@@ -10,8 +10,7 @@
 namespace swarmrl::process {
 
 struct DistributedTrainRequest {
-  std::string config_path;
-  std::vector<std::string> overrides;  // --set values passed to every child
+  std::string config_path;  // the resolved config (RUN/config.pbtxt): no --set follows
   std::string run;
   std::string runs_dir = "runs";
   bool resume = false;

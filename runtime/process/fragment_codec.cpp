@@ -1,7 +1,9 @@
-#include "fragment_codec.h"
+#include "runtime/process/fragment_codec.h"
 
 #include <cmath>
 #include <cstring>
+#include <type_traits>
+#include <utility>
 
 namespace swarmrl::process {
 
@@ -15,27 +17,38 @@ bool all_finite(const std::vector<T>& values) {
   return true;
 }
 
+// Calls each(fragment.X, message.Y) for every field the learner's fragment
+// and the message share (Y names the same thing as X, maybe in another
+// integer type). The episodes travel as four columns (below).
+template <class Fragment, class Message, class Each>
+void for_each_shared_field(Fragment& fragment, Message& message, Each each) {
+  each(fragment.policy_version, message.policy_version);
+  each(fragment.actor_id, message.actor_id);
+  each(fragment.sequence, message.fragment_seq);
+  each(fragment.obs_size, message.obs_size);
+  each(fragment.num_actions, message.num_actions);
+  each(fragment.env_steps, message.env_steps);
+  each(fragment.obs, message.obs);
+  each(fragment.actions, message.actions);
+  each(fragment.rewards, message.rewards);
+  each(fragment.logp, message.logp);
+  each(fragment.logits, message.logits);
+  each(fragment.values, message.values);
+  each(fragment.terminated, message.terminated);
+  each(fragment.truncated, message.truncated);
+  each(fragment.bootstrap_values, message.bootstrap_values);
+}
+
 }  // namespace
 
-transport::TrajectoryFragment to_message(const learner::TrajectoryFragment& f, const RunIdentity& identity) {
+transport::TrajectoryFragment to_message(const learner::TrajectoryFragment& f,
+                                         const RunIdentity& identity) {
   transport::TrajectoryFragment m;
   m.run_id = identity.run_id;
   m.config_hash = identity.config_hash;
-  m.policy_version = static_cast<std::uint64_t>(f.policy_version);
-  m.actor_id = f.actor_id;
-  m.fragment_seq = static_cast<std::uint64_t>(f.sequence);
-  m.obs_size = f.obs_size;
-  m.num_actions = f.num_actions;
-  m.env_steps = static_cast<std::uint64_t>(f.env_steps);
-  m.obs = f.obs;
-  m.actions = f.actions;
-  m.rewards = f.rewards;
-  m.logp = f.logp;
-  m.logits = f.logits;
-  m.values = f.values;
-  m.terminated = f.terminated;
-  m.truncated = f.truncated;
-  m.bootstrap_values = f.bootstrap_values;
+  for_each_shared_field(f, m, [](const auto& from, auto& to) {
+    to = static_cast<std::remove_cvref_t<decltype(to)>>(from);
+  });
   for (const auto& e : f.episodes) {
     m.episode_returns.push_back(e.episode_return);
     m.episode_lengths.push_back(e.length);
@@ -47,21 +60,10 @@ transport::TrajectoryFragment to_message(const learner::TrajectoryFragment& f, c
 
 learner::TrajectoryFragment to_learner(transport::TrajectoryFragment&& m) {
   learner::TrajectoryFragment f;
-  f.policy_version = static_cast<std::int64_t>(m.policy_version);
-  f.actor_id = m.actor_id;
-  f.sequence = static_cast<std::int64_t>(m.fragment_seq);
-  f.obs_size = m.obs_size;
-  f.num_actions = m.num_actions;
-  f.env_steps = static_cast<std::int64_t>(m.env_steps);
-  f.obs = std::move(m.obs);
-  f.actions = std::move(m.actions);
-  f.rewards = std::move(m.rewards);
-  f.logp = std::move(m.logp);
-  f.logits = std::move(m.logits);
-  f.values = std::move(m.values);
-  f.terminated = std::move(m.terminated);
-  f.truncated = std::move(m.truncated);
-  f.bootstrap_values = std::move(m.bootstrap_values);
+  // Moves the arrays (static_cast of an rvalue vector is a move).
+  for_each_shared_field(f, m, [](auto& to, auto& from) {
+    to = static_cast<std::remove_cvref_t<decltype(to)>>(std::move(from));
+  });
   f.episodes.resize(m.episode_returns.size());
   for (std::size_t i = 0; i < f.episodes.size(); ++i) {
     f.episodes[i].episode_return = m.episode_returns[i];
@@ -74,27 +76,59 @@ learner::TrajectoryFragment to_learner(transport::TrajectoryFragment&& m) {
 
 const char* fault_name(FragmentFault fault) {
   switch (fault) {
-    case FragmentFault::none: return "none";
-    case FragmentFault::foreign_run: return "foreign_run";
-    case FragmentFault::config_hash: return "config_hash";
-    case FragmentFault::bad_shape: return "bad_shape";
-    case FragmentFault::non_finite: return "non_finite";
+    case FragmentFault::none:
+      return "none";
+    case FragmentFault::foreign_run:
+      return "foreign_run";
+    case FragmentFault::config_hash:
+      return "config_hash";
+    case FragmentFault::other_learner:
+      return "other_learner";
+    case FragmentFault::bad_shape:
+      return "bad_shape";
+    case FragmentFault::non_finite:
+      return "non_finite";
   }
   return "?";
 }
 
 void DropCounts::count(FragmentFault fault) {
   switch (fault) {
-    case FragmentFault::foreign_run: ++foreign_run; break;
-    case FragmentFault::config_hash: ++config_hash; break;
-    case FragmentFault::bad_shape: ++bad_shape; break;
-    case FragmentFault::non_finite: ++non_finite; break;
-    case FragmentFault::none: break;
+    case FragmentFault::foreign_run:
+      ++foreign_run;
+      break;
+    case FragmentFault::config_hash:
+      ++config_hash;
+      break;
+    case FragmentFault::other_learner:
+      ++other_learner;
+      break;
+    case FragmentFault::bad_shape:
+      ++bad_shape;
+      break;
+    case FragmentFault::non_finite:
+      ++non_finite;
+      break;
+    case FragmentFault::none:
+      break;
   }
 }
 
-FragmentValidator::FragmentValidator(RunIdentity identity, int obs_size, int num_actions)
-    : identity_(std::move(identity)), obs_size_(obs_size), num_actions_(num_actions) {}
+void DropCounts::report(learner::TransportMetrics& t) const {
+  t.dropped_foreign_run = foreign_run;
+  t.dropped_config_hash = config_hash;
+  t.dropped_bad_shape = bad_shape;
+  t.dropped_non_finite = non_finite;
+  t.dropped_stale = stale;
+  t.dropped_other_learner = other_learner;
+}
+
+FragmentValidator::FragmentValidator(RunIdentity identity, std::uint64_t learner_id, int obs_size,
+                                     int num_actions)
+    : identity_(std::move(identity)),
+      learner_id_(learner_id),
+      obs_size_(obs_size),
+      num_actions_(num_actions) {}
 
 FragmentFault FragmentValidator::check(const transport::TrajectoryFragment& m) const {
   if (m.run_id != identity_.run_id) return FragmentFault::foreign_run;
@@ -115,11 +149,13 @@ FragmentFault FragmentValidator::check(const transport::TrajectoryFragment& m) c
   }
   // Every trajectory segment must be closed: the last transition ends one.
   if (!m.terminated.back() && !m.truncated.back()) return FragmentFault::bad_shape;
-  if (!all_finite(m.obs) || !all_finite(m.rewards) || !all_finite(m.logp) || !all_finite(m.logits) ||
-      !all_finite(m.values) || !all_finite(m.bootstrap_values) || !all_finite(m.episode_returns) ||
-      !all_finite(m.episode_coverage)) {
+  if (!all_finite(m.obs) || !all_finite(m.rewards) || !all_finite(m.logp) ||
+      !all_finite(m.logits) || !all_finite(m.values) || !all_finite(m.bootstrap_values) ||
+      !all_finite(m.episode_returns) || !all_finite(m.episode_coverage)) {
     return FragmentFault::non_finite;
   }
+  // Last: a malformed fragment is counted as such whoever it was sampled for.
+  if (m.learner_id != learner_id_) return FragmentFault::other_learner;
   return FragmentFault::none;
 }
 

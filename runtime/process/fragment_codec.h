@@ -2,15 +2,16 @@
 // the transport message, and checks incoming fragments before they can be
 // trained on: a fragment of another run, another config, the wrong
 // observation size, inconsistent arrays or a non-finite number is dropped and
-// counted (DESIGN.md "Errors": expected runtime faults are return values).
+// counted (docs/design.md "Error policy": expected runtime faults are return values).
 #pragma once
 
 #include <cstdint>
 #include <string>
 #include <vector>
 
-#include "fragment.h"
-#include "messages.h"
+#include "learner/fragment.h"
+#include "learner/metrics_row.h"
+#include "runtime/transport/messages.h"
 
 namespace swarmrl::process {
 
@@ -25,7 +26,7 @@ transport::TrajectoryFragment to_message(const learner::TrajectoryFragment& frag
 // Moves the arrays out of `message`.
 learner::TrajectoryFragment to_learner(transport::TrajectoryFragment&& message);
 
-enum class FragmentFault { none, foreign_run, config_hash, bad_shape, non_finite };
+enum class FragmentFault { none, foreign_run, config_hash, other_learner, bad_shape, non_finite };
 const char* fault_name(FragmentFault fault);
 
 // Counters of dropped fragments, as written to progress.csv.
@@ -35,18 +36,26 @@ struct DropCounts {
   std::uint64_t bad_shape = 0;
   std::uint64_t non_finite = 0;
   std::uint64_t stale = 0;  // policy version too old for the mode
-  std::uint64_t total() const { return foreign_run + config_hash + bad_shape + non_finite + stale; }
+  std::uint64_t other_learner = 0;
+  std::uint64_t total() const {
+    return foreign_run + config_hash + bad_shape + non_finite + stale + other_learner;
+  }
   void count(FragmentFault fault);
+  // Into the learner's metrics row (progress.csv's dropped_* columns).
+  void report(learner::TransportMetrics& t) const;
 };
 
 class FragmentValidator {
  public:
-  FragmentValidator(RunIdentity identity, int obs_size, int num_actions);
+  // `learner_id`: this learner's; a fragment sampled with another's weights is
+  // of a second learner of the run.
+  FragmentValidator(RunIdentity identity, std::uint64_t learner_id, int obs_size, int num_actions);
   // The first fault found, or none.
   FragmentFault check(const transport::TrajectoryFragment& fragment) const;
 
  private:
   RunIdentity identity_;
+  std::uint64_t learner_id_;
   int obs_size_;
   int num_actions_;
 };

@@ -1,17 +1,21 @@
-#include "learner_process.h"
+#include "runtime/process/learner_process.h"
 
 #include <chrono>
 #include <cstdio>
 #include <map>
+#include <memory>
 #include <set>
 #include <thread>
 
-#include "batch_assembler.h"
-#include "config_io.h"
-#include "fragment_codec.h"
-#include "scenario.h"
-#include "shutdown_watchdog.h"
-#include "training_session.h"
+#include "env/scenario.h"
+#include "idl/config_io.h"
+#include "learner/training_session.h"
+#include "runtime/process/batch_assembler.h"
+#include "runtime/process/fragment_codec.h"
+#include "runtime/process/random_id.h"
+#include "runtime/process/shutdown_watchdog.h"
+#include "runtime/process/stop_rule.h"
+#include "runtime/transport/topics.h"
 
 namespace swarmrl::process {
 
@@ -20,7 +24,15 @@ namespace {
 using Clock = std::chrono::steady_clock;
 using namespace std::chrono_literals;
 
-double seconds_since(Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); }
+double seconds_since(Clock::time_point t) {
+  return std::chrono::duration<double>(Clock::now() - t).count();
+}
+
+std::string hex_id(std::uint64_t id) {
+  char buf[17];
+  std::snprintf(buf, sizeof buf, "%016llx", static_cast<unsigned long long>(id));
+  return buf;
+}
 
 // Which actors are alive: seen on actor_status, not reported lost since.
 class ActorRoster {
@@ -57,174 +69,268 @@ class ActorRoster {
   std::map<int, transport::ActorStatus> alive_;
 };
 
-}  // namespace
+// One distributed learner: its session, its DDS endpoints, and the stages
+// of an iteration, each a method: publish weights, collect (validated
+// fragments into a batch), train (the session records and checkpoints),
+// publish progress; and the end of the run.
+class LearnerLoop {
+ public:
+  LearnerLoop(const pb::Config& resolved, const LearnerSettings& settings,
+              const std::atomic<bool>& stop)
+      : scenario_(env::Scenario::from_config(resolved.env())),
+        session_(resolved, learner::ModelSpec::from_config(resolved), session_options(settings)),
+        identity_{settings.run, config::config_hash(resolved)},
+        learner_id_(random_process_id()),  // a resumed run is a new learner to its actors
+        validator_(identity_, learner_id_, scenario_.obs_size(), env::kNumActions),
+        num_actors_(std::max(1, resolved.actor().num_actors())),
+        assembler_(
+            assembly_rules(resolved, session_.trainer().params(), num_actors_, scenario_.num_uavs)),
+        transport_(transport::make_transport(settings.transport)),
+        weights_writer_(transport_->make_weights_writer()),
+        progress_writer_(transport_->make_progress_writer()),
+        fragments_(transport_->make_trajectory_reader()),
+        statuses_(transport_->make_actor_status_reader()),
+        control_(transport_->make_control_reader()),
+        // Made now, not at the end: with DDS-Security a new writer needs its
+        // keys exchanged before readers can decode it, longer than end_run() waits.
+        control_writer_(transport_->make_control_writer()),
+        other_progress_(transport_->make_progress_reader()),
+        roster_(*statuses_, identity_),
+        should_stop_(*control_, identity_.run_id, stop, [id = learner_id_] { return id; }) {}
 
-int run_learner(const pb::Config& resolved, const LearnerSettings& settings, const std::atomic<bool>& stop) {
-  const env::Scenario scenario = env::Scenario::from_config(resolved.env());
-  const int obs_size = scenario.obs_size();
-  learner::SessionOptions session_options;
-  session_options.run_dir = settings.runs_dir + "/" + settings.run;
-  session_options.resume = settings.resume;
-  session_options.progress = settings.progress_line;
-  learner::TrainingSession session(resolved, obs_size, env::kNumActions, session_options);
-
-  const RunIdentity identity{settings.run, config::config_hash(resolved)};
-  const FragmentValidator validator(identity, obs_size, env::kNumActions);
-  const int num_actors = std::max(1, resolved.actor().num_actors());
-  AssemblyRules rules;
-  rules.sync = resolved.trainer().mode() == pb::SYNC;
-  rules.train_batch_size = session.train_batch_size();
-  rules.max_policy_lag = resolved.trainer().max_policy_lag();
-  rules.fragments_per_actor = fragments_per_actor(rules.train_batch_size, num_actors, resolved.actor().num_envs(),
-                                                  resolved.actor().fragment_length(), scenario.num_uavs);
-  BatchAssembler assembler(rules);
-
-  ShutdownWatchdog watchdog;  // outlives the transport objects below
-  auto transport = transport::make_transport(settings.transport);
-  auto weights_writer = transport->make_weights_writer();
-  auto progress_writer = transport->make_progress_writer();
-  auto fragments = transport->make_trajectory_reader();
-  auto statuses = transport->make_actor_status_reader();
-  auto control = transport->make_control_reader();
-  ActorRoster roster(*statuses, identity);
-
-  DropCounts drops;
-  bool control_stop = false;
-  const auto should_stop = [&] {
-    transport::Control c;
-    while (control->take(c, 0ms)) {
-      if (c.run_id == identity.run_id && c.command == transport::ControlCommand::stop) control_stop = true;
+  int run() {
+    std::fprintf(stderr, "swarmrl learner: learner id %s\n", hex_id(learner_id_).c_str());
+    publish_progress(transport::LearnerState::starting, nullptr, {}, 0);
+    wait_for_actors();
+    while (!session_.done() && !should_stop_()) {
+      const auto iteration_start = Clock::now();
+      if (!publish_weights()) {
+        std::fprintf(stderr, "swarmrl learner: publishing weights %lld failed; retrying\n",
+                     static_cast<long long>(session_.policy_version()));
+        continue;
+      }
+      double wait_s = 0;
+      if (!collect_batch(wait_s)) break;  // stopped mid-iteration
+      train(iteration_start, wait_s);
     }
-    return stop.load() || control_stop;
-  };
-  const auto publish_progress = [&](transport::LearnerState state, const learner::MetricsRow* row,
-                                    const VersionDiff& diff, double wait_share) {
+    session_.finish();
+    watchdog_.arm(10s, 0, "learner");  // training is recorded: never hang from here on
+    if (session_.done()) end_run();
+    return 0;
+  }
+
+ private:
+  static learner::SessionOptions session_options(const LearnerSettings& settings) {
+    learner::SessionOptions o;
+    o.run_dir = settings.runs_dir + "/" + settings.run;
+    o.resume = settings.resume;
+    o.progress = settings.progress_line;
+    o.memory_plan.local = false;
+    using transport::Endpoint;
+    using transport::TopicKind;
+    o.memory_plan.learner_fragments_in_flight =
+        transport::topic_qos(TopicKind::trajectories, Endpoint::reader, settings.transport)
+            .max_samples;
+    o.memory_plan.actor_fragments_in_flight =
+        transport::topic_qos(TopicKind::trajectories, Endpoint::writer, settings.transport)
+            .max_samples;
+    return o;
+  }
+  static AssemblyRules assembly_rules(const pb::Config& resolved, const learner::PpoParams& ppo,
+                                      int num_actors, int num_uavs) {
+    AssemblyRules rules;
+    rules.sync = resolved.trainer().mode() == pb::SYNC;
+    rules.train_batch_size = ppo.train_batch_size;
+    rules.max_policy_lag = resolved.trainer().max_policy_lag();
+    rules.count_env_steps = ppo.count_steps_by == learner::StepCount::kEnvSteps;
+    rules.fragments_per_actor =
+        fragments_per_actor(ppo.train_batch_size, num_actors, resolved.actor().num_envs(),
+                            resolved.actor().fragment_length(), ppo.steps_per_env_step(num_uavs));
+    return rules;
+  }
+
+  // Sync reproducibility needs every actor of the run in the first batch.
+  void wait_for_actors() {
+    auto last_log = Clock::now();
+    while (!should_stop_()) {
+      roster_.poll([](int) {});
+      if (roster_.count() >= num_actors_) return;
+      if (seconds_since(last_log) > 5) {
+        std::fprintf(stderr, "swarmrl learner: waiting for actors (%d of %d alive)\n",
+                     roster_.count(), num_actors_);
+        last_log = Clock::now();
+      }
+      std::this_thread::sleep_for(50ms);
+    }
+  }
+
+  // The run header every message of this learner carries.
+  template <class Message>
+  void stamp(Message& m) const {
+    m.run_id = identity_.run_id;
+    m.config_hash = identity_.config_hash;
+    m.policy_version = static_cast<std::uint64_t>(session_.policy_version());
+    m.learner_id = learner_id_;
+  }
+
+  bool publish_weights() {
+    transport::PolicyWeights w;
+    stamp(w);
+    w.iteration = static_cast<std::uint64_t>(session_.iteration());
+    w.params = session_.weights();
+    w.checksum = weights_checksum(w.params);
+    return weights_writer_->write(w);
+  }
+
+  // Takes fragments until the batch of the current version is complete;
+  // every fragment is validated first, what fails is dropped and counted.
+  // False if the run was stopped, or its time budget ran out, before the
+  // batch was complete: a budget holds even when no actor delivers.
+  bool collect_batch(double& wait_s) {
+    roster_.poll([](int) {});
+    assembler_.begin(session_.policy_version(), roster_.ids());
+    transport::TrajectoryFragment message;
+    while (!assembler_.complete() && !should_stop_() && !session_.done()) {
+      roster_.poll([&](int id) {
+        std::fprintf(stderr,
+                     "swarmrl learner: actor %d lost; completing the batch from the others\n", id);
+        assembler_.actor_lost(id);
+      });
+      const auto wait_start = Clock::now();
+      const bool got = fragments_->take(message, 100ms);
+      wait_s += seconds_since(wait_start);
+      if (!got) continue;
+      const FragmentFault fault = validator_.check(message);
+      if (fault == FragmentFault::other_learner) {
+        drops_.count(fault);
+        if (message.learner_id != logged_other_fragments_) {
+          std::fprintf(stderr,
+                       "swarmrl learner: actor %d samples for learner %s, not this one (%s): a "
+                       "second learner "
+                       "of run '%s' is on the domain; its actors do not follow this learner\n",
+                       message.actor_id, hex_id(message.learner_id).c_str(),
+                       hex_id(learner_id_).c_str(), identity_.run_id.c_str());
+          logged_other_fragments_ = message.learner_id;
+        }
+        continue;
+      }
+      if (fault != FragmentFault::none) {
+        drops_.count(fault);
+        std::fprintf(stderr, "swarmrl learner: dropped a fragment of actor %d: %s\n",
+                     message.actor_id, fault_name(fault));
+        continue;
+      }
+      if (!assembler_.offer(to_learner(std::move(message)))) ++drops_.stale;
+    }
+    return assembler_.complete();
+  }
+
+  void train(Clock::time_point iteration_start, double wait_s) {
+    VersionDiff diff;
+    const auto batch = assembler_.take_batch(diff);
+    const double iteration_s = std::max(seconds_since(iteration_start), 1e-9);
+    learner::TransportMetrics t;
+    t.num_fragments = static_cast<int>(batch.size());
+    t.alive_actors = roster_.count();
+    drops_.report(t);
+    watch_for_other_learners();
+    t.other_learners = static_cast<int>(other_learners_.size());
+    t.version_diff_min = diff.min;
+    t.version_diff_avg = diff.avg;
+    t.version_diff_max = diff.max;
+    t.transport_wait_s = wait_s;
+    // Share of the iteration's wall time spent waiting for fragments; the row
+    // is written before this iteration's training is timed, so the previous
+    // iteration's learn time stands in for it (the progress message is exact).
+    t.transport_wait_share = wait_s / (iteration_s + last_learn_s_);
+    const auto row = session_.train_iteration(batch, t, {});
+    last_learn_s_ = row.training.learn_time_s;
+    publish_progress(transport::LearnerState::training, &row.training, diff,
+                     wait_s / std::max(seconds_since(iteration_start), 1e-9));
+  }
+
+  // Progress samples of this run from another learner id: a second learner.
+  // Logged once each; the actors keep following the learner they follow.
+  void watch_for_other_learners() {
     transport::TrainingProgress p;
-    p.run_id = identity.run_id;
-    p.config_hash = identity.config_hash;
-    p.policy_version = static_cast<std::uint64_t>(session.policy_version());
-    p.iteration = static_cast<std::uint64_t>(session.iteration());
-    p.timesteps_total = static_cast<std::uint64_t>(session.timesteps_total());
+    while (other_progress_->take(p, 0ms)) {
+      if (p.run_id != identity_.run_id || p.learner_id == learner_id_) continue;
+      if (other_learners_.insert(p.learner_id).second) {
+        std::fprintf(stderr,
+                     "swarmrl learner: a second learner of run '%s' (id %s) is on the domain; this "
+                     "learner (%s) "
+                     "goes on, and its actors keep following it\n",
+                     identity_.run_id.c_str(), hex_id(p.learner_id).c_str(),
+                     hex_id(learner_id_).c_str());
+      }
+    }
+  }
+
+  void publish_progress(transport::LearnerState state, const learner::TrainingMetrics* row,
+                        const VersionDiff& diff, double wait_share) {
+    transport::TrainingProgress p;
+    stamp(p);
+    p.iteration = static_cast<std::uint64_t>(session_.iteration());
+    p.timesteps_total = static_cast<std::uint64_t>(session_.timesteps_total());
     if (row) {
-      p.episode_reward_mean = row->get("episode_reward_mean");
-      p.episode_len_mean = row->get("episode_len_mean");
-      p.coverage_mean = row->get("full_coverage_rate");
-      p.steps_per_s = row->get("steps_per_s");
+      p.episode_reward_mean = row->episode_reward_mean;
+      p.episode_len_mean = row->episode_len_mean;
+      p.full_coverage_rate = row->full_coverage_rate;
+      p.steps_per_s = row->steps_per_s;
     }
     p.transport_wait_share = wait_share;
-    p.alive_actors = roster.count();
-    p.dropped_total = drops.total();
+    p.alive_actors = roster_.count();
+    p.dropped_total = drops_.total();
     p.version_diff_min = diff.min;
     p.version_diff_avg = diff.avg;
     p.version_diff_max = diff.max;
     p.state = state;
-    progress_writer->write(p);
-  };
-  publish_progress(transport::LearnerState::starting, nullptr, {}, 0);
-
-  // Sync reproducibility needs every actor of the run in the first batch.
-  auto last_log = Clock::now();
-  while (!should_stop()) {
-    roster.poll([](int) {});
-    if (roster.count() >= num_actors) break;
-    if (seconds_since(last_log) > 5) {
-      std::fprintf(stderr, "swarmrl learner: waiting for actors (%d of %d alive)\n", roster.count(), num_actors);
-      last_log = Clock::now();
-    }
-    std::this_thread::sleep_for(50ms);
+    progress_writer_->write(p);
   }
 
-  double last_learn_s = 0;
-  while (!session.done() && !should_stop()) {
-    const auto iteration_start = Clock::now();
-    const std::int64_t version = session.policy_version();
-    transport::PolicyWeights w;
-    w.run_id = identity.run_id;
-    w.config_hash = identity.config_hash;
-    w.policy_version = static_cast<std::uint64_t>(version);
-    w.iteration = static_cast<std::uint64_t>(session.iteration());
-    w.params = session.weights();
-    w.checksum = weights_checksum(w.params);
-    if (!weights_writer->write(w)) {
-      std::fprintf(stderr, "swarmrl learner: publishing weights %lld failed; retrying\n",
-                   static_cast<long long>(version));
-      continue;
-    }
-    roster.poll([](int) {});
-    assembler.begin(version, roster.ids());
-
-    double wait_s = 0;
-    transport::TrajectoryFragment message;
-    while (!assembler.complete() && !should_stop()) {
-      roster.poll([&](int id) {
-        std::fprintf(stderr, "swarmrl learner: actor %d lost; completing the batch from the others\n", id);
-        assembler.actor_lost(id);
-      });
-      const auto wait_start = Clock::now();
-      const bool got = fragments->take(message, 100ms);
-      wait_s += seconds_since(wait_start);
-      if (!got) continue;
-      const FragmentFault fault = validator.check(message);
-      if (fault != FragmentFault::none) {
-        drops.count(fault);
-        std::fprintf(stderr, "swarmrl learner: dropped a fragment of actor %d: %s\n", message.actor_id,
-                     fault_name(fault));
-        continue;
-      }
-      if (!assembler.offer(to_learner(std::move(message)))) ++drops.stale;
-    }
-    if (!assembler.complete()) break;  // stopped mid-iteration
-
-    VersionDiff diff;
-    const auto batch = assembler.take_batch(diff);
-    const double iteration_s = std::max(seconds_since(iteration_start), 1e-9);
-    learner::MetricsRow extra;
-    extra.set("num_fragments", static_cast<double>(batch.size()));
-    extra.set("alive_actors", roster.count());
-    extra.set("dropped_foreign_run", static_cast<double>(drops.foreign_run));
-    extra.set("dropped_config_hash", static_cast<double>(drops.config_hash));
-    extra.set("dropped_bad_shape", static_cast<double>(drops.bad_shape));
-    extra.set("dropped_non_finite", static_cast<double>(drops.non_finite));
-    extra.set("dropped_stale", static_cast<double>(drops.stale));
-    extra.set("version_diff_min", diff.min);
-    extra.set("version_diff_avg", diff.avg);
-    extra.set("version_diff_max", diff.max);
-    extra.set("transport_wait_s", wait_s);
-    // Share of the iteration's wall time spent waiting for fragments; the row
-    // is written before this iteration's training is timed, so the previous
-    // iteration's learn time stands in for it (the progress message is exact).
-    extra.set("transport_wait_share", wait_s / (iteration_s + last_learn_s));
-    const auto row = session.train_iteration(batch, extra, {});
-    last_learn_s = row.get("learn_time_s");
-    publish_progress(transport::LearnerState::training, &row, diff,
-                     wait_s / std::max(seconds_since(iteration_start), 1e-9));
-  }
-  session.finish();
-  watchdog.arm(10s, 0, "learner");  // training is recorded: never hang from here on
-  if (session.done()) {
-    // Publish the final weights (monitors, late evaluators) and tell the
-    // actors of this run to end.
-    transport::PolicyWeights w;
-    w.run_id = identity.run_id;
-    w.config_hash = identity.config_hash;
-    w.policy_version = static_cast<std::uint64_t>(session.policy_version());
-    w.iteration = static_cast<std::uint64_t>(session.iteration());
-    w.params = session.weights();
-    w.checksum = weights_checksum(w.params);
-    weights_writer->write(w);
+  // Publishes the final weights (monitors, late evaluators) and tells the
+  // actors of this run to end.
+  void end_run() {
+    publish_weights();
     publish_progress(transport::LearnerState::finished, nullptr, {}, 0);
-    auto control_writer = transport->make_control_writer();
     transport::Control c;
-    c.run_id = identity.run_id;
-    c.config_hash = identity.config_hash;
-    c.policy_version = w.policy_version;
+    stamp(c);
     c.command = transport::ControlCommand::stop;
-    control_writer->write(c);
+    control_writer_->write(c);
     // Give TRANSIENT_LOCAL readers a moment to receive the stop.
-    control_writer->wait_for_matched(1, 200ms);
+    control_writer_->wait_for_matched(1, 200ms);
     std::this_thread::sleep_for(300ms);
   }
-  return 0;
+
+  const env::Scenario scenario_;
+  learner::TrainingSession session_;
+  const RunIdentity identity_;
+  const std::uint64_t learner_id_;
+  const FragmentValidator validator_;
+  const int num_actors_;
+  BatchAssembler assembler_;
+  ShutdownWatchdog watchdog_;  // outlives the transport objects below
+  std::unique_ptr<transport::Transport> transport_;
+  std::unique_ptr<transport::Writer<transport::PolicyWeights>> weights_writer_;
+  std::unique_ptr<transport::Writer<transport::TrainingProgress>> progress_writer_;
+  std::unique_ptr<transport::Reader<transport::TrajectoryFragment>> fragments_;
+  std::unique_ptr<transport::ActorStatusReader> statuses_;
+  std::unique_ptr<transport::Reader<transport::Control>> control_;
+  std::unique_ptr<transport::Writer<transport::Control>> control_writer_;
+  std::unique_ptr<transport::Reader<transport::TrainingProgress>> other_progress_;
+  ActorRoster roster_;
+  StopRule should_stop_;
+  DropCounts drops_;
+  std::set<std::uint64_t> other_learners_;
+  std::uint64_t logged_other_fragments_ = 0;
+  double last_learn_s_ = 0;
+};
+
+}  // namespace
+
+int run_learner(const pb::Config& resolved, const LearnerSettings& settings,
+                const std::atomic<bool>& stop) {
+  return LearnerLoop(resolved, settings, stop).run();
 }
 
 }  // namespace swarmrl::process

@@ -8,8 +8,8 @@
 #include <atomic>
 #include <string>
 
-#include "swarmrl.pb.h"
-#include "transport.h"
+#include "idl/swarmrl.pb.h"
+#include "runtime/transport/transport.h"
 
 namespace swarmrl::process {
 

@@ -1,5 +1,6 @@
-#include "monitor_view.h"
+#include "runtime/process/monitor_view.h"
 
+#include <algorithm>
 #include <cstdio>
 
 namespace swarmrl::process {
@@ -8,20 +9,28 @@ namespace {
 
 const char* state_name(transport::ActorState s) {
   switch (s) {
-    case transport::ActorState::starting: return "starting";
-    case transport::ActorState::waiting_for_weights: return "waiting";
-    case transport::ActorState::running: return "running";
-    case transport::ActorState::stopping: return "stopping";
+    case transport::ActorState::starting:
+      return "starting";
+    case transport::ActorState::waiting_for_weights:
+      return "waiting";
+    case transport::ActorState::running:
+      return "running";
+    case transport::ActorState::stopping:
+      return "stopping";
   }
   return "?";
 }
 
 const char* state_name(transport::LearnerState s) {
   switch (s) {
-    case transport::LearnerState::starting: return "starting";
-    case transport::LearnerState::training: return "training";
-    case transport::LearnerState::finished: return "finished";
-    case transport::LearnerState::failed: return "failed";
+    case transport::LearnerState::starting:
+      return "starting";
+    case transport::LearnerState::training:
+      return "training";
+    case transport::LearnerState::finished:
+      return "finished";
+    case transport::LearnerState::failed:
+      return "failed";
   }
   return "?";
 }
@@ -51,23 +60,42 @@ std::string MonitorView::render() const {
   out += line;
   if (progress_) {
     const auto& p = *progress_;
-    std::snprintf(line, sizeof line,
-                  "learner: %s  iteration %llu  policy v%llu  timesteps %llu  reward %.3f  coverage %.3f  "
-                  "steps/s %.0f  transport wait %.0f%%  dropped %llu  version diff %d/%.2f/%d\n",
-                  state_name(p.state), static_cast<unsigned long long>(p.iteration),
-                  static_cast<unsigned long long>(p.policy_version),
-                  static_cast<unsigned long long>(p.timesteps_total), p.episode_reward_mean, p.coverage_mean,
-                  p.steps_per_s, 100.0 * p.transport_wait_share, static_cast<unsigned long long>(p.dropped_total),
-                  p.version_diff_min, p.version_diff_avg, p.version_diff_max);
+    std::snprintf(
+        line, sizeof line,
+        "learner: %s  iteration %llu  policy v%llu  timesteps %llu  reward %.3f  coverage %.3f  "
+        "steps/s %.0f  dropped %llu\n",
+        state_name(p.state), static_cast<unsigned long long>(p.iteration),
+        static_cast<unsigned long long>(p.policy_version),
+        static_cast<unsigned long long>(p.timesteps_total), p.episode_reward_mean,
+        p.full_coverage_rate, p.steps_per_s, static_cast<unsigned long long>(p.dropped_total));
+    out += line;
+    // What the progress topic carries beyond that, and what follows from it:
+    // the version differences are the batch's policy lag; the share of the
+    // iteration the learner waited for fragments is its sampling share, the
+    // rest is learning and recording.
+    const double per_iteration =
+        p.iteration > 0 ? static_cast<double>(p.timesteps_total) / static_cast<double>(p.iteration)
+                        : 0.0;
+    std::snprintf(
+        line, sizeof line,
+        "  policy lag mean %.2f max %d (min %d)  sampling %.0f%%  learning+recording %.0f%%  "
+        "agent-steps/iteration %.0f\n",
+        p.version_diff_avg, p.version_diff_max, p.version_diff_min, 100.0 * p.transport_wait_share,
+        100.0 * std::max(0.0, 1.0 - p.transport_wait_share), per_iteration);
     out += line;
   } else {
     out += "learner: not seen\n";
   }
-  if (!actors_.empty()) out += "  actor  state     steps/s   policy  lag  envs  pid      host\n";
+  // dropped: weights samples refused (invalid, going backwards); 2nd: samples
+  // of a second learner of the run, ignored (docs/design.md "One learner per run").
+  if (!actors_.empty())
+    out += "  actor  state     steps/s   policy  lag  envs  dropped  2nd  pid      host\n";
   for (const auto& [id, s] : actors_) {
-    std::snprintf(line, sizeof line, "  %5d  %-8s  %8.0f  v%-6llu  %3d  %4d  %-7d  %s\n", id, state_name(s.state),
-                  s.steps_per_s, static_cast<unsigned long long>(s.policy_version), s.policy_lag, s.num_envs, s.pid,
-                  s.hostname.c_str());
+    std::snprintf(
+        line, sizeof line, "  %5d  %-8s  %8.0f  v%-6llu  %3d  %4d  %7llu  %3llu  %-7d  %s\n", id,
+        state_name(s.state), s.steps_per_s, static_cast<unsigned long long>(s.policy_version),
+        s.policy_lag, s.num_envs, static_cast<unsigned long long>(s.dropped_weights),
+        static_cast<unsigned long long>(s.other_learner_weights), s.pid, s.hostname.c_str());
     out += line;
   }
   return out;

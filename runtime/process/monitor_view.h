@@ -8,7 +8,7 @@
 #include <optional>
 #include <string>
 
-#include "messages.h"
+#include "runtime/transport/messages.h"
 
 namespace swarmrl::process {
 

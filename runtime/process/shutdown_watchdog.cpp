@@ -1,4 +1,4 @@
-#include "shutdown_watchdog.h"
+#include "runtime/process/shutdown_watchdog.h"
 
 #include <signal.h>
 #include <sys/prctl.h>

@@ -1,4 +1,4 @@
-#include "stop_signals.h"
+#include "runtime/process/stop_signals.h"
 
 #include <signal.h>
 #include <time.h>
@@ -19,7 +19,7 @@ sigset_t stop_set() {
 
 StopSignals::StopSignals() {
   const sigset_t set = stop_set();
-  pthread_sigmask(SIG_BLOCK, &set, nullptr);
+  pthread_sigmask(SIG_BLOCK, &set, &previous_mask_);
   watcher_ = std::thread([this] {
     const sigset_t signals = stop_set();
     const timespec tick{0, 100'000'000};
@@ -36,6 +36,7 @@ StopSignals::StopSignals() {
 StopSignals::~StopSignals() {
   done_ = true;
   watcher_.join();
+  pthread_sigmask(SIG_SETMASK, &previous_mask_, nullptr);
 }
 
 }  // namespace swarmrl::process

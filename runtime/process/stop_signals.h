@@ -1,8 +1,11 @@
 // Turns SIGINT / SIGTERM into a stop flag without a global: the signals are
 // blocked in the constructing thread (and so in every thread started after
 // it, DDS's included) and a watcher thread takes them with sigtimedwait.
-// Construct it first thing in a command, before any participant exists.
+// Construct it first thing in a command, before any participant exists. The
+// destructor gives the constructing thread its previous signal mask back.
 #pragma once
+
+#include <signal.h>
 
 #include <atomic>
 #include <thread>
@@ -24,6 +27,7 @@ class StopSignals {
   std::atomic<bool> stop_{false};
   std::atomic<bool> done_{false};
   std::atomic<int> signal_{0};
+  sigset_t previous_mask_;
   std::thread watcher_;
 };
 

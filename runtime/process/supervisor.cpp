@@ -1,4 +1,4 @@
-#include "supervisor.h"
+#include "runtime/process/supervisor.h"
 
 #include <signal.h>
 #include <spawn.h>
@@ -118,6 +118,16 @@ int Supervisor::run(std::size_t main_index, const std::atomic<bool>& stop) {
     }
     std::this_thread::sleep_for(50ms);
   }
+}
+
+void Supervisor::kill(std::size_t index) {
+  Child& c = children_[index];
+  c.spec.restart = false;
+  if (c.pid <= 0) return;
+  ::kill(c.pid, SIGKILL);
+  int status = 0;
+  ::waitpid(c.pid, &status, 0);
+  c.pid = -1;
 }
 
 void Supervisor::stop_all() {

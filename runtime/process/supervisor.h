@@ -36,6 +36,9 @@ class Supervisor {
   pid_t pid(std::size_t index) const { return children_[index].pid; }
   int restarts(std::size_t index) const { return children_[index].restarts; }
   void stop_all();
+  // SIGKILL to child `index` and reaps it; it is not restarted (a fielded
+  // mission's --kill-uav: the process is gone before the call returns).
+  void kill(std::size_t index);
 
  private:
   struct Child {

@@ -1,7 +1,11 @@
-#include "transport_config.h"
+#include "runtime/process/transport_config.h"
 
+#include <cmath>
 #include <cstdlib>
 #include <stdexcept>
+
+#include "runtime/security/discovery_server.h"
+#include "runtime/security/documents.h"
 
 namespace swarmrl::process {
 
@@ -26,6 +30,21 @@ int parse_domain(const std::string& text, const std::string& source) {
   return domain;
 }
 
+// Sets `value` from the flag, else the environment variable, else the config
+// field; returns which one and its value ("--security 'keys'"), "" if none.
+std::string setting(std::string& value, const char* flag, const std::string& flag_value,
+                    const char* env, const char* field, const std::string& field_value) {
+  const std::string env_value = env_or_empty(env);
+  const auto pick = [&value](const std::string& source, const std::string& v) {
+    value = v;
+    return source + " '" + v + "'";
+  };
+  if (!flag_value.empty()) return pick(flag, flag_value);
+  if (!env_value.empty()) return pick(env, env_value);
+  value = field_value;
+  return field_value.empty() ? std::string() : std::string(field) + " '" + field_value + "'";
+}
+
 }  // namespace
 
 std::string vendor_name(pb::Vendor vendor) {
@@ -41,7 +60,8 @@ transport::TransportOptions transport_options(const pb::Config& config, const st
   if (const auto env = env_or_empty("SWARMRL_TRANSPORT"); !env.empty()) options.vendor = env;
   if (!flags.vendor.empty()) options.vendor = flags.vendor;
   if (options.vendor != "fastdds" && options.vendor != "cyclonedds") {
-    throw std::invalid_argument("transport '" + options.vendor + "': expected fastdds or cyclonedds");
+    throw std::invalid_argument("transport '" + options.vendor +
+                                "': expected fastdds or cyclonedds");
   }
   options.domain = t.domain();
   if (const auto env = env_or_empty("SWARMRL_DOMAIN_ID"); !env.empty()) {
@@ -52,15 +72,26 @@ transport::TransportOptions transport_options(const pb::Config& config, const st
   options.shared_memory = t.shared_memory();
   options.udp = t.udp();
   options.shm_segment_bytes = t.shm_segment_bytes();
-  options.discovery_server = t.discovery_server();
-  if (const auto env = env_or_empty("ROS_DISCOVERY_SERVER"); !env.empty()) options.discovery_server = env;
-  if (!flags.discovery_server.empty()) options.discovery_server = flags.discovery_server;
-  options.loopback_only = t.loopback_only();  // SWARMRL_LOOPBACK_ONLY: see make_transport
-  options.liveliness_lease_s = t.liveliness_lease_s();
-  if (!(options.liveliness_lease_s > 0)) {
-    throw std::invalid_argument("transport.liveliness_lease_s=" + std::to_string(options.liveliness_lease_s) +
-                                ": expected > 0 seconds");
+  const std::string discovery_source =
+      setting(options.discovery_server, "--discovery-server", flags.discovery_server,
+              "ROS_DISCOVERY_SERVER", "transport.discovery_server", t.discovery_server());
+  const std::string security_source =
+      setting(options.security_dir, "--security", flags.security_dir, "SWARMRL_SECURITY_DIR",
+              "transport.security_dir", t.security_dir());
+  if (!options.discovery_server.empty() && !options.security_dir.empty()) {
+    throw std::invalid_argument(
+        security::discovery_server_refusal(discovery_source, security_source));
   }
+  if (!options.security_dir.empty() && options.domain > security::kMaxSecureDomain) {
+    throw std::invalid_argument("domain " + std::to_string(options.domain) +
+                                " with DDS-Security: expected a domain id 0.." +
+                                std::to_string(security::kMaxSecureDomain) +
+                                " (what the security documents cover: Cyclone DDS's largest)");
+  }
+  options.loopback_only = t.loopback_only();            // SWARMRL_LOOPBACK_ONLY: see make_transport
+  options.liveliness_lease_s = t.liveliness_lease_s();  // validated with the config (app/)
+  options.command_deadline = std::chrono::milliseconds(
+      static_cast<std::int64_t>(std::ceil(config.mission().command_deadline_s() * 1000.0)));
   return options;
 }
 

@@ -9,7 +9,7 @@
 #include <memory>
 #include <span>
 
-#include "transport.h"
+#include "runtime/transport/transport.h"
 
 namespace swarmrl::transport {
 

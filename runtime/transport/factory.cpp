@@ -1,8 +1,8 @@
 #include <cstdlib>
 #include <sstream>
 
-#include "backend.h"
-#include "transport.h"
+#include "runtime/transport/backend.h"
+#include "runtime/transport/transport.h"
 
 namespace swarmrl::transport {
 

@@ -4,15 +4,23 @@
 // in its CMakeLists.txt; make_transport() dispatches on options.vendor to the
 // backends compiled in (see backends.h).
 //
-// Topics and QoS (DESIGN.md), identical for every backend:
+// Topics and QoS (docs/design.md), identical for every backend (the contract
+// in code: topic_qos(), topics.h):
 //   swarmrl/weights       PolicyWeights      RELIABLE TRANSIENT_LOCAL KEEP_LAST 1
 //   swarmrl/trajectories  TrajectoryFragment RELIABLE VOLATILE, writer KEEP_ALL bounded
 //                         by trajectory_history_depth (write blocks, then fails:
-//                         back-pressure), reader KEEP_LAST trajectory_history_depth*8
+//                         back-pressure), reader KEEP_ALL of at most
+//                         max(32, 8 * trajectory_history_depth) samples
 //   swarmrl/actor_status  ActorStatus        RELIABLE VOLATILE KEEP_LAST 1 keyed by actor_id,
 //                         liveliness AUTOMATIC, lease liveliness_lease_s
 //   swarmrl/progress      TrainingProgress   RELIABLE TRANSIENT_LOCAL KEEP_LAST 100
 //   swarmrl/control       Control            RELIABLE TRANSIENT_LOCAL KEEP_LAST 1
+// A fielded mission (its name is the partition):
+//   swarmrl/mission_state MissionState       RELIABLE VOLATILE KEEP_LAST 1
+//   swarmrl/uav_command   UavCommand         RELIABLE VOLATILE KEEP_LAST 1 keyed by uav_id,
+//                         DEADLINE command_deadline
+//   swarmrl/uav_health    UavHealth          RELIABLE VOLATILE KEEP_LAST 1 keyed by uav_id,
+//                         liveliness AUTOMATIC, lease liveliness_lease_s
 // Every topic's publisher and subscriber carry options.partition (the run name).
 #pragma once
 
@@ -21,9 +29,10 @@
 #include <memory>
 #include <stdexcept>
 #include <string>
+#include <thread>
 #include <vector>
 
-#include "messages.h"
+#include "runtime/transport/messages.h"
 
 namespace swarmrl::transport {
 
@@ -39,6 +48,9 @@ inline constexpr const char* kTrajectoriesTopic = "swarmrl/trajectories";
 inline constexpr const char* kActorStatusTopic = "swarmrl/actor_status";
 inline constexpr const char* kProgressTopic = "swarmrl/progress";
 inline constexpr const char* kControlTopic = "swarmrl/control";
+inline constexpr const char* kMissionStateTopic = "swarmrl/mission_state";
+inline constexpr const char* kUavCommandTopic = "swarmrl/uav_command";
+inline constexpr const char* kUavHealthTopic = "swarmrl/uav_health";
 inline constexpr int kProgressHistoryDepth = 100;
 
 struct TransportOptions {
@@ -58,6 +70,8 @@ struct TransportOptions {
   // ROS_DISCOVERY_SERVER if set, else multicast discovery.
   std::string discovery_server;
   double liveliness_lease_s = 5.0;
+  // DEADLINE of swarmrl/uav_command: the longest a UAV may take per command.
+  std::chrono::milliseconds command_deadline = std::chrono::milliseconds(1000);
   // UDP only on 127.0.0.1 / lo and discovery by unicast to local peers: no
   // packet leaves the host (single-host runs, tests).
   bool loopback_only = false;
@@ -65,7 +79,27 @@ struct TransportOptions {
   int trajectory_history_depth = 4;
   // How long a blocked reliable write() waits before it reports failure.
   std::chrono::milliseconds max_blocking = std::chrono::milliseconds(200);
+  // DDS-Security: the swarm's directory (`swarmrl security init`) and this
+  // participant's identity in it (learner, monitor, actor-K). Empty dir:
+  // security off. Set, the backend checks every file first and creates a
+  // secure participant or throws; it never falls back to an unsecured one.
+  std::string security_dir;
+  std::string security_identity;
 };
+
+namespace detail {
+// Polls endpoint.matched() until it reaches `count`; matched counts change on
+// the vendor's discovery threads.
+template <class Endpoint>
+bool poll_matched(const Endpoint& endpoint, int count, std::chrono::milliseconds timeout) {
+  const auto deadline = std::chrono::steady_clock::now() + timeout;
+  while (endpoint.matched() < count) {
+    if (std::chrono::steady_clock::now() >= deadline) return false;
+    std::this_thread::sleep_for(std::chrono::milliseconds(5));
+  }
+  return true;
+}
+}  // namespace detail
 
 template <class T>
 class Writer {
@@ -77,7 +111,9 @@ class Writer {
   // Readers currently matched (same topic, type and partition).
   virtual int matched() const = 0;
   // Waits until at least `count` readers are matched; false on timeout.
-  virtual bool wait_for_matched(int count, std::chrono::milliseconds timeout) const = 0;
+  virtual bool wait_for_matched(int count, std::chrono::milliseconds timeout) const {
+    return detail::poll_matched(*this, count, timeout);
+  }
 };
 
 template <class T>
@@ -89,17 +125,31 @@ class Reader {
   // dropped by the backend and counted in undecodable().
   virtual bool take(T& out, std::chrono::milliseconds timeout) = 0;
   virtual int matched() const = 0;
-  virtual bool wait_for_matched(int count, std::chrono::milliseconds timeout) const = 0;
+  virtual bool wait_for_matched(int count, std::chrono::milliseconds timeout) const {
+    return detail::poll_matched(*this, count, timeout);
+  }
   virtual std::uint64_t undecodable() const { return 0; }
 };
 
-// The actor_status reader also reports actors whose writer lost liveliness
-// (process killed, lease expired) or was disposed/unregistered.
-class ActorStatusReader : public Reader<ActorStatus> {
+// A reader of a topic keyed by an integer id with liveliness (actor_status,
+// uav_health) also reports the ids whose writer lost liveliness (process
+// killed, lease expired) or was disposed/unregistered.
+template <class T>
+class LivelinessReader : public Reader<T> {
  public:
-  // Actor ids that lost liveliness since the previous call, each once per loss.
-  virtual std::vector<std::int32_t> take_lost_actors() = 0;
+  // Ids that lost liveliness since the previous call, each once per loss.
+  virtual std::vector<std::int32_t> take_lost() = 0;
 };
+
+class ActorStatusReader : public LivelinessReader<ActorStatus> {
+ public:
+  std::vector<std::int32_t> take_lost_actors() { return this->take_lost(); }
+};
+using UavHealthReader = LivelinessReader<UavHealth>;
+
+// The instance key of a keyed message (the @key of idl/swarm.idl).
+inline std::int32_t instance_key(const ActorStatus& status) { return status.actor_id; }
+inline std::int32_t instance_key(const UavHealth& health) { return health.uav_id; }
 
 // One DomainParticipant in options.domain with the transports of options.
 // Entities made by a Transport must be destroyed before it (RAII order).
@@ -119,6 +169,12 @@ class Transport {
   virtual std::unique_ptr<Reader<TrainingProgress>> make_progress_reader() = 0;
   virtual std::unique_ptr<Writer<Control>> make_control_writer() = 0;
   virtual std::unique_ptr<Reader<Control>> make_control_reader() = 0;
+  virtual std::unique_ptr<Writer<MissionState>> make_mission_state_writer() = 0;
+  virtual std::unique_ptr<Reader<MissionState>> make_mission_state_reader() = 0;
+  virtual std::unique_ptr<Writer<UavCommand>> make_uav_command_writer() = 0;
+  virtual std::unique_ptr<Reader<UavCommand>> make_uav_command_reader() = 0;
+  virtual std::unique_ptr<Writer<UavHealth>> make_uav_health_writer() = 0;
+  virtual std::unique_ptr<UavHealthReader> make_uav_health_reader() = 0;
 };
 
 // Vendors compiled into this binary, in registration order ("fastdds", ...).

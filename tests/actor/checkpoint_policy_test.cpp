@@ -1,14 +1,14 @@
-#include "checkpoint_policy.h"
+#include "actor/checkpoint_policy.h"
 
 #include <gtest/gtest.h>
 
 #include <filesystem>
 
-#include "categorical.h"
-#include "checkpoint.h"
-#include "config_io.h"
-#include "coverage_env.h"
-#include "trainer.h"
+#include "env/coverage_env.h"
+#include "idl/config_io.h"
+#include "learner/categorical.h"
+#include "learner/checkpoint.h"
+#include "learner/trainer.h"
 
 namespace swarmrl::actor {
 namespace {

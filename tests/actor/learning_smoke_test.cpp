@@ -5,8 +5,8 @@
 #include <cstdio>
 #include <vector>
 
-#include "rollout_worker.h"
-#include "trainer.h"
+#include "actor/rollout_worker.h"
+#include "learner/trainer.h"
 
 namespace swarmrl::actor {
 namespace {
@@ -42,15 +42,10 @@ TEST(LearningSmoke, PpoLearnsTheSmallMission) {
   c.set_r_complete(20);
   const env::Scenario scenario = env::Scenario::from_config(c);
   const learner::ModelSpec spec{scenario.obs_size(), env::kNumActions, {64, 64}, learner::Activation::kTanh, {}};
-  learner::PpoParams p;
-  p.lr = 1e-3;
-  p.gamma = 0.99;
-  p.lambda = 0.95;
-  p.vf_clip_param = 1e6;
-  p.train_batch_size = 4000;
-  p.minibatch_size = 500;
-  p.num_epochs = 6;
-  p.entropy_coeff = 0.003;
+  // Fast-learning settings for a 2-second test (not the paper's).
+  const learner::PpoParams p{.lr = 1e-3, .gamma = 0.99, .lambda = 0.95, .vf_clip_param = 1e6,
+                             .entropy_coeff = 0.003, .train_batch_size = 4000, .minibatch_size = 500,
+                             .num_epochs = 6};
   learner::Trainer trainer(spec, p, 1);
   RolloutConfig rc;
   rc.num_envs = 40;

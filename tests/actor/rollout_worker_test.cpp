@@ -1,13 +1,13 @@
-#include "rollout_worker.h"
+#include "actor/rollout_worker.h"
 
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <vector>
 
-#include "actor_critic.h"
-#include "categorical.h"
-#include "gae.h"
+#include "learner/actor_critic.h"
+#include "learner/categorical.h"
+#include "learner/gae.h"
 
 namespace swarmrl::actor {
 namespace {
@@ -24,16 +24,18 @@ env::Scenario small_scenario() {
 
 struct WorkerSetup {
   env::Scenario scenario = small_scenario();
-  learner::ModelSpec spec{scenario.obs_size(), env::kNumActions, {16}, learner::Activation::kTanh, {}};
+  learner::ModelSpec spec{
+      scenario.obs_size(), env::kNumActions, {16}, learner::Activation::kTanh, {}};
   learner::ActorCritic model{spec};
   std::vector<float> weights = model.initial_params(3);
 
-  RolloutWorker make(std::uint64_t seed, int actor_id = 0) const {
+  RolloutWorker make(std::uint64_t seed, int actor_id = 0, bool max_steps_terminal = false) const {
     RolloutConfig rc;
     rc.num_envs = 4;
     rc.fragment_length = 30;
     rc.seed = seed;
     rc.actor_id = actor_id;
+    rc.max_steps_terminal = max_steps_terminal;
     RolloutWorker w(scenario, spec, rc);
     w.set_weights(weights, 7);
     return w;
@@ -57,7 +59,7 @@ TEST(RolloutWorker, FragmentIsWellFormed) {
   // 12-step limit, so there are terminal and truncated ends both.
   std::vector<float> adv(n), ret(n);
   EXPECT_TRUE(learner::compute_gae(n, f.rewards.data(), f.values.data(), f.terminated.data(),
-                                   f.truncated.data(), f.bootstrap_values.data(), 0.99f, 0.95f,
+                                   f.truncated.data(), f.bootstrap_values.data(), 0.99f, 0.95f, 1.0f,
                                    adv.data(), ret.data()));
   int terminal = 0, truncated = 0;
   for (std::size_t i = 0; i < n; ++i) {
@@ -103,6 +105,39 @@ TEST(RolloutWorker, TruncationBootstrapsFromTheValueOfTheFinalObservation) {
     model.evaluate(f.obs.data() + (i + 1) * f.obs_size, 1);
     EXPECT_NEAR(model.values()[0], f.values[i + 1], 1e-5);
   }
+}
+
+// ppo.max_steps_end TERMINAL (RLlib 1.x): the same trajectories, but a
+// MAX_STEPS cut ends its segment as a terminal, without bootstrap; the end
+// of the fragment still bootstraps.
+TEST(RolloutWorker, MaxStepsTerminalEndsTheSegmentWithoutBootstrap) {
+  const WorkerSetup s;
+  RolloutWorker bootstrap = s.make(5);
+  RolloutWorker terminal = s.make(5, 0, true);
+  learner::TrajectoryFragment a, b;
+  bootstrap.sample(a);
+  terminal.sample(b);
+  ASSERT_EQ(a.size(), b.size());
+  ASSERT_EQ(a.actions, b.actions);
+  ASSERT_EQ(a.rewards, b.rewards);
+  int max_steps_cuts = 0, fragment_cuts = 0;
+  for (std::size_t i = 0; i < a.size(); ++i) {
+    if (a.terminated[i]) {
+      EXPECT_TRUE(b.terminated[i]);
+    }
+    if (!a.truncated[i]) continue;
+    if (b.truncated[i]) {
+      ++fragment_cuts;  // the fragment's end: the same bootstrap
+      EXPECT_EQ(a.bootstrap_values[i], b.bootstrap_values[i]);
+    } else {
+      ++max_steps_cuts;
+      EXPECT_TRUE(b.terminated[i]);
+      EXPECT_EQ(b.bootstrap_values[i], 0.0f);
+      EXPECT_NE(a.bootstrap_values[i], 0.0f);
+    }
+  }
+  EXPECT_GT(max_steps_cuts, 0) << "12-step limit in 30-step fragments";
+  EXPECT_GT(fragment_cuts, 0);
 }
 
 TEST(RolloutWorker, DeterministicGivenSeedsAndDifferentAcrossActors) {

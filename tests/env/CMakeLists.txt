@@ -1,10 +1,10 @@
-swarmrl_add_test(rng_test SOURCES rng_test.cpp LIBS swarmrl_env LABELS unit)
-swarmrl_add_test(scenario_test SOURCES scenario_test.cpp LIBS swarmrl_env LABELS unit)
-swarmrl_add_test(layout_test SOURCES layout_test.cpp LIBS swarmrl_env LABELS unit)
-swarmrl_add_test(coverage_env_test SOURCES coverage_env_test.cpp LIBS swarmrl_env LABELS unit)
-swarmrl_add_test(baseline_policy_test SOURCES baseline_policy_test.cpp LIBS swarmrl_env LABELS unit)
-swarmrl_add_test(env_batch_test SOURCES env_batch_test.cpp LIBS swarmrl_env LABELS unit)
-swarmrl_add_test(episode_log_test SOURCES episode_log_test.cpp LIBS swarmrl_env nlohmann_json::nlohmann_json LABELS unit)
-swarmrl_add_test(eval_metrics_test SOURCES eval_metrics_test.cpp LIBS swarmrl_env nlohmann_json::nlohmann_json LABELS unit)
-swarmrl_add_test(env_batch_alloc_test SOURCES env_batch_alloc_test.cpp LIBS swarmrl_env LABELS unit)
-swarmrl_add_test(observation_reference_test SOURCES observation_reference_test.cpp LIBS swarmrl_env LABELS unit)
+# One binary per env unit; the JSON-reading tests also link nlohmann_json.
+foreach(name rng scenario layout coverage_env baseline_policy env_batch env_batch_alloc
+    observation_reference region_partition lane_planner replan_planner replan_policy
+    replan_dynamics dynamics rollout field_state)
+  swarmrl_add_test(${name}_test SOURCES ${name}_test.cpp LIBS swarmrl_env LABELS unit)
+endforeach()
+foreach(name episode_log eval_metrics static_golden_log)
+  swarmrl_add_test(${name}_test SOURCES ${name}_test.cpp LIBS swarmrl_env nlohmann_json::nlohmann_json
+    LABELS unit)
+endforeach()

@@ -1,4 +1,4 @@
-#include "baseline_policy.h"
+#include "env/baseline_policy.h"
 
 #include <gtest/gtest.h>
 

@@ -1,6 +1,7 @@
-// Step rules, rewards, end reasons and observations of ENV_SPEC.md, each on a
+// Step rules, rewards, end reasons and observations of docs/environment.md, each on a
 // hand-made state (CoverageEnv::reset(EpisodeSetup)).
-#include "coverage_env.h"
+#include "env/coverage_env.h"
+#include "tests/env/env_fixture.h"
 
 #include <gtest/gtest.h>
 
@@ -24,21 +25,10 @@ Scenario make_scenario(int width, int height, int uavs, int obstacles, int max_v
   return Scenario::from_config(c);
 }
 
-struct Fixture {
-  Fixture(const Scenario& s, EpisodeSetup setup)
-      : env(s), obs(s.num_uavs * s.obs_size()), rewards(s.num_uavs) {
-    env.reset(setup, obs.data());
-  }
-  StepResult step(std::vector<std::int32_t> actions) {
-    return env.step(actions.data(), obs.data(), rewards.data());
-  }
-  const float* uav_obs(int i) const { return obs.data() + i * env.obs_size(); }
-  CoverageEnv env;
-  std::vector<float> obs;
-  std::vector<float> rewards;
-};
+using test_support::Fixture;
 
-EpisodeSetup setup(std::vector<std::pair<int, int>> starts, std::vector<std::pair<int, int>> obstacles = {},
+EpisodeSetup setup(std::vector<std::pair<int, int>> starts,
+                   std::vector<std::pair<int, int>> obstacles = {},
                    std::vector<double> conditions = {}, std::array<double, 2> wind = {1, 0}) {
   EpisodeSetup s;
   s.starts = std::move(starts);
@@ -46,6 +36,13 @@ EpisodeSetup setup(std::vector<std::pair<int, int>> starts, std::vector<std::pai
   s.conditions = conditions.empty() ? std::vector<double>(s.starts.size(), 0.9) : conditions;
   s.wind = wind;
   return s;
+}
+
+// Which UAVs crashed in the last step, UAV by UAV.
+void expect_crashes(const CoverageEnv& env, const std::vector<bool>& crashed) {
+  for (std::size_t i = 0; i < crashed.size(); ++i) {
+    EXPECT_EQ(env.crashed_last_step(static_cast<int>(i)), crashed[i]) << "UAV " << i;
+  }
 }
 
 // ---- Crashes (step rule 2) ----
@@ -81,7 +78,7 @@ TEST(Crash, B_IntoAnObstacle) {
   EXPECT_TRUE(f.env.crashed_last_step(0));
   EXPECT_FALSE(f.env.active(0));
   EXPECT_FALSE(f.env.crashed_last_step(1));
-  EXPECT_EQ(f.env.visits(1), 0);  // obstacles never count visits
+  EXPECT_EQ(f.env.visits(1), 0);             // obstacles never count visits
   EXPECT_FLOAT_EQ(f.rewards[0], -100 - 12);  // 15 free - 3 visited
 }
 
@@ -95,17 +92,14 @@ TEST(Crash, C_SameTargetCrashesAllOfThem) {
 TEST(Crash, C_OnlyThoseSharingTheTarget) {
   Fixture f(make_scenario(5, 5, 3, 0), setup({{0, 1}, {1, 2}, {3, 3}}));
   f.step({E, S, E});
-  EXPECT_TRUE(f.env.crashed_last_step(0));
-  EXPECT_TRUE(f.env.crashed_last_step(1));
-  EXPECT_FALSE(f.env.crashed_last_step(2));
+  expect_crashes(f.env, {true, true, false});
   EXPECT_TRUE(f.env.active(2));
 }
 
 TEST(Crash, D_SwapCrashesBoth) {
   Fixture f(make_scenario(5, 5, 2, 0), setup({{1, 1}, {2, 1}}));
   f.step({E, W});
-  EXPECT_TRUE(f.env.crashed_last_step(0));
-  EXPECT_TRUE(f.env.crashed_last_step(1));
+  expect_crashes(f.env, {true, true});
   EXPECT_EQ(f.env.position(0), std::make_pair(1, 1));
   EXPECT_EQ(f.env.position(1), std::make_pair(2, 1));
 }
@@ -113,8 +107,7 @@ TEST(Crash, D_SwapCrashesBoth) {
 TEST(Crash, FollowingIntoAVacatedCellIsFine) {
   Fixture f(make_scenario(5, 5, 2, 0), setup({{1, 0}, {0, 0}}));
   f.step({E, E});  // UAV 1 moves into the cell UAV 0 leaves
-  EXPECT_FALSE(f.env.crashed_last_step(0));
-  EXPECT_FALSE(f.env.crashed_last_step(1));
+  expect_crashes(f.env, {false, false});
   EXPECT_EQ(f.env.position(1), std::make_pair(1, 0));
 }
 
@@ -123,8 +116,7 @@ TEST(Crash, NoCascadeFromAOrB) {
   // removed from the field, so UAV 1 survives.
   Fixture f(make_scenario(5, 5, 2, 0), setup({{0, 0}, {1, 0}}));
   f.step({W, W});
-  EXPECT_TRUE(f.env.crashed_last_step(0));
-  EXPECT_FALSE(f.env.crashed_last_step(1));
+  expect_crashes(f.env, {true, false});
   EXPECT_EQ(f.env.position(1), std::make_pair(0, 0));
   EXPECT_EQ(f.env.visits(0), 2);
 }
@@ -133,9 +125,7 @@ TEST(Crash, NoCascadeFromC) {
   // UAVs 0 and 1 collide in (1, 1); UAV 2 moves onto UAV 0's cell (0, 1).
   Fixture f(make_scenario(5, 5, 3, 0), setup({{0, 1}, {1, 2}, {0, 0}}));
   f.step({E, S, N});
-  EXPECT_TRUE(f.env.crashed_last_step(0));
-  EXPECT_TRUE(f.env.crashed_last_step(1));
-  EXPECT_FALSE(f.env.crashed_last_step(2));
+  expect_crashes(f.env, {true, true, false});
   EXPECT_EQ(f.env.position(2), std::make_pair(0, 1));
 }
 
@@ -143,9 +133,7 @@ TEST(Crash, NoCascadeFromD) {
   // UAVs 0 and 1 swap and crash; UAV 2 moves on beside them untouched.
   Fixture f(make_scenario(5, 5, 3, 0), setup({{1, 1}, {2, 1}, {3, 1}}));
   f.step({E, W, N});
-  EXPECT_TRUE(f.env.crashed_last_step(0));
-  EXPECT_TRUE(f.env.crashed_last_step(1));
-  EXPECT_FALSE(f.env.crashed_last_step(2));
+  expect_crashes(f.env, {true, true, false});
   EXPECT_EQ(f.env.position(2), std::make_pair(3, 2));
 }
 
@@ -222,7 +210,8 @@ TEST(Reward, Table) {
                        : std::vector<std::int32_t>{kOpposite[c.action]});
       ASSERT_EQ(f.env.position(0), std::make_pair(2, 2));
     }
-    f.step(uavs == 2 ? std::vector<std::int32_t>{c.action, S} : std::vector<std::int32_t>{c.action});
+    f.step(uavs == 2 ? std::vector<std::int32_t>{c.action, S}
+                     : std::vector<std::int32_t>{c.action});
     ASSERT_FALSE(f.env.crashed_last_step(0));
     ASSERT_EQ(f.env.position(0), target);
     EXPECT_EQ(f.env.visits(target.second * 6 + target.first), c.revisit ? 2 : 1);
@@ -306,9 +295,9 @@ TEST(End, CompleteBeatsInefficient) {
 TEST(End, InefficientPenalisesEveryActiveUav) {
   // max_visits 2 on 5x1: UAV 0 bounces on cells 0/1 until a count reaches 3.
   Fixture f(make_scenario(5, 1, 2, 0, /*max_visits=*/2), setup({{0, 0}, {4, 0}}));
-  f.step({E, W});  // (1,0) new, (3,0) new;   counts: c0=1 c1=1 c3=1 c4=1
-  f.step({W, E});  // (0,0) 2,  (4,0) 2
-  f.step({E, W});  // (1,0) 2,  (3,0) 2
+  f.step({E, W});                       // (1,0) new, (3,0) new;   counts: c0=1 c1=1 c3=1 c4=1
+  f.step({W, E});                       // (0,0) 2,  (4,0) 2
+  f.step({E, W});                       // (1,0) 2,  (3,0) 2
   const StepResult r = f.step({W, E});  // (0,0) 3 > 2 -> INEFFICIENT; U = 1 (cell 2)
   EXPECT_EQ(r.reason, EndReason::Inefficient);
   EXPECT_TRUE(r.terminated);
@@ -490,11 +479,11 @@ TEST(Observation, ResetObservation) {
   const float* o = w.f.uav_obs(2);
   const std::vector<float> map = {1.0f, 0, 0, 0, 0, 0, 1.0f, 0, 0.5f, 0, 0, 1.0f};
   for (int c = 0; c < 12; ++c) EXPECT_EQ(o[c], map[c]) << c;
-  EXPECT_EQ(o[12], 0.0f);  // x 0
-  EXPECT_EQ(o[13], 1.0f);  // y 2/2
-  EXPECT_EQ(o[14], 0.0f);  // UAV 0 dx 0
-  EXPECT_EQ(o[15], -1.0f); // UAV 0 dy -2/2
-  EXPECT_EQ(o[16], 1.0f);  // UAV 1 dx 3/3
+  EXPECT_EQ(o[12], 0.0f);   // x 0
+  EXPECT_EQ(o[13], 1.0f);   // y 2/2
+  EXPECT_EQ(o[14], 0.0f);   // UAV 0 dx 0
+  EXPECT_EQ(o[15], -1.0f);  // UAV 0 dy -2/2
+  EXPECT_EQ(o[16], 1.0f);   // UAV 1 dx 3/3
   EXPECT_EQ(o[17], 0.0f);
   // closest unvisited from (0,2): (1,2) idx 9 and (0,1) idx 4 at distance 1: lowest index 4.
   EXPECT_EQ(o[18], 0.0f);
@@ -543,9 +532,9 @@ TEST(Observation, SurroundingsMarkActiveNeighboursAndTheBorder) {
 TEST(Observation, DimensionOneDividesByOne) {
   Fixture f(make_scenario(1, 4, 1, 0), setup({{0, 1}}));
   const float* o = f.uav_obs(0);
-  EXPECT_EQ(o[4], 0.0f);                            // x / 1
-  EXPECT_EQ(o[5], static_cast<float>(1.0 / 3));     // y / 3
-  EXPECT_EQ(o[6], 0.0f);                            // closest (0,0): dx 0
+  EXPECT_EQ(o[4], 0.0f);                         // x / 1
+  EXPECT_EQ(o[5], static_cast<float>(1.0 / 3));  // y / 3
+  EXPECT_EQ(o[6], 0.0f);                         // closest (0,0): dx 0
   EXPECT_EQ(o[7], static_cast<float>(-1.0 / 3));
 }
 

@@ -11,7 +11,7 @@
 #include <new>
 #include <vector>
 
-#include "env_batch.h"
+#include "env/env_batch.h"
 
 namespace {
 std::atomic<long> g_allocations{0};
@@ -45,6 +45,39 @@ TEST(EnvBatchAllocation, StepAndAutoResetAllocateNothing) {
     }
     EXPECT_EQ(g_allocations.load() - before, 0) << uavs << " UAVs";
     EXPECT_GT(finished, 100);
+  }
+}
+
+// With every dynamic (wear, wear-out, sudden failures, wind shifts) on, a step
+// still allocates nothing, failures and wind shifts included.
+TEST(EnvBatchAllocation, DynamicScenarioAllocatesNothing) {
+  for (const pb::WindMode wind : {pb::CARDINAL, pb::CONTINUOUS}) {
+    pb::EnvConfig c;
+    c.set_wind(wind);
+    c.set_wear_head(3);
+    c.set_wear_cross(1);
+    c.set_wear_tail(2);
+    c.set_wearout_max(0.6);
+    c.set_sudden_failure_prob(1);
+    c.set_sudden_failure_last_step(3);
+    c.set_wind_shift_prob(1);
+    c.set_wind_shift_last_step(3);
+    EnvBatch batch(Scenario::from_config(c), 16, 3);
+    std::vector<std::int32_t> actions(batch.num_agents());
+    Rng rng(1);
+    const long before = g_allocations.load();
+    long finished = 0, failures = 0;
+    for (int t = 0; t < 3000; ++t) {
+      for (auto& a : actions) a = static_cast<std::int32_t>(rng.uniform_int(4));
+      batch.step(actions.data());
+      finished += static_cast<long>(batch.finished().size());
+      for (int k = 0; k < batch.num_envs(); ++k) {
+        for (int u = 0; u < batch.num_uavs(); ++u) failures += batch.env(k).failed_last_step(u);
+      }
+    }
+    EXPECT_EQ(g_allocations.load() - before, 0) << pb::WindMode_Name(wind);
+    EXPECT_GT(finished, 100);
+    EXPECT_GT(failures, 10);  // the failure path ran
   }
 }
 

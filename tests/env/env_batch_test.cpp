@@ -1,10 +1,10 @@
-#include "env_batch.h"
+#include "env/env_batch.h"
 
 #include <gtest/gtest.h>
 
 #include <vector>
 
-#include "random_policy.h"
+#include "env/random_policy.h"
 
 namespace swarmrl::env {
 namespace {

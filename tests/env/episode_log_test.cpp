@@ -1,14 +1,14 @@
 // The episode log: format, byte-identical for a seed, and an exact replay of
 // every logged step under the rules (CoverageEnv from the logged setup).
-#include "episode_log.h"
+#include "env/episode_log.h"
 
 #include <gtest/gtest.h>
 
 #include <nlohmann/json.hpp>
 #include <sstream>
 
-#include "baseline_policy.h"
-#include "random_policy.h"
+#include "env/baseline_policy.h"
+#include "env/random_policy.h"
 
 namespace swarmrl::env {
 namespace {
@@ -42,13 +42,19 @@ TEST(EpisodeLog, SameSeedSameBytes) {
 TEST(EpisodeLog, LineStructureAndKeyOrder) {
   BaselinePolicy policy(BaselinePolicy::Variant::Fixed);
   const std::string text = log_of(Scenario::paper(), policy, 1, 0, false);
-  EXPECT_EQ(text.rfind("{\"type\":\"episode\",\"episode\":0,\"seed\":", 0), 0u) << text.substr(0, 80);
-  EXPECT_NE(text.find("\"scenario\":{\"width\":10,\"height\":10,\"num_uavs\":2,\"num_obstacles\":3,"
-                      "\"max_visits\":10,\"condition_min\":0.1,\"condition_max\":1,\"good_condition\":0.5,"
-                      "\"wind\":\"CARDINAL\",\"max_steps\":200,\"r_new\":1,\"r_revisit\":-1,\"r_coop\":1,"
-                      "\"r_usage_good_aligned\":1,\"r_usage_good_cross\":-5,\"r_usage_bad_aligned\":-1,"
-                      "\"r_usage_bad_cross\":5,\"r_fail_base\":-100,\"r_complete\":0}"),
-            std::string::npos);
+  EXPECT_EQ(text.rfind("{\"type\":\"episode\",\"episode\":0,\"seed\":", 0), 0u)
+      << text.substr(0, 80);
+  EXPECT_NE(
+      text.find(
+          "\"scenario\":{\"width\":10,\"height\":10,\"num_uavs\":2,\"num_obstacles\":3,"
+          "\"max_visits\":10,\"condition_min\":0.1,\"condition_max\":1,\"good_condition\":0.5,"
+          "\"wind\":\"CARDINAL\",\"max_steps\":200,\"r_new\":1,\"r_revisit\":-1,\"r_coop\":1,"
+          "\"r_usage_good_aligned\":1,\"r_usage_good_cross\":-5,\"r_usage_bad_aligned\":-1,"
+          "\"r_usage_bad_cross\":5,\"r_fail_base\":-100,\"r_complete\":0,\"wear_head\":0,"
+          "\"wear_cross\":0,\"wear_tail\":0,\"wearout_max\":0,\"r_wearout\":0,"
+          "\"sudden_failure_prob\":0,\"sudden_failure_last_step\":50,\"wind_shift_prob\":0,"
+          "\"wind_shift_last_step\":50}"),
+      std::string::npos);
   EXPECT_EQ(text.find("\"obs\""), std::string::npos);  // only with --log-obs
   const auto js = lines(text);
   ASSERT_GE(js.size(), 3u);
@@ -60,10 +66,15 @@ TEST(EpisodeLog, LineStructureAndKeyOrder) {
   EXPECT_EQ(js.back()["visit_histogram"].size(), 12u);
   const std::string step = text.substr(text.find('\n') + 1);
   EXPECT_EQ(step.rfind("{\"type\":\"step\",\"t\":1,\"actions\":[", 0), 0u) << step.substr(0, 80);
-  for (const char* key : {"\"positions\":", "\"active\":", "\"rewards\":", "\"crashed\":",
-                          "\"terminated\":", "\"truncated\":", "\"reason\":"}) {
+  for (const char* key :
+       {"\"positions\":", "\"active\":", "\"rewards\":", "\"crashed\":", "\"conditions\":",
+        "\"failed\":[false,false]", "\"terminated\":", "\"truncated\":", "\"reason\":"}) {
     EXPECT_NE(step.find(key), std::string::npos) << key;
   }
+  // The dynamics' keys are always present, empty or 0 when off.
+  EXPECT_NE(text.find("\"thresholds\":[0,0],\"sudden_failure\":[],\"wind_shift\":[]"),
+            std::string::npos);
+  EXPECT_EQ(js.back()["failed"], Json::array({false, false}));
 }
 
 TEST(EpisodeLog, FloatsPrintShortestAndRoundTrip) {
@@ -87,6 +98,12 @@ void replay(const Scenario& s, const std::string& text) {
       for (const auto& o : j["starts"]) setup.starts.push_back({o[0], o[1]});
       setup.conditions = j["conditions"].get<std::vector<double>>();
       setup.wind = {j["wind"][0], j["wind"][1]};
+      setup.thresholds = j["thresholds"].get<std::vector<double>>();
+      if (!j["sudden_failure"].empty())
+        setup.sudden_failure = SuddenFailure{j["sudden_failure"][0], j["sudden_failure"][1]};
+      if (!j["wind_shift"].empty()) {
+        setup.wind_shift = WindShift{j["wind_shift"][0], {j["wind_shift"][1], j["wind_shift"][2]}};
+      }
       env.reset(setup, obs.data());
       logged_return = 0;
       // The logged setup is the seed's: resetting from the seed agrees.
@@ -96,7 +113,8 @@ void replay(const Scenario& s, const std::string& text) {
       ASSERT_EQ(obs, obs_seed);
       const auto& logged = j["obs"];
       for (int i = 0; i < s.num_uavs; ++i) {
-        for (int k = 0; k < s.obs_size(); ++k) ASSERT_EQ(logged[i][k].get<float>(), obs[i * s.obs_size() + k]);
+        for (int k = 0; k < s.obs_size(); ++k)
+          ASSERT_EQ(logged[i][k].get<float>(), obs[i * s.obs_size() + k]);
       }
       ++episodes;
     } else if (type == "step") {
@@ -114,9 +132,12 @@ void replay(const Scenario& s, const std::string& text) {
         ASSERT_EQ(j["active"][i].get<bool>(), env.active(i));
         ASSERT_EQ(j["crashed"][i].get<bool>(), env.crashed_last_step(i));
         ASSERT_EQ(j["rewards"][i].get<double>(), env.last_reward(i));
+        ASSERT_EQ(j["conditions"][i].get<double>(), env.condition(i));
+        ASSERT_EQ(j["failed"][i].get<bool>(), env.failed_last_step(i));
         logged_return += j["rewards"][i].get<double>();
         for (int k = 0; k < s.obs_size(); ++k) {
-          ASSERT_EQ(j["obs"][i][k].get<float>(), obs[i * s.obs_size() + k]) << "uav " << i << " entry " << k;
+          ASSERT_EQ(j["obs"][i][k].get<float>(), obs[i * s.obs_size() + k])
+              << "uav " << i << " entry " << k;
         }
       }
       ASSERT_EQ(j["terminated"].get<bool>(), r.terminated);
@@ -129,6 +150,7 @@ void replay(const Scenario& s, const std::string& text) {
       ASSERT_DOUBLE_EQ(j["return"].get<double>(), logged_return);
       ASSERT_EQ(j["coverage"].get<double>(), env.coverage());
       ASSERT_EQ(j["visit_histogram"].get<std::vector<int>>(), env.visit_histogram());
+      for (int i = 0; i < s.num_uavs; ++i) ASSERT_EQ(j["failed"][i].get<bool>(), env.failed(i));
     }
   }
   EXPECT_GT(episodes, 0);
@@ -148,6 +170,38 @@ TEST(EpisodeLog, BaselineContinuousWindFourUavsReplaysExactly) {
   const Scenario s = Scenario::from_config(c);
   BaselinePolicy policy(BaselinePolicy::Variant::Wind);
   replay(s, log_of(s, policy, 5, 3, true));
+}
+
+}  // namespace
+}  // namespace swarmrl::env
+
+namespace swarmrl::env {
+namespace {
+
+// Dynamics on (wear, wear-out, sudden failures, wind shifts): the log holds
+// the hidden schedule, and replaying from it reproduces every step.
+TEST(EpisodeLog, DynamicMissionLogReplaysExactly) {
+  pb::EnvConfig c;
+  c.set_wear_head(6);
+  c.set_wear_cross(2);
+  c.set_wear_tail(4);
+  c.set_wearout_max(0.6);
+  c.set_r_wearout(-50);
+  c.set_sudden_failure_prob(0.7);
+  c.set_wind_shift_prob(0.7);
+  const Scenario s = Scenario::from_config(c);
+  BaselinePolicy policy(BaselinePolicy::Variant::Wind);
+  const std::string text = log_of(s, policy, 40, 3, true);
+  replay(s, text);
+  int failures = 0, shifts = 0;
+  for (const Json& j : lines(text)) {
+    if (j["type"] == "episode") shifts += !j["wind_shift"].empty();
+    if (j["type"] == "end") {
+      for (const auto& f : j["failed"]) failures += f.get<bool>();
+    }
+  }
+  EXPECT_GT(failures, 5);
+  EXPECT_GT(shifts, 10);
 }
 
 }  // namespace

@@ -1,11 +1,11 @@
-#include "eval_metrics.h"
+#include "env/eval_metrics.h"
 
 #include <gtest/gtest.h>
 
 #include <nlohmann/json.hpp>
 
-#include "baseline_policy.h"
-#include "random_policy.h"
+#include "env/baseline_policy.h"
+#include "env/random_policy.h"
 
 namespace swarmrl::env {
 namespace {
@@ -22,6 +22,16 @@ Scenario small(int width, int height, int uavs) {
   return Scenario::from_config(c);
 }
 
+// A hand-made start: UAV starts, conditions, wind.
+EpisodeSetup mission(std::vector<std::pair<int, int>> starts, std::vector<double> conditions,
+                     std::array<double, 2> wind) {
+  EpisodeSetup setup;
+  setup.starts = std::move(starts);
+  setup.conditions = std::move(conditions);
+  setup.wind = wind;
+  return setup;
+}
+
 void play(CoverageEnv& env, EvalMetrics& m, const std::vector<std::vector<std::int32_t>>& steps) {
   for (const auto& a : steps) {
     const StepResult r = env.step(a.data(), nullptr, nullptr);
@@ -35,10 +45,7 @@ TEST(EvalMetrics, HandComputedTwoMissions) {
   const Scenario s = small(3, 2, 2);
   CoverageEnv env(s);
   EvalMetrics m;
-  EpisodeSetup setup;
-  setup.starts = {{0, 0}, {2, 1}};
-  setup.conditions = {0.2, 0.8};
-  setup.wind = {1, 0};
+  const EpisodeSetup setup = mission({{0, 0}, {2, 1}}, {0.2, 0.8}, {1, 0});
   env.reset(setup, nullptr);
   // Mission 1: UAV 0 N (cross), E (tail, following UAV 1), S (cross, following);
   //            UAV 1 W (head), S (cross), E (tail): COMPLETE after 3 steps.
@@ -78,11 +85,7 @@ TEST(EvalMetrics, SpanBelowHalfIsNotCountedForWindLoad) {
   const Scenario s = small(4, 4, 2);
   CoverageEnv env(s);
   EvalMetrics m;
-  EpisodeSetup setup;
-  setup.starts = {{0, 0}, {3, 3}};
-  setup.conditions = {0.3, 0.7};  // good and bad, but span 0.4
-  setup.wind = {1, 0};
-  env.reset(setup, nullptr);
+  env.reset(mission({{0, 0}, {3, 3}}, {0.3, 0.7}, {1, 0}), nullptr);  // good and bad, but span 0.4
   play(env, m, {{N, S}, {W, E}});
   const EvalReport r = m.report();
   EXPECT_EQ(r.wind_load_bad, (std::array<double, 3>{0, 0, 0}));
@@ -96,11 +99,7 @@ TEST(EvalMetrics, SpanOfExactlyHalfCounts) {
   const Scenario s = small(4, 4, 2);
   CoverageEnv env(s);
   EvalMetrics m;
-  EpisodeSetup setup;
-  setup.starts = {{0, 0}, {3, 3}};
-  setup.conditions = {0.1, 0.6};
-  setup.wind = {1, 0};
-  env.reset(setup, nullptr);
+  env.reset(mission({{0, 0}, {3, 3}}, {0.1, 0.6}, {1, 0}), nullptr);
   play(env, m, {{N, S}});
   EXPECT_DOUBLE_EQ(m.report().wind_load_bad[1], 1.0);
 }
@@ -109,9 +108,7 @@ TEST(EvalMetrics, HistogramMeanAndPopulationStd) {
   const Scenario s = small(3, 1, 1);
   CoverageEnv env(s);
   EvalMetrics m;
-  EpisodeSetup setup;
-  setup.starts = {{0, 0}};
-  setup.conditions = {0.9};
+  const EpisodeSetup setup = mission({{0, 0}}, {0.9}, {1, 0});
   env.reset(setup, nullptr);
   play(env, m, {{E}, {E}});  // counts 1,1,1 -> [0,3,0,0,0]
   env.reset(setup, nullptr);
@@ -120,6 +117,69 @@ TEST(EvalMetrics, HistogramMeanAndPopulationStd) {
   EXPECT_EQ(r.visit_histogram_mean, (std::vector<double>{0, 2, 1, 0, 0}));
   EXPECT_EQ(r.visit_histogram_std, (std::vector<double>{0, 1, 1, 0, 0}));
   EXPECT_DOUBLE_EQ(r.full_coverage_rate, 1.0);
+  // One good UAV and no dynamics: no bad UAV's loss (null), the good one's 0,
+  // no mission with a failure (null).
+  EXPECT_FALSE(r.mean_condition_loss_bad.has_value());
+  ASSERT_TRUE(r.mean_condition_loss_good.has_value());
+  EXPECT_EQ(*r.mean_condition_loss_good, 0.0);
+  EXPECT_FALSE(r.full_coverage_rate_after_failure.has_value());
+  EXPECT_TRUE(nlohmann::json::parse(report_json(r))["mean_condition_loss_bad"].is_null());
+}
+
+// The dynamics' metrics (ENV_SPEC.md "Dynamics", "Evaluation adds") on
+// three hand-made missions of a 4x1 grid, wind east (E tail, W head).
+TEST(EvalMetrics, DynamicsHandComputedThreeMissions) {
+  pb::EnvConfig c;
+  c.set_width(4);
+  c.set_height(1);
+  c.set_num_uavs(2);
+  c.set_num_obstacles(0);
+  c.set_wear_head(5);
+  c.set_wear_tail(2);
+  c.set_wearout_max(1);
+  const Scenario s = Scenario::from_config(c);
+  CoverageEnv env(s);
+  EvalMetrics m;
+  EpisodeSetup setup = mission({{0, 0}, {3, 0}}, {0.8, 0.3}, {1, 0});  // UAV 0 good, UAV 1 bad
+  // Mission 1: UAV 1 (bad) flies W into the wind, 0.30 -> 0.25 < 0.30: fails
+  // by wear-out; UAV 0 flies E (0.78); every cell visited: COMPLETE.
+  setup.thresholds = {0, 0.3};
+  env.reset(setup, nullptr);
+  play(env, m, {{E, W}});
+  ASSERT_EQ(env.end_reason(), EndReason::Complete);
+  ASSERT_EQ(env.failure(1), FailureCause::Wearout);
+  // Mission 2: the same without thresholds: nobody fails.
+  setup.thresholds = {};
+  env.reset(setup, nullptr);
+  play(env, m, {{E, W}});
+  ASSERT_EQ(env.end_reason(), EndReason::Complete);
+  // Mission 3: UAV 0 fails suddenly in step 1, UAV 1 crashes E off the grid:
+  // ALL_CRASHED, no UAV available.
+  setup.sudden_failure = SuddenFailure{0, 1};
+  env.reset(setup, nullptr);
+  play(env, m, {{E, E}});
+  ASSERT_EQ(env.end_reason(), EndReason::AllCrashed);
+
+  const EvalReport r = m.report();
+  EXPECT_DOUBLE_EQ(r.availability, (0.5 + 1 + 0) / 3);
+  EXPECT_DOUBLE_EQ(r.failure_rate, 2.0 / 3);
+  EXPECT_DOUBLE_EQ(r.wearout_rate, 1.0 / 3);
+  ASSERT_TRUE(r.full_coverage_rate_after_failure.has_value());
+  EXPECT_DOUBLE_EQ(*r.full_coverage_rate_after_failure, 0.5);  // mission 1 of missions 1 and 3
+  // Bad UAV 1: lost 0.05, 0.05, 0 (crashed without moving). Good UAV 0: 0.02 thrice.
+  ASSERT_TRUE(r.mean_condition_loss_bad.has_value());
+  ASSERT_TRUE(r.mean_condition_loss_good.has_value());
+  EXPECT_NEAR(*r.mean_condition_loss_bad, 0.1 / 3, 1e-12);
+  EXPECT_NEAR(*r.mean_condition_loss_good, 0.02, 1e-12);
+  const auto j = nlohmann::json::parse(report_json(r));
+  EXPECT_DOUBLE_EQ(j["failure_rate"].get<double>(), 2.0 / 3);
+  EXPECT_DOUBLE_EQ(j["full_coverage_rate_after_failure"].get<double>(), 0.5);
+  const std::string table = report_table(r);
+  for (const char* key :
+       {"availability", "failure_rate", "wearout_rate", "full_coverage_rate_after_failure",
+        "mean_condition_loss_bad", "mean_condition_loss_good"}) {
+    EXPECT_NE(table.find(key), std::string::npos) << key;
+  }
 }
 
 TEST(EvalMetrics, ReportJsonHasExactlyTheIssueKeys) {
@@ -130,17 +190,38 @@ TEST(EvalMetrics, ReportJsonHasExactlyTheIssueKeys) {
   std::vector<std::string> keys;
   for (const auto& [k, v] : j.items()) keys.push_back(k);
   std::sort(keys.begin(), keys.end());
-  const std::vector<std::string> expected = {"crash_rate", "full_coverage_rate", "inefficient_rate",
-                                             "mean_energy_cost_bad", "mean_energy_cost_good", "mean_return",
-                                             "mean_steps_complete", "missions", "visit_histogram_mean",
-                                             "visit_histogram_std", "wind_load"};
+  const std::vector<std::string> expected = {"availability",
+                                             "crash_rate",
+                                             "failure_rate",
+                                             "full_coverage_rate",
+                                             "full_coverage_rate_after_failure",
+                                             "inefficient_rate",
+                                             "mean_condition_loss_bad",
+                                             "mean_condition_loss_good",
+                                             "mean_energy_cost_bad",
+                                             "mean_energy_cost_good",
+                                             "mean_return",
+                                             "mean_steps_complete",
+                                             "missions",
+                                             "visit_histogram_mean",
+                                             "visit_histogram_std",
+                                             "wearout_rate",
+                                             "wind_load"};
   EXPECT_EQ(keys, expected);
   EXPECT_EQ(j["missions"], 20);
   EXPECT_EQ(j["full_coverage_rate"], 1.0);
   EXPECT_EQ(j["crash_rate"], 0.0);
+  // Static missions: the dynamics' metrics are present, zero or null.
+  EXPECT_EQ(j["availability"], 1.0);
+  EXPECT_EQ(j["failure_rate"], 0.0);
+  EXPECT_EQ(j["wearout_rate"], 0.0);
+  EXPECT_TRUE(j["full_coverage_rate_after_failure"].is_null());
+  EXPECT_EQ(j["mean_condition_loss_bad"], 0.0);
+  EXPECT_EQ(j["mean_condition_loss_good"], 0.0);
   for (const char* group : {"bad", "good"}) {
     double sum = 0;
-    for (const char* load : {"HEAD", "CROSS", "TAIL"}) sum += j["wind_load"][group][load].get<double>();
+    for (const char* load : {"HEAD", "CROSS", "TAIL"})
+      sum += j["wind_load"][group][load].get<double>();
     EXPECT_NEAR(sum, 1.0, 1e-12) << group;
   }
   // Wind-aware baseline: bad UAVs fly mostly crosswind.

@@ -1,5 +1,5 @@
-// Reset invariants (ENV_SPEC.md "Reset") over 10,000 seeds.
-#include "layout.h"
+// Reset invariants (docs/environment.md "Reset") over 10,000 seeds.
+#include "env/layout.h"
 
 #include <gtest/gtest.h>
 
@@ -7,7 +7,8 @@
 #include <set>
 #include <vector>
 
-#include "coverage_env.h"
+#include "env/coverage_env.h"
+#include "tests/common/grid_fill.h"
 
 namespace swarmrl::env {
 namespace {
@@ -23,31 +24,10 @@ bool on_side(int side, int x, int y, const Scenario& s) {
 
 int connected_free_cells(const CoverageEnv& env) {
   const Scenario& s = env.scenario();
-  std::vector<int> seen(s.num_cells()), stack;
-  for (int c = 0; c < s.num_cells(); ++c) {
-    if (!env.obstacle(c)) {
-      stack.push_back(c);
-      seen[c] = 1;
-      break;
-    }
-  }
-  int count = 0;
-  while (!stack.empty()) {
-    const int c = stack.back();
-    stack.pop_back();
-    ++count;
-    const int x = c % s.width, y = c / s.width;
-    for (int a = 0; a < 4; ++a) {
-      const int nx = x + kActionDx[a], ny = y + kActionDy[a];
-      if (nx < 0 || ny < 0 || nx >= s.width || ny >= s.height) continue;
-      const int n = ny * s.width + nx;
-      if (!env.obstacle(n) && !seen[n]) {
-        seen[n] = 1;
-        stack.push_back(n);
-      }
-    }
-  }
-  return count;
+  int first_free = 0;
+  while (first_free < s.num_cells() && env.obstacle(first_free)) ++first_free;
+  if (first_free == s.num_cells()) return 0;
+  return testing::reachable_cells(s.width, s.height, first_free, [&](int c) { return !env.obstacle(c); });
 }
 
 void check_invariants(const Scenario& s, int seeds) {

@@ -1,5 +1,5 @@
 // The optimised observation writer (incremental map, ring search for the
-// closest unvisited cell, tables) against a naive transcription of ENV_SPEC.md
+// closest unvisited cell, tables) against a naive transcription of docs/environment.md
 // built only from the env's public state, over random rollouts.
 #include <gtest/gtest.h>
 
@@ -7,8 +7,8 @@
 #include <cstdlib>
 #include <vector>
 
-#include "coverage_env.h"
-#include "random_policy.h"
+#include "env/coverage_env.h"
+#include "env/random_policy.h"
 
 namespace swarmrl::env {
 namespace {

@@ -1,80 +1,95 @@
-#include "scenario.h"
+#include "env/scenario.h"
 
+#include <google/protobuf/text_format.h>
 #include <gtest/gtest.h>
 
-#include <functional>
-#include <limits>
 #include <string>
 
 namespace swarmrl::env {
 namespace {
 
+// Every env field: its text-format setting for ReadsEveryField, where the
+// Scenario holds it, its paper default and its value after the setting.
+struct Field {
+  const char* setting;
+  double (*read)(const Scenario&);
+  double paper;
+  double set;
+};
+#define SCENARIO_MEMBER(m) [](const Scenario& s) { return static_cast<double>(s.m); }
+const Field kFields[] = {
+    {"width: 7", SCENARIO_MEMBER(width), 10, 7},
+    {"height: 5", SCENARIO_MEMBER(height), 10, 5},
+    {"num_uavs: 4", SCENARIO_MEMBER(num_uavs), 2, 4},
+    {"num_obstacles: 2", SCENARIO_MEMBER(num_obstacles), 3, 2},
+    {"max_visits: 3", SCENARIO_MEMBER(max_visits), 10, 3},
+    {"max_steps: 17", SCENARIO_MEMBER(max_steps), 200, 17},  // paper: 0 resolves to 2 * w * h
+    {"condition_min: 0.2", SCENARIO_MEMBER(condition_min), 0.1, 0.2},
+    {"condition_max: 0.8", SCENARIO_MEMBER(condition_max), 1.0, 0.8},
+    {"good_condition: 0.6", SCENARIO_MEMBER(good_condition), 0.5, 0.6},
+    {"wind: CONTINUOUS", SCENARIO_MEMBER(wind), double(WindMode::Cardinal),
+     double(WindMode::Continuous)},
+    {"r_new: 2", SCENARIO_MEMBER(r_new), 1, 2},
+    {"r_revisit: -2", SCENARIO_MEMBER(r_revisit), -1, -2},
+    {"r_coop: 0.5", SCENARIO_MEMBER(r_coop), 1, 0.5},
+    {"r_usage_good_aligned: 3", SCENARIO_MEMBER(r_usage_good_aligned), 1, 3},
+    {"r_usage_good_cross: -3", SCENARIO_MEMBER(r_usage_good_cross), -5, -3},
+    {"r_usage_bad_aligned: -4", SCENARIO_MEMBER(r_usage_bad_aligned), -1, -4},
+    {"r_usage_bad_cross: 4", SCENARIO_MEMBER(r_usage_bad_cross), 5, 4},
+    {"r_fail_base: -50", SCENARIO_MEMBER(r_fail_base), -100, -50},
+    {"r_complete: 10", SCENARIO_MEMBER(r_complete), 0, 10},
+};
+#undef SCENARIO_MEMBER
+
 TEST(Scenario, PaperDefaults) {
   const Scenario s = Scenario::paper();
-  EXPECT_EQ(s.width, 10);
-  EXPECT_EQ(s.height, 10);
-  EXPECT_EQ(s.num_uavs, 2);
-  EXPECT_EQ(s.num_obstacles, 3);
-  EXPECT_EQ(s.max_visits, 10);
-  EXPECT_EQ(s.max_steps, 200);  // 0 resolves to 2 * w * h
-  EXPECT_DOUBLE_EQ(s.condition_min, 0.1);
-  EXPECT_DOUBLE_EQ(s.condition_max, 1.0);
-  EXPECT_DOUBLE_EQ(s.good_condition, 0.5);
-  EXPECT_EQ(s.wind, WindMode::Cardinal);
-  EXPECT_DOUBLE_EQ(s.r_new, 1);
-  EXPECT_DOUBLE_EQ(s.r_revisit, -1);
-  EXPECT_DOUBLE_EQ(s.r_coop, 1);
-  EXPECT_DOUBLE_EQ(s.r_usage_good_aligned, 1);
-  EXPECT_DOUBLE_EQ(s.r_usage_good_cross, -5);
-  EXPECT_DOUBLE_EQ(s.r_usage_bad_aligned, -1);
-  EXPECT_DOUBLE_EQ(s.r_usage_bad_cross, 5);
-  EXPECT_DOUBLE_EQ(s.r_fail_base, -100);
-  EXPECT_DOUBLE_EQ(s.r_complete, 0);
+  for (const Field& f : kFields) EXPECT_DOUBLE_EQ(f.read(s), f.paper) << f.setting;
   EXPECT_EQ(s.obs_size(), 135);
 }
 
 TEST(Scenario, ReadsEveryField) {
+  std::string text;
+  for (const Field& f : kFields) text += std::string(f.setting) + "\n";
   pb::EnvConfig c;
-  c.set_width(7);
-  c.set_height(5);
-  c.set_num_uavs(4);
-  c.set_num_obstacles(2);
-  c.set_max_visits(3);
-  c.set_max_steps(17);
-  c.set_condition_min(0.2);
-  c.set_condition_max(0.8);
-  c.set_good_condition(0.6);
-  c.set_wind(pb::CONTINUOUS);
-  c.set_r_new(2);
-  c.set_r_revisit(-2);
-  c.set_r_coop(0.5);
-  c.set_r_usage_good_aligned(3);
-  c.set_r_usage_good_cross(-3);
-  c.set_r_usage_bad_aligned(-4);
-  c.set_r_usage_bad_cross(4);
-  c.set_r_fail_base(-50);
-  c.set_r_complete(10);
+  ASSERT_TRUE(google::protobuf::TextFormat::ParseFromString(text, &c)) << text;
   const Scenario s = Scenario::from_config(c);
-  EXPECT_EQ(s.width, 7);
-  EXPECT_EQ(s.height, 5);
-  EXPECT_EQ(s.num_uavs, 4);
-  EXPECT_EQ(s.num_obstacles, 2);
-  EXPECT_EQ(s.max_visits, 3);
-  EXPECT_EQ(s.max_steps, 17);
-  EXPECT_DOUBLE_EQ(s.condition_min, 0.2);
-  EXPECT_DOUBLE_EQ(s.condition_max, 0.8);
-  EXPECT_DOUBLE_EQ(s.good_condition, 0.6);
-  EXPECT_EQ(s.wind, WindMode::Continuous);
-  EXPECT_DOUBLE_EQ(s.r_new, 2);
-  EXPECT_DOUBLE_EQ(s.r_revisit, -2);
-  EXPECT_DOUBLE_EQ(s.r_coop, 0.5);
-  EXPECT_DOUBLE_EQ(s.r_usage_good_aligned, 3);
-  EXPECT_DOUBLE_EQ(s.r_usage_good_cross, -3);
-  EXPECT_DOUBLE_EQ(s.r_usage_bad_aligned, -4);
-  EXPECT_DOUBLE_EQ(s.r_usage_bad_cross, 4);
-  EXPECT_DOUBLE_EQ(s.r_fail_base, -50);
-  EXPECT_DOUBLE_EQ(s.r_complete, 10);
+  for (const Field& f : kFields) {
+    EXPECT_NE(f.set, f.paper) << f.setting << " would not show that it was read";
+    EXPECT_DOUBLE_EQ(f.read(s), f.set) << f.setting;
+  }
   EXPECT_EQ(s.obs_size(), 35 + 31 + 12);
+}
+
+TEST(Scenario, DynamicsFieldsOffByDefaultAndRead) {
+  const Scenario paper = Scenario::paper();
+  EXPECT_FALSE(paper.wear_on() || paper.wearout_on() || paper.sudden_failure_on() ||
+               paper.wind_shift_on());
+  EXPECT_EQ(paper.sudden_failure_last_step, 50);  // 0: width * height / num_uavs
+  EXPECT_EQ(paper.wind_shift_last_step, 50);
+  pb::EnvConfig c;
+  c.set_width(3);
+  c.set_height(1);
+  c.set_num_uavs(2);
+  c.set_num_obstacles(0);
+  c.set_wear_head(7);
+  c.set_wear_cross(2);
+  c.set_wear_tail(100);
+  c.set_wearout_max(0.35);
+  c.set_r_wearout(-20);
+  c.set_sudden_failure_prob(0.25);
+  c.set_wind_shift_prob(1);
+  c.set_wind_shift_last_step(9);
+  const Scenario s = Scenario::from_config(c);
+  EXPECT_EQ(s.wear_head, 7);
+  EXPECT_EQ(s.wear_cross, 2);
+  EXPECT_EQ(s.wear_tail, 100);
+  EXPECT_EQ(s.wearout_max, 35);  // hundredths
+  EXPECT_DOUBLE_EQ(s.r_wearout, -20);
+  EXPECT_DOUBLE_EQ(s.sudden_failure_prob, 0.25);
+  EXPECT_EQ(s.sudden_failure_last_step, 1);  // 3 / 2 = 1, at least 1
+  EXPECT_DOUBLE_EQ(s.wind_shift_prob, 1);
+  EXPECT_EQ(s.wind_shift_last_step, 9);
+  EXPECT_TRUE(s.wear_on() && s.wearout_on() && s.sudden_failure_on() && s.wind_shift_on());
 }
 
 TEST(Scenario, SmallestGridsAreValid) {
@@ -92,94 +107,81 @@ TEST(Scenario, SmallestGridsAreValid) {
 
 struct Invalid {
   const char* name;
-  std::function<void(pb::EnvConfig&)> set;
+  const char* settings;  // text format of pb::EnvConfig
   const char* field;
 };
 
-class ScenarioRejects : public ::testing::TestWithParam<Invalid> {};
-
-TEST_P(ScenarioRejects, NamingTheField) {
+// The settings are refused with a message naming env.<field>=<value> and
+// what was expected.
+void expect_refused(const std::string& settings, const std::string& field) {
   pb::EnvConfig c;
-  GetParam().set(c);
+  ASSERT_TRUE(google::protobuf::TextFormat::ParseFromString(settings, &c)) << settings;
   try {
     Scenario::from_config(c);
-    FAIL() << "accepted " << GetParam().name;
+    FAIL() << "accepted " << settings;
   } catch (const ScenarioError& e) {
     const std::string message = e.what();
-    EXPECT_NE(message.find(std::string("env.") + GetParam().field + "="), std::string::npos)
-        << message;
+    EXPECT_NE(message.find("env." + field + "="), std::string::npos) << message;
     EXPECT_NE(message.find("expected"), std::string::npos) << message;
   }
 }
 
-const double kNan = std::numeric_limits<double>::quiet_NaN();
-const double kInf = std::numeric_limits<double>::infinity();
+class ScenarioRejects : public ::testing::TestWithParam<Invalid> {};
+
+TEST_P(ScenarioRejects, NamingTheField) { expect_refused(GetParam().settings, GetParam().field); }
 
 INSTANTIATE_TEST_SUITE_P(
     EveryField, ScenarioRejects,
     ::testing::Values(
-        Invalid{"num_uavs_0", [](pb::EnvConfig& c) { c.set_num_uavs(0); }, "num_uavs"},
-        Invalid{"num_uavs_5", [](pb::EnvConfig& c) { c.set_num_uavs(5); }, "num_uavs"},
-        Invalid{"width_0", [](pb::EnvConfig& c) { c.set_width(0); }, "width"},
-        Invalid{"width_negative", [](pb::EnvConfig& c) { c.set_width(-3); }, "width"},
-        Invalid{"width_huge", [](pb::EnvConfig& c) { c.set_width(100000); }, "width"},
-        Invalid{"height_0", [](pb::EnvConfig& c) { c.set_height(0); }, "height"},
-        Invalid{"more_uavs_than_cells",
-                [](pb::EnvConfig& c) {
-                  c.set_width(1);
-                  c.set_height(1);
-                  c.set_num_obstacles(0);
-                },
-                "num_uavs"},
-        Invalid{"obstacles_negative", [](pb::EnvConfig& c) { c.set_num_obstacles(-1); },
+        Invalid{"num_uavs_0", "num_uavs: 0", "num_uavs"},
+        Invalid{"num_uavs_5", "num_uavs: 5", "num_uavs"}, Invalid{"width_0", "width: 0", "width"},
+        Invalid{"width_negative", "width: -3", "width"},
+        Invalid{"width_huge", "width: 100000", "width"}, Invalid{"height_0", "height: 0", "height"},
+        Invalid{"more_uavs_than_cells", "width: 1 height: 1 num_obstacles: 0", "num_uavs"},
+        Invalid{"obstacles_negative", "num_obstacles: -1", "num_obstacles"},
+        Invalid{"obstacles_fill_grid", "num_obstacles: 99", "num_obstacles"},
+        Invalid{"obstacles_disconnect_free_space", "num_obstacles: 70", "num_obstacles"},
+        // 4 connected free cells cannot reach all four sides of 3x3.
+        Invalid{"obstacles_block_every_start", "width: 3 height: 3 num_uavs: 4 num_obstacles: 5",
                 "num_obstacles"},
-        Invalid{"obstacles_fill_grid", [](pb::EnvConfig& c) { c.set_num_obstacles(99); },
-                "num_obstacles"},
-        Invalid{"obstacles_disconnect_free_space",
-                [](pb::EnvConfig& c) { c.set_num_obstacles(70); }, "num_obstacles"},
-        Invalid{"obstacles_block_every_start",
-                [](pb::EnvConfig& c) {
-                  // 4 connected free cells cannot reach all four sides of 3x3.
-                  c.set_width(3);
-                  c.set_height(3);
-                  c.set_num_uavs(4);
-                  c.set_num_obstacles(5);
-                },
-                "num_obstacles"},
-        Invalid{"max_visits_0", [](pb::EnvConfig& c) { c.set_max_visits(0); }, "max_visits"},
-        Invalid{"max_steps_negative", [](pb::EnvConfig& c) { c.set_max_steps(-1); },
-                "max_steps"},
-        Invalid{"condition_min_above_max",
-                [](pb::EnvConfig& c) {
-                  c.set_condition_min(0.9);
-                  c.set_condition_max(0.3);
-                },
+        Invalid{"max_visits_0", "max_visits: 0", "max_visits"},
+        Invalid{"max_steps_negative", "max_steps: -1", "max_steps"},
+        Invalid{"condition_min_above_max", "condition_min: 0.9 condition_max: 0.3",
                 "condition_min"},
-        Invalid{"condition_min_negative", [](pb::EnvConfig& c) { c.set_condition_min(-0.1); },
-                "condition_min"},
-        Invalid{"condition_max_above_1", [](pb::EnvConfig& c) { c.set_condition_max(1.5); },
-                "condition_max"},
-        Invalid{"condition_min_nan", [](pb::EnvConfig& c) { c.set_condition_min(kNan); },
-                "condition_min"},
-        Invalid{"good_condition_nan", [](pb::EnvConfig& c) { c.set_good_condition(kNan); },
-                "good_condition"},
-        Invalid{"r_new_inf", [](pb::EnvConfig& c) { c.set_r_new(kInf); }, "r_new"},
-        Invalid{"r_revisit_nan", [](pb::EnvConfig& c) { c.set_r_revisit(kNan); }, "r_revisit"},
-        Invalid{"r_coop_nan", [](pb::EnvConfig& c) { c.set_r_coop(kNan); }, "r_coop"},
-        Invalid{"r_usage_good_aligned_nan",
-                [](pb::EnvConfig& c) { c.set_r_usage_good_aligned(kNan); },
-                "r_usage_good_aligned"},
-        Invalid{"r_usage_good_cross_nan", [](pb::EnvConfig& c) { c.set_r_usage_good_cross(kNan); },
-                "r_usage_good_cross"},
-        Invalid{"r_usage_bad_aligned_nan",
-                [](pb::EnvConfig& c) { c.set_r_usage_bad_aligned(kNan); }, "r_usage_bad_aligned"},
-        Invalid{"r_usage_bad_cross_nan", [](pb::EnvConfig& c) { c.set_r_usage_bad_cross(kNan); },
-                "r_usage_bad_cross"},
-        Invalid{"r_fail_base_inf", [](pb::EnvConfig& c) { c.set_r_fail_base(-kInf); },
-                "r_fail_base"},
-        Invalid{"r_complete_nan", [](pb::EnvConfig& c) { c.set_r_complete(kNan); },
-                "r_complete"}),
+        Invalid{"condition_min_negative", "condition_min: -0.1", "condition_min"},
+        Invalid{"condition_max_above_1", "condition_max: 1.5", "condition_max"},
+        Invalid{"r_new_inf", "r_new: inf", "r_new"},
+        Invalid{"r_fail_base_inf", "r_fail_base: -inf", "r_fail_base"},
+        // Dynamics: wear in whole hundredths 0..100, wearout_max 0..1 in
+        // hundredths, probabilities 0..1, last steps >= 0.
+        Invalid{"wear_head_negative", "wear_head: -1", "wear_head"},
+        Invalid{"wear_cross_101", "wear_cross: 101", "wear_cross"},
+        Invalid{"wear_tail_101", "wear_tail: 101", "wear_tail"},
+        Invalid{"wearout_max_3_decimals", "wearout_max: 0.255", "wearout_max"},
+        Invalid{"wearout_max_above_1", "wearout_max: 1.01", "wearout_max"},
+        Invalid{"r_wearout_inf", "r_wearout: inf", "r_wearout"},
+        Invalid{"sudden_failure_prob_negative", "sudden_failure_prob: -0.1", "sudden_failure_prob"},
+        Invalid{"sudden_failure_last_step_negative", "sudden_failure_last_step: -1",
+                "sudden_failure_last_step"},
+        Invalid{"wind_shift_prob_above_1", "wind_shift_prob: 1.5", "wind_shift_prob"},
+        Invalid{"wind_shift_last_step_negative", "wind_shift_last_step: -2", "wind_shift_last_step"}),
     [](const ::testing::TestParamInfo<Invalid>& info) { return std::string(info.param.name); });
+
+// Every real-valued field refuses NaN.
+class ScenarioRejectsNan : public ::testing::TestWithParam<const char*> {};
+
+TEST_P(ScenarioRejectsNan, NamingTheField) {
+  expect_refused(std::string(GetParam()) + ": nan", GetParam());
+}
+
+INSTANTIATE_TEST_SUITE_P(EveryRealField, ScenarioRejectsNan,
+                         ::testing::Values("condition_min", "good_condition", "r_revisit", "r_coop",
+                                           "r_usage_good_aligned", "r_usage_good_cross",
+                                           "r_usage_bad_aligned", "r_usage_bad_cross", "r_complete",
+                                           "wearout_max", "sudden_failure_prob", "wind_shift_prob"),
+                         [](const ::testing::TestParamInfo<const char*>& info) {
+                           return std::string(info.param);
+                         });
 
 }  // namespace
 }  // namespace swarmrl::env

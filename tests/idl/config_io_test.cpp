@@ -1,4 +1,4 @@
-#include "config_io.h"
+#include "idl/config_io.h"
 
 #include <gtest/gtest.h>
 

@@ -16,3 +16,16 @@ swarmrl_add_test(monitor_test SOURCES monitor_test.cpp
 add_dependencies(monitor_test swarmrl)
 # Fast DDS <-> Cyclone DDS at the transport level (domains 200..222).
 add_subdirectory(interop)
+# --set of swarmrl train reaches the learner and actor processes (domains 140..141).
+swarmrl_add_test(config_path_test SOURCES config_path_test.cpp
+  LIBS swarmrl_transport swarmrl_learner swarmrl_config LABELS integration TIMEOUT 120)
+add_dependencies(config_path_test swarmrl)
+# Fielded missions: swarmrl mission --launch and its swarmrl uav processes
+# (domains 192..195, 224..227), a killed mission (64..65).
+swarmrl_add_test(mission_test SOURCES mission_test.cpp
+  LIBS swarmrl_transport nlohmann_json::nlohmann_json LABELS integration TIMEOUT 240)
+add_dependencies(mission_test swarmrl)
+# DDS-Security: secure runs per vendor and mixed, isolation, refused files (domains 40..63).
+swarmrl_add_test(secure_swarm_test SOURCES secure_swarm_test.cpp
+  LIBS swarmrl_transport LABELS integration TIMEOUT 120)
+add_dependencies(secure_swarm_test swarmrl)

@@ -6,11 +6,12 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <memory>
 #include <stdexcept>
 #include <string>
 #include <vector>
 
-#include "transport.h"
+#include "runtime/transport/transport.h"
 
 namespace swarmrl::testing {
 
@@ -29,14 +30,17 @@ inline std::vector<std::string> pairings() {
   return all;
 }
 inline bool mixed(const std::string& pairing) { return pairing.find('+') != std::string::npos; }
-inline std::string learner_vendor(const std::string& pairing) { return pairing.substr(0, pairing.find('+')); }
+inline std::string learner_vendor(const std::string& pairing) {
+  return pairing.substr(0, pairing.find('+'));
+}
 inline std::string actor_vendor(const std::string& pairing) {
   const auto plus = pairing.find('+');
   return plus == std::string::npos ? pairing : pairing.substr(plus + 1);
 }
 // gtest names allow no '+'.
 inline std::string pairing_name(const std::string& pairing) {
-  return mixed(pairing) ? learner_vendor(pairing) + "_learner_" + actor_vendor(pairing) + "_actors" : pairing;
+  return mixed(pairing) ? learner_vendor(pairing) + "_learner_" + actor_vendor(pairing) + "_actors"
+                        : pairing;
 }
 
 // A vendor or a pairing: its position in pairings().
@@ -64,5 +68,19 @@ inline transport::TransportOptions test_options(const std::string& vendor, int b
   options.loopback_only = true;  // tests send nothing off this host
   return options;
 }
+
+// A learner's and an actor's participant of `options` with a weights writer
+// and reader (the reader made first); wait on writer->wait_for_matched().
+struct WeightsLink {
+  explicit WeightsLink(const transport::TransportOptions& options)
+      : learner(transport::make_transport(options)),
+        actor(transport::make_transport(options)),
+        reader(actor->make_weights_reader()),
+        writer(learner->make_weights_writer()) {}
+  std::unique_ptr<transport::Transport> learner;
+  std::unique_ptr<transport::Transport> actor;
+  std::unique_ptr<transport::Reader<transport::PolicyWeights>> reader;
+  std::unique_ptr<transport::Writer<transport::PolicyWeights>> writer;
+};
 
 }  // namespace swarmrl::testing

@@ -6,15 +6,18 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <csignal>
 #include <filesystem>
 #include <memory>
+#include <thread>
 
-#include "checkpoint.h"
-#include "config_io.h"
-#include "dds_test_util.h"
-#include "process_harness.h"
-#include "scenario.h"
-#include "transport.h"
+#include "env/scenario.h"
+#include "idl/config_io.h"
+#include "learner/checkpoint.h"
+#include "runtime/transport/transport.h"
+#include "tests/common/files.h"
+#include "tests/integration/dds_test_util.h"
+#include "tests/integration/process_harness.h"
 
 namespace swarmrl {
 namespace {
@@ -24,55 +27,51 @@ using testing::ChildProcess;
 using testing::read_progress;
 using testing::wait_for_rows;
 
-const std::string kConfig = std::string(SWARMRL_SOURCE_DIR) + "/tests/integration/tiny.pbtxt";
+const std::string& kConfig = testing::kTinyConfig;
 
 class DistributedTest : public ::testing::TestWithParam<std::string> {
  protected:
-  void SetUp() override {
-    runs_dir_ = std::filesystem::temp_directory_path() /
-                ("swarmrl_it_" + std::to_string(::getpid()) + "_" +
-                 ::testing::UnitTest::GetInstance()->current_test_info()->name());
-    std::filesystem::remove_all(runs_dir_);
-    std::filesystem::create_directories(runs_dir_);
-  }
-  void TearDown() override {
-    if (!HasFailure()) std::filesystem::remove_all(runs_dir_);
-  }
-
   // Common flags: config, overrides, run, transport, domain. `vendor`: the
   // role's vendor (learner_vendor() / actor_vendor() of the pairing).
-  std::vector<std::string> common(const std::string& run, int base, const std::vector<std::string>& sets,
+  std::vector<std::string> common(const std::string& run, int base,
+                                  const std::vector<std::string>& sets,
                                   const std::string& vendor) const {
-    std::vector<std::string> args{"--config", kConfig, "--run", run, "--transport", vendor, "--domain",
-                                  std::to_string(testing::test_domain(base, GetParam()))};
+    std::vector<std::string> args{
+        "--config",    kConfig, "--run",    run,
+        "--transport", vendor,  "--domain", std::to_string(testing::test_domain(base, GetParam()))};
     for (const auto& s : sets) args.insert(args.end(), {"--set", s});
     return args;
   }
-  std::unique_ptr<ChildProcess> learner(const std::string& run, int base, const std::vector<std::string>& sets,
-                                        bool resume = false) {
+  std::unique_ptr<ChildProcess> learner(const std::string& run, int base,
+                                        const std::vector<std::string>& sets, bool resume = false) {
     auto args = common(run, base, sets, testing::learner_vendor(GetParam()));
     args.insert(args.begin(), "learner");
     args.insert(args.end(), {"--runs-dir", runs_dir_.string(), "--quiet"});
     if (resume) args.push_back("--resume");
-    return std::make_unique<ChildProcess>(args, log_path(run + "_learner" + (resume ? "_resumed" : "")));
+    return std::make_unique<ChildProcess>(args,
+                                          log_path(run + "_learner" + (resume ? "_resumed" : "")));
   }
-  std::unique_ptr<ChildProcess> actor(const std::string& run, int base, int id, const std::vector<std::string>& sets) {
-    auto args = common(run, base, sets, testing::actor_vendor(GetParam()));
-    args.insert(args.begin(), "actor");
-    args.insert(args.end(), {"--actor-id", std::to_string(id)});
-    return std::make_unique<ChildProcess>(args, log_path(run + "_actor" + std::to_string(id) + "_" +
-                                                         std::to_string(++spawned_)));
+  std::unique_ptr<ChildProcess> actor(const std::string& run, int base, int id,
+                                      const std::vector<std::string>& sets) {
+    return testing::spawn_role("actor", common(run, base, sets, testing::actor_vendor(GetParam())),
+                               {"--actor-id", std::to_string(id)},
+                               log_path(run + "_actor" + std::to_string(id) + "_" + std::to_string(++spawned_)));
   }
   // `swarmrl train`'s vendors (the actors' own with --actor-transport) and domain.
   void add_train_transport(std::vector<std::string>& args, int base) const {
-    args.insert(args.end(), {"--transport", testing::learner_vendor(GetParam()), "--actor-transport",
-                             testing::actor_vendor(GetParam()), "--domain",
+    args.insert(args.end(), {"--transport", testing::learner_vendor(GetParam()),
+                             "--actor-transport", testing::actor_vendor(GetParam()), "--domain",
                              std::to_string(testing::test_domain(base, GetParam()))});
   }
-  std::string log_path(const std::string& name) const { return (runs_dir_ / (name + ".log")).string(); }
-  std::string progress(const std::string& run) const { return (runs_dir_ / run / "progress.csv").string(); }
+  std::string log_path(const std::string& name) const {
+    return (runs_dir_ / (name + ".log")).string();
+  }
+  std::string progress(const std::string& run) const {
+    return (runs_dir_ / run / "progress.csv").string();
+  }
 
-  std::filesystem::path runs_dir_;
+  testing::ScratchDir scratch_{"it", /*keep_on_failure=*/true};
+  const std::filesystem::path runs_dir_ = scratch_.path();
   int spawned_ = 0;
 };
 
@@ -111,7 +110,8 @@ TEST_P(DistributedTest, LateJoiningActorGetsWeightsAndContributes) {
   auto a1 = actor("late", 164, 1, sets);  // joins a running training
   const auto contributed = [&](const testing::ProgressCsv& csv) {
     for (std::size_t i = joined_at; i < csv.rows.size(); ++i) {
-      if (csv.at(i, "alive_actors") == 2 && csv.at(i, "num_fragments") > csv.at(0, "num_fragments")) return true;
+      if (csv.at(i, "alive_actors") == 2 && csv.at(i, "num_fragments") > csv.at(0, "num_fragments"))
+        return true;
     }
     return false;
   };
@@ -144,8 +144,10 @@ TEST_P(DistributedTest, ActorKilledMidIterationDoesNotStopTraining) {
     return 0;
   };
   // Training goes on from the surviving actor once the lost one is noticed.
-  ASSERT_TRUE(testing::wait_for_progress(path, [&](const auto& csv) { return alone_row(csv) > 0; }, 30s))
-      << "no iteration completed from the surviving actor\n" << l->log();
+  ASSERT_TRUE(testing::wait_for_progress(
+      path, [&](const auto& csv) { return alone_row(csv) > 0; }, 30s))
+      << "no iteration completed from the surviving actor\n"
+      << l->log();
   const std::size_t alone_at = alone_row(read_progress(path));
   auto a1b = actor("kill_actor", 168, 1, sets);  // restarted: latest weights via TRANSIENT_LOCAL
   const auto rejoined = [&](const testing::ProgressCsv& csv) {
@@ -154,8 +156,9 @@ TEST_P(DistributedTest, ActorKilledMidIterationDoesNotStopTraining) {
     }
     return false;
   };
-  EXPECT_TRUE(testing::wait_for_progress(path, rejoined, 30s)) << "the restarted actor never contributed again\n"
-                                                      << a1b->log();
+  EXPECT_TRUE(testing::wait_for_progress(path, rejoined, 30s))
+      << "the restarted actor never contributed again\n"
+      << a1b->log();
   l->kill(SIGTERM);  // a clean stop: checkpoint written, exit 0
   ASSERT_EQ(l->wait(30s), 0) << l->log();
   const auto csv = read_progress(path);
@@ -186,10 +189,11 @@ TEST_P(DistributedTest, LearnerKilledThenResumedWithTheSameActors) {
 
 // Fragments of another run, another config, the wrong observation size and a
 // NaN, injected on the run's partition: dropped, counted, never trained on.
+// They are written before the run's actor starts (the learner waits for it),
+// so a slow cross-vendor discovery cannot let the run finish first.
 TEST_P(DistributedTest, BadFragmentsAreDroppedAndCounted) {
   const std::vector<std::string> sets{"trainer.iterations=30", "actor.num_actors=1"};
   auto l = learner("bad", 176, sets);
-  auto a0 = actor("bad", 176, 0, sets);
 
   pb::Config config = config::load_config(kConfig, sets);
   config::resolve_defaults(config);
@@ -200,7 +204,7 @@ TEST_P(DistributedTest, BadFragmentsAreDroppedAndCounted) {
   options.partition = "bad";
   auto t = transport::make_transport(options);
   auto writer = t->make_trajectory_writer();
-  ASSERT_TRUE(writer->wait_for_matched(1, 10s));
+  ASSERT_TRUE(writer->wait_for_matched(1, 30s)) << l->log();
   transport::TrajectoryFragment good;
   good.run_id = "bad";
   good.config_hash = config::config_hash(config);
@@ -229,6 +233,7 @@ TEST_P(DistributedTest, BadFragmentsAreDroppedAndCounted) {
   nan.rewards[1] = std::nanf("");
   for (const auto* f : {&foreign, &other_hash, &wrong_obs, &nan}) ASSERT_TRUE(writer->write(*f));
 
+  auto a0 = actor("bad", 176, 0, sets);
   ASSERT_EQ(l->wait(60s), 0) << l->log();
   const auto csv = read_progress(progress("bad"));
   ASSERT_EQ(csv.rows.size(), 30u);
@@ -266,8 +271,9 @@ TEST_P(DistributedTest, SyncRunsWithTheSameSeedAreIdentical) {
   std::vector<std::vector<float>> weights;
   std::vector<std::vector<double>> rewards;
   for (const std::string run : {"repro_1", "repro_2"}) {
-    std::vector<std::string> args{"train", "--config", kConfig, "--actors", "2", "--iterations", "5", "--seed",
-                                  "11", "--run", run, "--runs-dir", runs_dir_.string()};
+    std::vector<std::string> args{
+        "train",  "--config", kConfig, "--actors", "2",          "--iterations",    "5",
+        "--seed", "11",       "--run", run,        "--runs-dir", runs_dir_.string()};
     add_train_transport(args, 184);
     ChildProcess train(args, log_path(run));
     ASSERT_EQ(train.wait(60s), 0) << train.log();
@@ -276,7 +282,8 @@ TEST_P(DistributedTest, SyncRunsWithTheSameSeedAreIdentical) {
     std::vector<double> r;
     for (std::size_t i = 0; i < 5; ++i) r.push_back(csv.at(i, "episode_reward_mean"));
     rewards.push_back(r);
-    const auto ckpt = learner::read_checkpoint((runs_dir_ / run / "checkpoints" / "latest.ckpt").string());
+    const auto ckpt =
+        learner::read_checkpoint((runs_dir_ / run / "checkpoints" / "latest.ckpt").string());
     weights.emplace_back(ckpt.weights().begin(), ckpt.weights().end());
   }
   EXPECT_EQ(rewards[0], rewards[1]);
@@ -286,9 +293,21 @@ TEST_P(DistributedTest, SyncRunsWithTheSameSeedAreIdentical) {
 
 TEST_P(DistributedTest, AsyncUsesFragmentsAtMostMaxPolicyLagOld) {
   const std::string run = "async";
-  std::vector<std::string> args{"train", "--config", kConfig, "--actors", "2", "--iterations", "8", "--set",
-                                "trainer.mode=ASYNC", "--set", "trainer.max_policy_lag=1", "--run", run,
-                                "--runs-dir", runs_dir_.string()};
+  std::vector<std::string> args{"train",
+                                "--config",
+                                kConfig,
+                                "--actors",
+                                "2",
+                                "--iterations",
+                                "8",
+                                "--set",
+                                "trainer.mode=ASYNC",
+                                "--set",
+                                "trainer.max_policy_lag=1",
+                                "--run",
+                                run,
+                                "--runs-dir",
+                                runs_dir_.string()};
   add_train_transport(args, 188);
   ChildProcess train(args, log_path(run));
   ASSERT_EQ(train.wait(60s), 0) << train.log();
@@ -303,11 +322,75 @@ TEST_P(DistributedTest, AsyncUsesFragmentsAtMostMaxPolicyLagOld) {
   }
 }
 
+// A second learner of the same run (anyone on the domain can start one while
+// security is off) and a forged stop: both learners and the actors report the
+// second, the actors keep following the first, which trains on at its pace
+// to the end of its budget, and a stop from another learner id stops nothing.
+TEST_P(DistributedTest, ASecondLearnerOfTheRunIsReportedAndIgnored) {
+  const std::string run = "vic";
+  const std::vector<std::string> sets{"trainer.iterations=0", "trainer.time_budget_s=8"};
+  auto first = learner(run, 208, sets);
+  auto a0 = actor(run, 208, 0, sets);
+  auto a1 = actor(run, 208, 1, sets);
+  ASSERT_TRUE(wait_for_rows(progress(run), 3, 30s)) << first->log();
+
+  const auto rogue_dir = runs_dir_ / "rogue";
+  auto args = common(run, 208, {"trainer.iterations=100000"}, testing::learner_vendor(GetParam()));
+  args.insert(args.begin(), "learner");
+  args.insert(args.end(), {"--runs-dir", rogue_dir.string(), "--quiet"});
+  ChildProcess rogue(args, log_path("rogue_learner"));
+  const auto rows_when_rogue_started = read_progress(progress(run)).rows.size();
+
+  transport::TransportOptions options;  // a forged stop from a learner id of nobody's
+  options.vendor = testing::actor_vendor(GetParam());
+  options.domain = testing::test_domain(208, GetParam());
+  options.partition = run;
+  auto t = transport::make_transport(options);
+  auto control = t->make_control_writer();
+  ASSERT_TRUE(control->wait_for_matched(2, 30s));
+  transport::Control stop;
+  stop.run_id = run;
+  stop.learner_id = 0xBADBADBADULL;
+  stop.command = transport::ControlCommand::stop;
+  ASSERT_TRUE(control->write(stop));
+
+  std::this_thread::sleep_for(3s);
+  EXPECT_TRUE(a0->running()) << a0->log();
+  EXPECT_TRUE(a1->running()) << a1->log();
+  ASSERT_EQ(first->wait(60s), 0) << first->log();
+  EXPECT_EQ(a0->wait(20s), 0) << a0->log();
+  EXPECT_EQ(a1->wait(20s), 0) << a1->log();
+  EXPECT_TRUE(rogue.running()) << rogue.log();  // it trains on nothing: no actor follows it
+  rogue.kill(SIGTERM);
+  rogue.wait(20s);
+
+  const auto csv = read_progress(progress(run));
+  ASSERT_FALSE(csv.rows.empty());
+  const std::size_t last = csv.rows.size() - 1;
+  EXPECT_GE(csv.rows.size(), rows_when_rogue_started + 10) << "the first learner slowed down";
+  EXPECT_GE(csv.at(last, "time_total_s"), 7.0) << "the first learner stopped before its budget";
+  EXPECT_EQ(csv.at(last, "other_learners"), 1);
+  EXPECT_EQ(csv.at(last, "alive_actors"), 2);
+  const auto has = [](const std::string& log, const char* text) {
+    return log.find(text) != std::string::npos;
+  };
+  EXPECT_TRUE(has(first->log(), "a second learner of run 'vic'")) << first->log();
+  EXPECT_TRUE(has(rogue.log(), "a second learner of run 'vic' is on the domain")) << rogue.log();
+  EXPECT_TRUE(has(a0->log(), "a second learner of run 'vic'") ||
+              has(a1->log(), "a second learner of run 'vic'"))
+      << a0->log() << a1->log();
+  const auto rogue_progress = rogue_dir / run / "progress.csv";
+  EXPECT_TRUE(!std::filesystem::exists(rogue_progress) ||
+              read_progress(rogue_progress.string()).rows.empty())
+      << "the second learner trained";
+}
+
 // Ctrl-C of `swarmrl train` stops the learner and every actor, promptly.
 TEST_P(DistributedTest, InterruptedTrainStopsEveryProcess) {
   const std::string run = "interrupt";
-  std::vector<std::string> args{"train", "--config", kConfig, "--actors", "2", "--iterations", "100000",
-                                "--run", run, "--runs-dir", runs_dir_.string()};
+  std::vector<std::string> args{"train", "--config",     kConfig,           "--actors",
+                                "2",     "--iterations", "100000",          "--run",
+                                run,     "--runs-dir",   runs_dir_.string()};
   add_train_transport(args, 192);
   ChildProcess train(args, log_path(run));
   ASSERT_TRUE(wait_for_rows(progress(run), 1, 30s)) << train.log();
@@ -325,16 +408,18 @@ TEST_P(DistributedTest, InterruptedTrainStopsEveryProcess) {
 // The binary rebuilt (the old file unlinked) while `swarmrl train` runs: the
 // evaluation child after training still starts, from the running binary.
 TEST(DistributedTrain, EvaluatesEvenWhenTheBinaryIsReplacedMidRun) {
-  const auto dir = std::filesystem::temp_directory_path() / ("swarmrl_replaced_" + std::to_string(::getpid()));
+  const auto dir =
+      std::filesystem::temp_directory_path() / ("swarmrl_replaced_" + std::to_string(::getpid()));
   std::filesystem::remove_all(dir);
   std::filesystem::create_directories(dir);
   const auto copy = dir / "swarmrl_copy";
   std::filesystem::copy_file(testing::swarmrl_binary(), copy);
   const std::string vendor = testing::vendors().front();
-  ChildProcess train({"train", "--config", kConfig, "--actors", "1", "--iterations", "0", "--set",
-                      "trainer.time_budget_s=3", "--run", "r", "--runs-dir", dir.string(), "--transport", vendor,
-                      "--domain", std::to_string(testing::test_domain(156, vendor))},
-                     (dir / "train.log").string(), copy.string());
+  ChildProcess train(
+      {"train", "--config", kConfig, "--actors", "1", "--iterations", "0", "--set",
+       "trainer.time_budget_s=3", "--run", "r", "--runs-dir", dir.string(), "--transport", vendor,
+       "--domain", std::to_string(testing::test_domain(156, vendor))},
+      (dir / "train.log").string(), copy.string());
   ASSERT_TRUE(wait_for_rows((dir / "r" / "progress.csv").string(), 1, 30s)) << train.log();
   std::filesystem::remove(copy);  // what a rebuild does to the old file
   ASSERT_EQ(train.wait(60s), 0) << train.log();

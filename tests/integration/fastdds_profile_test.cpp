@@ -5,8 +5,9 @@
 #include <algorithm>
 #include <chrono>
 
-#include "dds_test_util.h"
-#include "transport.h"
+#include "runtime/transport/transport.h"
+#include "tests/integration/dds_test_util.h"
+#include "tests/integration/wire_samples.h"
 
 namespace swarmrl {
 namespace {
@@ -22,21 +23,13 @@ TEST(FastddsProfileTest, DeployProfileCarriesEightMegabyteWeights) {
   if (!have_fastdds()) GTEST_SKIP() << "fastdds not built";
   auto options = testing::test_options("fastdds", 144, "profile");
   options.profile_file = std::string(SWARMRL_SOURCE_DIR) + "/deploy/fastdds_profiles.xml";
-  auto learner = transport::make_transport(options);
-  auto actor = transport::make_transport(options);
-  auto reader = actor->make_weights_reader();
-  auto writer = learner->make_weights_writer();
-  ASSERT_TRUE(writer->wait_for_matched(1, 5s));
-  transport::PolicyWeights w;
-  w.run_id = options.partition;
-  w.policy_version = 1;
-  w.params.assign(2'100'000, 0.25f);
-  w.params.back() = 7.f;
-  ASSERT_TRUE(writer->write(w));
+  testing::WeightsLink link(options);
+  ASSERT_TRUE(link.writer->wait_for_matched(1, 5s));
+  const auto w = testing::sample_weights(2'100'000, 1, options.partition);
+  ASSERT_TRUE(link.writer->write(w));
   transport::PolicyWeights got;
-  ASSERT_TRUE(reader->take(got, 10s));
-  EXPECT_EQ(got.params.size(), w.params.size());
-  EXPECT_EQ(got.params.back(), 7.f);
+  ASSERT_TRUE(link.reader->take(got, 10s));
+  testing::expect_same(w, got);
 }
 
 TEST(FastddsProfileTest, MissingProfileFileIsAClearError) {
@@ -47,7 +40,8 @@ TEST(FastddsProfileTest, MissingProfileFileIsAClearError) {
     transport::make_transport(options);
     FAIL() << "expected TransportError";
   } catch (const transport::TransportError& e) {
-    EXPECT_NE(std::string(e.what()).find("/nonexistent/profiles.xml"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("/nonexistent/profiles.xml"), std::string::npos)
+        << e.what();
   }
 }
 

@@ -4,8 +4,8 @@
 
 #include <filesystem>
 
-#include "dds_test_util.h"
-#include "process_harness.h"
+#include "tests/integration/dds_test_util.h"
+#include "tests/integration/process_harness.h"
 
 namespace swarmrl {
 namespace {
@@ -17,7 +17,7 @@ class MonitorTest : public ::testing::TestWithParam<std::string> {};
 TEST_P(MonitorTest, ShowsAliveActorsAndLearnerProgress) {
   const auto dir = std::filesystem::temp_directory_path() / ("swarmrl_mon_" + std::to_string(::getpid()));
   std::filesystem::create_directories(dir);
-  const std::string config = std::string(SWARMRL_SOURCE_DIR) + "/tests/integration/tiny.pbtxt";
+  const std::string& config = testing::kTinyConfig;
   const std::string domain = std::to_string(testing::test_domain(152, GetParam()));
   const std::vector<std::string> flags{"--config", config, "--run", "watched", "--transport", GetParam(),
                                        "--domain", domain, "--set", "trainer.iterations=100000"};

@@ -15,15 +15,21 @@
 #include <sstream>
 #include <string>
 #include <thread>
+#include <memory>
 #include <vector>
 
-#include "progress_csv.h"
+#include <gtest/gtest.h>
+
+#include "tests/common/progress_csv.h"
 
 extern char** environ;
 
 namespace swarmrl::testing {
 
 inline std::string swarmrl_binary() { return std::string(SWARMRL_BINARY_DIR) + "/bin/swarmrl"; }
+
+// The few-second distributed run every process test trains.
+inline const std::string kTinyConfig = std::string(SWARMRL_SOURCE_DIR) + "/tests/integration/tiny.pbtxt";
 
 class ChildProcess {
  public:
@@ -106,6 +112,14 @@ bool wait_for_progress(const std::string& path, Predicate done, std::chrono::mil
   return true;
 }
 
+// `swarmrl ROLE ARGS... EXTRA...` (learner, actor) as a child logging to `log`.
+inline std::unique_ptr<ChildProcess> spawn_role(const std::string& role, std::vector<std::string> args,
+                                                const std::vector<std::string>& extra, const std::string& log) {
+  args.insert(args.begin(), role);
+  args.insert(args.end(), extra.begin(), extra.end());
+  return std::make_unique<ChildProcess>(std::move(args), log);
+}
+
 // Polls until progress.csv at `path` has at least `rows` rows.
 inline bool wait_for_rows(const std::string& path, std::size_t rows, std::chrono::milliseconds timeout) {
   const auto deadline = std::chrono::steady_clock::now() + timeout;
@@ -114,6 +128,16 @@ inline bool wait_for_rows(const std::string& path, std::size_t rows, std::chrono
     std::this_thread::sleep_for(std::chrono::milliseconds(20));
   }
   return true;
+}
+
+// The process started and exited 0 by itself within `limit`; else why not
+// (never started, hung, or its exit code), with its log.
+inline ::testing::AssertionResult exits_cleanly(ChildProcess& p, std::chrono::milliseconds limit) {
+  if (!p.started()) return ::testing::AssertionFailure() << "did not start\n" << p.log();
+  const auto code = p.wait(limit);
+  if (!code.has_value()) return ::testing::AssertionFailure() << "hung\n" << p.log();
+  if (*code != 0) return ::testing::AssertionFailure() << "exit code " << *code << "\n" << p.log();
+  return ::testing::AssertionSuccess();
 }
 
 }  // namespace swarmrl::testing

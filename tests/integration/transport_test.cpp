@@ -5,11 +5,15 @@
 
 #include <chrono>
 #include <cmath>
+#include <functional>
+#include <map>
+#include <memory>
 #include <ostream>
 #include <thread>
 
-#include "dds_test_util.h"
-#include "transport.h"
+#include "runtime/transport/transport.h"
+#include "tests/integration/dds_test_util.h"
+#include "tests/integration/wire_samples.h"
 
 namespace swarmrl {
 namespace {
@@ -20,23 +24,12 @@ using transport::make_transport;
 
 class TransportTest : public ::testing::TestWithParam<std::string> {};
 
-transport::PolicyWeights weights(std::uint64_t version, std::size_t count, const std::string& run) {
-  transport::PolicyWeights w;
-  w.run_id = run;
-  w.config_hash = 42;
-  w.policy_version = version;
-  w.iteration = version;
-  w.params.resize(count);
-  for (std::size_t i = 0; i < count; ++i) w.params[i] = static_cast<float>(i % 1000) * 0.5f + version;
-  return w;
-}
-
 TEST_P(TransportTest, LateWeightsReaderGetsOnlyTheLatest) {
   auto options = test_options(GetParam(), 100, "late_weights");
   auto learner = make_transport(options);
   auto writer = learner->make_weights_writer();
-  ASSERT_TRUE(writer->write(weights(1, 10, options.partition)));
-  ASSERT_TRUE(writer->write(weights(2, 10, options.partition)));
+  ASSERT_TRUE(writer->write(testing::sample_weights(10, 1, options.partition)));
+  ASSERT_TRUE(writer->write(testing::sample_weights(10, 2, options.partition)));
 
   auto actor = make_transport(options);
   auto reader = actor->make_weights_reader();
@@ -44,8 +37,83 @@ TEST_P(TransportTest, LateWeightsReaderGetsOnlyTheLatest) {
   ASSERT_TRUE(reader->take(got, 5s));
   EXPECT_EQ(got.policy_version, 2u);
   EXPECT_EQ(got.run_id, options.partition);
-  EXPECT_EQ(got.params, weights(2, 10, options.partition).params);
+  EXPECT_EQ(got.params, testing::sample_weights(10, 2, options.partition).params);
   EXPECT_FALSE(reader->take(got, 300ms));
+}
+
+// Two learners' participants, each with a writer of `Message` matched to the
+// readers made before; send() writes one sample from each and waits until
+// both are in the readers' caches, before anyone takes.
+template <class Message>
+class TwoSenders {
+ public:
+  using MakeWriter =
+      std::function<std::unique_ptr<transport::Writer<Message>>(transport::Transport&)>;
+  TwoSenders(const transport::TransportOptions& options, const MakeWriter& make)
+      : first_(make_transport(options)),
+        second_(make_transport(options)),
+        first_writer_(make(*first_)),
+        second_writer_(make(*second_)) {}
+  void send(const Message& first, const Message& second) {
+    ASSERT_TRUE(first_writer_->wait_for_matched(1, 5s));
+    ASSERT_TRUE(second_writer_->wait_for_matched(1, 5s));
+    ASSERT_TRUE(first_writer_->write(first));
+    ASSERT_TRUE(second_writer_->write(second));
+    std::this_thread::sleep_for(500ms);
+  }
+
+ private:
+  std::unique_ptr<transport::Transport> first_, second_;
+  std::unique_ptr<transport::Writer<Message>> first_writer_, second_writer_;
+};
+
+// learner_id -> policy_version of every sample `reader` delivers.
+template <class Message>
+std::map<std::uint64_t, std::uint64_t> versions_by_learner(transport::Reader<Message>& reader) {
+  std::map<std::uint64_t, std::uint64_t> got;
+  Message m;
+  while (reader.take(m, got.size() < 2 ? 5s : 300ms)) got[m.learner_id] = m.policy_version;
+  return got;
+}
+
+// Weights are keyed by learner_id: a second learner's sample, arriving
+// before the first one's was taken, sits beside it instead of replacing it,
+// and a late reader gets the newest sample of each learner.
+TEST_P(TransportTest, WeightsOfTwoLearnersAreKeptApart) {
+  auto options = test_options(GetParam(), 132, "two_learners");
+  auto actor = make_transport(options);
+  auto early = actor->make_weights_reader();
+  TwoSenders<transport::PolicyWeights> learners(
+      options, [](transport::Transport& t) { return t.make_weights_writer(); });
+  auto mine = testing::sample_weights(10, 5, options.partition);
+  auto other = testing::sample_weights(10, 0, options.partition);
+  other.learner_id = mine.learner_id + 1;
+  learners.send(mine, other);
+  const std::map<std::uint64_t, std::uint64_t> expected{{mine.learner_id, 5},
+                                                        {other.learner_id, 0}};
+  EXPECT_EQ(versions_by_learner(*early), expected);
+  auto late = actor->make_weights_reader();
+  EXPECT_EQ(versions_by_learner(*late), expected);
+}
+
+// A stop of one sender cannot be replaced by another sender's control sample.
+TEST_P(TransportTest, ControlOfTwoSendersIsKeptApart) {
+  auto options = test_options(GetParam(), 136, "two_controls");
+  auto actor = make_transport(options);
+  auto reader = actor->make_control_reader();
+  TwoSenders<transport::Control> senders(
+      options, [](transport::Transport& t) { return t.make_control_writer(); });
+  transport::Control stop;
+  stop.run_id = options.partition;
+  stop.learner_id = 0x5EC0DULL;
+  stop.policy_version = 3;
+  stop.command = transport::ControlCommand::stop;
+  transport::Control forged = stop;
+  forged.learner_id = 0xBADULL;
+  forged.policy_version = 4;
+  senders.send(stop, forged);
+  const std::map<std::uint64_t, std::uint64_t> expected{{0x5EC0DULL, 3}, {0xBADULL, 4}};
+  EXPECT_EQ(versions_by_learner(*reader), expected);
 }
 
 TEST_P(TransportTest, PartitionsOfTwoRunsDoNotMix) {
@@ -54,9 +122,9 @@ TEST_P(TransportTest, PartitionsOfTwoRunsDoNotMix) {
   b.partition = testing::test_partition("run_b");
   auto ta = make_transport(a);
   auto tb = make_transport(b);
-  auto reader_a = ta->make_progress_reader();
-  auto reader_b = tb->make_progress_reader();
-  auto writer_a = ta->make_progress_writer();
+  // One reader in each run's partition; only run a writes.
+  const auto reader_a = ta->make_progress_reader(), reader_b = tb->make_progress_reader();
+  const auto writer_a = ta->make_progress_writer();
   ASSERT_TRUE(writer_a->wait_for_matched(1, 5s));
   transport::TrainingProgress p;
   p.run_id = a.partition;
@@ -75,52 +143,11 @@ TEST_P(TransportTest, TrajectoryFragmentRoundTripsEveryField) {
   auto reader = t->make_trajectory_reader();
   auto writer = t->make_trajectory_writer();
   ASSERT_TRUE(writer->wait_for_matched(1, 5s));
-  transport::TrajectoryFragment f;
-  f.run_id = options.partition;
-  f.config_hash = 0xdeadbeefcafeULL;
-  f.policy_version = 3;
-  f.actor_id = 5;
-  f.fragment_seq = 11;
-  f.obs_size = 3;
-  f.num_actions = 2;
-  f.env_steps = 4;
-  f.obs = {1, 2, 3, 4, 5, 6};
-  f.actions = {0, 1};
-  f.rewards = {0.5f, -1};
-  f.logp = {-0.1f, -0.2f};
-  f.logits = {1, 2, 3, 4};
-  f.values = {0.25f, 0.75f};
-  f.terminated = {0, 1};
-  f.truncated = {1, 0};
-  f.bootstrap_values = {0.3f, 0};
-  f.episode_returns = {12.5};
-  f.episode_lengths = {40};
-  f.episode_complete = {1};
-  f.episode_coverage = {0.9};
+  const auto f = testing::sample_fragment(11, 20, options.partition);
   ASSERT_TRUE(writer->write(f));
   transport::TrajectoryFragment g;
   ASSERT_TRUE(reader->take(g, 5s));
-  EXPECT_EQ(g.run_id, f.run_id);
-  EXPECT_EQ(g.config_hash, f.config_hash);
-  EXPECT_EQ(g.policy_version, f.policy_version);
-  EXPECT_EQ(g.actor_id, f.actor_id);
-  EXPECT_EQ(g.fragment_seq, f.fragment_seq);
-  EXPECT_EQ(g.obs_size, f.obs_size);
-  EXPECT_EQ(g.num_actions, f.num_actions);
-  EXPECT_EQ(g.env_steps, f.env_steps);
-  EXPECT_EQ(g.obs, f.obs);
-  EXPECT_EQ(g.actions, f.actions);
-  EXPECT_EQ(g.rewards, f.rewards);
-  EXPECT_EQ(g.logp, f.logp);
-  EXPECT_EQ(g.logits, f.logits);
-  EXPECT_EQ(g.values, f.values);
-  EXPECT_EQ(g.terminated, f.terminated);
-  EXPECT_EQ(g.truncated, f.truncated);
-  EXPECT_EQ(g.bootstrap_values, f.bootstrap_values);
-  EXPECT_EQ(g.episode_returns, f.episode_returns);
-  EXPECT_EQ(g.episode_lengths, f.episode_lengths);
-  EXPECT_EQ(g.episode_complete, f.episode_complete);
-  EXPECT_EQ(g.episode_coverage, f.episode_coverage);
+  testing::expect_same(f, g);
 }
 
 TEST_P(TransportTest, TrajectoryWriterBlocksWhenTheLearnerStopsTaking) {
@@ -153,6 +180,76 @@ TEST_P(TransportTest, TrajectoryWriterBlocksWhenTheLearnerStopsTaking) {
   EXPECT_EQ(g.fragment_seq, 0u);
 }
 
+// The keyed liveliness reader reports `id` lost once (within 10 s), then
+// not again.
+template <class Msg>
+void expect_lost_once(transport::LivelinessReader<Msg>& reader, std::int32_t id) {
+  std::vector<std::int32_t> lost;
+  const auto deadline = std::chrono::steady_clock::now() + 10s;
+  while (lost.empty() && std::chrono::steady_clock::now() < deadline) {
+    Msg ignored;
+    reader.take(ignored, 50ms);
+    lost = reader.take_lost();
+  }
+  ASSERT_EQ(lost, std::vector<std::int32_t>{id});
+  std::this_thread::sleep_for(200ms);
+  EXPECT_TRUE(reader.take_lost().empty()) << "each loss is reported once";
+}
+
+// A fielded mission's topics (domains 228..229): the state and a command
+// arrive whole, and a UAV whose participant goes away is reported lost once
+// on uav_health, by the same reader code as actor_status.
+TEST_P(TransportTest, MissionTopicsCarryStateCommandsAndLostUavs) {
+  auto options = test_options(GetParam(), 228, "mission");
+  auto mission = make_transport(options);
+  auto state_writer = mission->make_mission_state_writer();
+  auto commands = mission->make_uav_command_reader();
+  auto health = mission->make_uav_health_reader();
+  {
+    auto uav = make_transport(options);
+    auto states = uav->make_mission_state_reader();
+    auto command_writer = uav->make_uav_command_writer();
+    auto health_writer = uav->make_uav_health_writer();
+    ASSERT_TRUE(state_writer->wait_for_matched(1, 5s));
+    ASSERT_TRUE(command_writer->wait_for_matched(1, 5s));
+    ASSERT_TRUE(health_writer->wait_for_matched(1, 5s));
+
+    transport::MissionState state;
+    state.run_id = options.partition;
+    state.mission_id = 77;
+    state.step = 4;
+    state.width = 3;
+    state.height = 2;
+    state.visits = {-1, 0, 1, 2, 0, 3};
+    state.x = {0, 2};
+    state.y = {1, 1};
+    state.active = {1, 0};
+    state.conditions = {35, 100};
+    state.history = {0, 1, 2, 3, -1, -1, -1, -1, -1, -1};
+    state.wind_x = 0.6;
+    state.wind_y = -0.8;
+    state.phase = transport::MissionPhase::flying;
+    testing::expect_delivered(*state_writer, *states, state);
+
+    transport::UavCommand command;
+    command.uav_id = 1;
+    command.run_id = options.partition;
+    command.mission_id = 77;
+    command.step = 5;
+    command.action = 2;
+    testing::expect_delivered(*command_writer, *commands, command);
+
+    transport::UavHealth h;
+    h.uav_id = 1;
+    h.run_id = options.partition;
+    h.condition = 35;
+    h.state = transport::UavState::flying;
+    testing::expect_delivered(*health_writer, *health, h);
+    EXPECT_TRUE(health->take_lost().empty());
+  }  // the UAV's participant goes away
+  expect_lost_once(*health, 1);
+}
+
 TEST_P(TransportTest, ActorStatusReportsLostLivelinessOnce) {
   auto options = test_options(GetParam(), 116, "liveliness");
   auto learner = make_transport(options);
@@ -165,23 +262,10 @@ TEST_P(TransportTest, ActorStatusReportsLostLivelinessOnce) {
     s.actor_id = 3;
     s.run_id = options.partition;
     s.state = transport::ActorState::running;
-    ASSERT_TRUE(writer->write(s));
-    transport::ActorStatus got;
-    ASSERT_TRUE(reader->take(got, 5s));
-    EXPECT_EQ(got.actor_id, 3);
-    EXPECT_EQ(got.state, transport::ActorState::running);
+    testing::expect_delivered(*writer, *reader, s);  // every field, actor_id 3 and running included
     EXPECT_TRUE(reader->take_lost_actors().empty());
   }  // the actor's participant goes away
-  std::vector<std::int32_t> lost;
-  const auto deadline = std::chrono::steady_clock::now() + 10s;
-  while (lost.empty() && std::chrono::steady_clock::now() < deadline) {
-    transport::ActorStatus ignored;
-    reader->take(ignored, 50ms);
-    lost = reader->take_lost_actors();
-  }
-  ASSERT_EQ(lost, std::vector<std::int32_t>{3});
-  std::this_thread::sleep_for(200ms);
-  EXPECT_TRUE(reader->take_lost_actors().empty());
+  expect_lost_once(*reader, 3);
 }
 
 TEST_P(TransportTest, LateMonitorGetsTheLast100ProgressRows) {
@@ -243,16 +327,13 @@ TEST_P(LargeWeightsTest, ArriveIntactAndReliably) {
   auto options = test_options(c.vendor, base, "large");
   options.shared_memory = c.shm;
   options.udp = !c.shm;
-  auto learner = make_transport(options);
-  auto actor = make_transport(options);
-  auto reader = actor->make_weights_reader();
-  auto writer = learner->make_weights_writer();
-  ASSERT_TRUE(writer->wait_for_matched(1, 5s));
+  testing::WeightsLink link(options);
+  ASSERT_TRUE(link.writer->wait_for_matched(1, 5s));
   for (std::uint64_t v = 1; v <= 3; ++v) {
-    const auto w = weights(v, c.floats, options.partition);
-    ASSERT_TRUE(writer->write(w));
+    const auto w = testing::sample_weights(c.floats, v, options.partition);
+    ASSERT_TRUE(link.writer->write(w));
     transport::PolicyWeights got;
-    ASSERT_TRUE(reader->take(got, 10s)) << "version " << v << " not delivered";
+    ASSERT_TRUE(link.reader->take(got, 10s)) << "version " << v << " not delivered";
     EXPECT_EQ(got.policy_version, v);
     ASSERT_EQ(got.params.size(), c.floats);
     EXPECT_EQ(got.params, w.params);
@@ -263,8 +344,8 @@ std::vector<LargeCase> large_cases() {
   std::vector<LargeCase> cases;
   for (const auto& v : testing::vendors()) {
     for (bool shm : {true, false}) {
-      cases.push_back({v, shm, 200'000});     // 0.8 MB
-      cases.push_back({v, shm, 2'100'000});   // 8.4 MB
+      cases.push_back({v, shm, 200'000});    // 0.8 MB
+      cases.push_back({v, shm, 2'100'000});  // 8.4 MB
     }
   }
   return cases;

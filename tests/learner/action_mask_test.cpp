@@ -2,18 +2,18 @@
 // layout, which moves each mode masks in hand-made states, the fallbacks, and
 // that a policy sampling only SHIELD-allowed moves never crashes or ends a
 // mission INEFFICIENT.
-#include "action_mask.h"
+#include "learner/action_mask.h"
 
 #include <gtest/gtest.h>
 
 #include <random>
 #include <vector>
 
-#include "actor_critic.h"
-#include "categorical.h"
-#include "coverage_env.h"
-#include "swarmrl.pb.h"
-#include "trainer.h"
+#include "env/coverage_env.h"
+#include "idl/swarmrl.pb.h"
+#include "learner/actor_critic.h"
+#include "learner/categorical.h"
+#include "learner/trainer.h"
 
 namespace swarmrl::learner {
 namespace {
@@ -275,7 +275,7 @@ TEST(ActionMask, TrainerLossUsesTheMaskedDistribution) {
   f.num_actions = env::kNumActions;
   env::CoverageEnv e(s);
   std::vector<float> obs(static_cast<std::size_t>(s.num_uavs * s.obs_size()));
-  Rng rng(11);
+  env::Rng rng(11);
   for (std::uint64_t episode = 0; episode < 4; ++episode) {
     e.reset(episode, obs.data());
     int t = 0;

@@ -1,10 +1,10 @@
-#include "categorical.h"
+#include "learner/categorical.h"
 
 #include <gtest/gtest.h>
 
 #include <cmath>
 
-#include "random.h"
+#include "env/rng.h"
 
 namespace swarmrl::learner {
 namespace {
@@ -41,7 +41,7 @@ TEST(Categorical, SamplingFollowsTheProbabilities) {
   const float z[3] = {0.0f, std::log(2.0f), std::log(7.0f)};  // p = 0.1, 0.2, 0.7
   float lp[3];
   log_softmax(z, 3, lp);
-  Rng rng(1);
+  env::Rng rng(1);
   int counts[3] = {0, 0, 0};
   for (int i = 0; i < 20000; ++i) ++counts[sample_action(lp, 3, rng)];
   EXPECT_NEAR(counts[0] / 20000.0, 0.1, 0.01);
@@ -51,13 +51,13 @@ TEST(Categorical, SamplingFollowsTheProbabilities) {
 }
 
 TEST(Categorical, RngIsReproducibleAndReseedable) {
-  Rng a(42), b(42);
-  for (int i = 0; i < 10; ++i) EXPECT_EQ(a.next_u64(), b.next_u64());
-  const Rng::State s = a.state();
-  const std::uint64_t next = a.next_u64();
+  env::Rng a(42), b(42);
+  for (int i = 0; i < 10; ++i) EXPECT_EQ(a.next(), b.next());
+  const env::Rng::State s = a.state();
+  const std::uint64_t next = a.next();
   b.set_state(s);
-  EXPECT_EQ(b.next_u64(), next);
-  for (int i = 0; i < 1000; ++i) EXPECT_LT(a.below(7), 7u);
+  EXPECT_EQ(b.next(), next);
+  for (int i = 0; i < 1000; ++i) EXPECT_LT(a.uniform_int(7), 7u);
 }
 
 }  // namespace

@@ -1,4 +1,4 @@
-#include "checkpoint.h"
+#include "learner/checkpoint.h"
 
 #include <gtest/gtest.h>
 
@@ -7,25 +7,23 @@
 #include <sstream>
 #include <string>
 
-#include "config_io.h"
-#include "trainer.h"
+#include "idl/config_io.h"
+#include "learner/trainer.h"
+#include "tests/common/files.h"
 
 namespace swarmrl::learner {
 namespace {
 namespace fs = std::filesystem;
+using testing::slurp;
+using testing::spit;
 
 class CheckpointTest : public ::testing::Test {
  protected:
   void SetUp() override {
-    dir_ = fs::temp_directory_path() / ("swarmrl_ckpt_" + std::to_string(::getpid()) + "_" +
-                                        ::testing::UnitTest::GetInstance()->current_test_info()->name());
-    fs::create_directories(dir_);
     config::resolve_defaults(config_);
     config_.mutable_model()->clear_hidden_sizes();
     config_.mutable_model()->add_hidden_sizes(8);
   }
-  void TearDown() override { fs::remove_all(dir_); }
-
   pb::Checkpoint make(Trainer& trainer) {
     pb::Checkpoint c;
     *c.mutable_config() = config_;
@@ -35,16 +33,7 @@ class CheckpointTest : public ::testing::Test {
     store_trainer_state(trainer, c);
     return c;
   }
-  std::string path(const std::string& name) const { return (dir_ / name).string(); }
-  static std::string slurp(const std::string& p) {
-    std::ifstream in(p, std::ios::binary);
-    std::ostringstream s;
-    s << in.rdbuf();
-    return s.str();
-  }
-  static void spit(const std::string& p, const std::string& bytes) {
-    std::ofstream(p, std::ios::binary | std::ios::trunc) << bytes;
-  }
+  std::string path(const std::string& name) const { return scratch_.file(name); }
   static std::string error_of(const std::string& p) {
     try {
       read_checkpoint(p);
@@ -54,7 +43,7 @@ class CheckpointTest : public ::testing::Test {
     return "";
   }
 
-  fs::path dir_;
+  testing::ScratchDir scratch_{"ckpt"};
   pb::Config config_;
   ModelSpec spec_{10, 4, {8}, Activation::kTanh, {}};
 };
@@ -63,7 +52,7 @@ TEST_F(CheckpointTest, RoundTripRestoresTheTrainer) {
   PpoParams p;
   Trainer a(spec_, p, 1);
   a.restore(std::vector<float>(a.weights().size(), 0.5f), std::vector<float>(a.weights().size(), 0.25f),
-            std::vector<float>(a.weights().size(), 0.125f), 9, 0.45, Rng(77).state(), 3);
+            std::vector<float>(a.weights().size(), 0.125f), 9, 0.45, env::Rng(77).state(), 3);
   write_checkpoint(path("a.ckpt"), make(a));
   EXPECT_FALSE(fs::exists(path("a.ckpt") + ".tmp." + std::to_string(::getpid())));
   const pb::Checkpoint c = read_checkpoint(path("a.ckpt"));
@@ -78,7 +67,7 @@ TEST_F(CheckpointTest, RoundTripRestoresTheTrainer) {
   EXPECT_EQ(b.adam().steps(), 9);
   EXPECT_DOUBLE_EQ(b.kl_coeff(), 0.45);
   EXPECT_EQ(b.policy_version(), 3);
-  EXPECT_EQ(b.rng().state(), Rng(77).state());
+  EXPECT_EQ(b.rng().state(), env::Rng(77).state());
 }
 
 TEST_F(CheckpointTest, TruncatedFileIsRefused) {

@@ -1,11 +1,11 @@
-#include "mlp.h"
+#include "learner/mlp.h"
 
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <vector>
 
-#include "random.h"
+#include "env/rng.h"
 
 namespace swarmrl::learner {
 namespace {
@@ -20,14 +20,14 @@ double weighted_output(const Mlp& mlp, const std::vector<double>& params, const 
   return loss;
 }
 
-std::vector<double> random_vector(std::size_t n, Rng& rng, double scale = 1.0) {
+std::vector<double> random_vector(std::size_t n, env::Rng& rng, double scale = 1.0) {
   std::vector<double> v(n);
   for (auto& x : v) x = scale * rng.normal();
   return v;
 }
 
 void check_gradients(Activation activation) {
-  Rng rng(7);
+  env::Rng rng(7);
   const Mlp mlp(5, {6, 4}, 3, activation);
   const int batch = 7;
   std::vector<double> params = random_vector(mlp.num_params(), rng, 0.7);
@@ -64,7 +64,7 @@ TEST(Mlp, ParameterLayoutIsFlat) {
 }
 
 TEST(Mlp, ForwardMatchesScalarLoops) {
-  Rng rng(3);
+  env::Rng rng(3);
   const Mlp mlp(3, {4}, 2, Activation::kTanh);
   const std::vector<double> params = random_vector(mlp.num_params(), rng);
   const std::vector<double> x = random_vector(3 * 2, rng);
@@ -105,7 +105,7 @@ TEST(Mlp, LinearNetworkGradient) {
 }
 
 TEST(Mlp, FloatMatchesDouble) {
-  Rng rng(11);
+  env::Rng rng(11);
   const Mlp mlp(10, {16, 16}, 4, Activation::kTanh);
   std::vector<float> pf(mlp.num_params());
   mlp.init(pf.data(), rng, 1.0f, 0.5f);
@@ -120,7 +120,7 @@ TEST(Mlp, FloatMatchesDouble) {
 }
 
 TEST(Mlp, NormcInitGivesUnitRows) {
-  Rng rng(5);
+  env::Rng rng(5);
   const Mlp mlp(8, {6}, 3, Activation::kTanh);
   std::vector<float> p(mlp.num_params());
   mlp.init(p.data(), rng, 1.0f, 0.01f);

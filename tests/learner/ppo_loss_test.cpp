@@ -1,14 +1,15 @@
-#include "ppo_loss.h"
+#include "learner/ppo_loss.h"
 
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <utility>
 #include <vector>
 
-#include "actor_critic.h"
-#include "categorical.h"
-#include "mlp.h"
-#include "random.h"
+#include "env/rng.h"
+#include "learner/actor_critic.h"
+#include "learner/categorical.h"
+#include "learner/mlp.h"
 
 namespace swarmrl::learner {
 namespace {
@@ -25,13 +26,13 @@ struct Fixture {
   PpoLossParams loss{0.2, 1.5, 0.7, 0.05, 0.3};
 
   explicit Fixture(std::uint64_t seed) {
-    Rng rng(seed);
+    env::Rng rng(seed);
     params.resize(model.num_params());
     for (auto& p : params) p = 0.6 * rng.normal();
     for (int i = 0; i < kObs * kBatch; ++i) obs.push_back(rng.normal());
     for (int i = 0; i < kActions * kBatch; ++i) old_logits.push_back(rng.normal());
     for (int t = 0; t < kBatch; ++t) {
-      actions.push_back(static_cast<std::int32_t>(rng.below(kActions)));
+      actions.push_back(static_cast<std::int32_t>(rng.uniform_int(kActions)));
       double lp[kActions];
       log_softmax(old_logits.data() + t * kActions, kActions, lp);
       old_logp.push_back(lp[actions.back()]);
@@ -141,6 +142,91 @@ TEST(PpoLoss, KlCoefficientAdaptsLikeRllib) {
   EXPECT_DOUBLE_EQ(adapt_kl_coeff(0.2, 0.01, 0.01), 0.2);                   // in between: unchanged
   EXPECT_DOUBLE_EQ(adapt_kl_coeff(0.2, 0.02, 0.01), 0.2);                   // boundaries unchanged
   EXPECT_DOUBLE_EQ(adapt_kl_coeff(0.2, 0.005, 0.01), 0.2);
+}
+
+// A minibatch of two-action samples whose policy terms vanish (uniform
+// logits equal to the behaviour's, zero advantages, kl_coeff 0), so the loss
+// is vf_loss_coeff * L_vf alone.
+struct ValueOnlyBatch {
+  static constexpr int kActions = 2;
+  std::vector<double> v_old, targets, logits, old_logp, adv;
+  std::vector<std::int32_t> actions;
+  std::vector<double> d_logits, d_values;
+  ValueOnlyBatch(std::vector<double> old_values, std::vector<double> value_targets)
+      : v_old(std::move(old_values)),
+        targets(std::move(value_targets)),
+        logits(v_old.size() * kActions, 0.0),
+        old_logp(v_old.size(), std::log(0.5)),
+        adv(v_old.size(), 0.0),
+        actions(v_old.size(), 0),
+        d_logits(v_old.size() * kActions),
+        d_values(v_old.size()) {}
+  PpoMinibatch<double> batch(bool with_old_values = true) const {
+    PpoMinibatch<double> b{static_cast<int>(v_old.size()), kActions, actions.data(), old_logp.data(),
+                           logits.data(), adv.data(), targets.data()};
+    if (with_old_values) b.old_values = v_old.data();
+    return b;
+  }
+  PpoLossStats loss(const std::vector<double>& values, const PpoLossParams& p) {
+    return ppo_loss(batch(), logits.data(), values.data(), p, d_logits.data(), d_values.data());
+  }
+};
+
+PpoLossParams value_clip_params(VfClipMode mode, double vf_clip_param, double vf_loss_coeff) {
+  PpoLossParams p;
+  p.vf_clip_param = vf_clip_param;
+  p.vf_loss_coeff = vf_loss_coeff;
+  p.kl_coeff = 0.0;
+  p.vf_clip = mode;
+  return p;
+}
+
+// ppo.vf_clip by hand on three samples (V, V_old, R), vf_clip_param c = 0.5,
+// vf_loss_coeff 1, so dLoss/dV = 2 * err / 3 on the branch taken:
+//   (3, 1, 2):   change 2 -> 0.5, clipped V 1.5: max(1, 0.25) = 1, d = 2/3
+//   (1.2, 1, 3): change 0.2 inside the clip: both 3.24, d = -3.6/3 = -1.2
+//   (2.5, 1, 4): clipped V 1.5: max(2.25, 6.25) = 6.25 on the clipped
+//                branch, which does not move with V: d = 0
+// SQUARED_ERROR clamps each squared error to c instead (all three above 0.5:
+// loss 0.5, no gradient); with c = 10 it is the plain mean (1 + 3.24 + 2.25) / 3.
+TEST(PpoLoss, ValueClipModesByHand) {
+  ValueOnlyBatch b({1, 1, 1}, {2, 3, 4});
+  const std::vector<double> v = {3, 1.2, 2.5};
+  PpoLossStats s = b.loss(v, value_clip_params(VfClipMode::kValueChange, 0.5, 1.0));
+  EXPECT_NEAR(s.vf_loss, (1 + 3.24 + 6.25) / 3, 1e-12);
+  EXPECT_NEAR(b.d_values[0], 2.0 / 3, 1e-12);
+  EXPECT_NEAR(b.d_values[1], -1.2, 1e-12);
+  EXPECT_EQ(b.d_values[2], 0.0);
+
+  s = b.loss(v, value_clip_params(VfClipMode::kSquaredError, 0.5, 1.0));
+  EXPECT_NEAR(s.vf_loss, 0.5, 1e-12);
+  for (double d : b.d_values) EXPECT_EQ(d, 0.0);
+  s = b.loss(v, value_clip_params(VfClipMode::kSquaredError, 10, 1.0));
+  EXPECT_NEAR(s.vf_loss, (1 + 3.24 + 2.25) / 3, 1e-12);
+  EXPECT_NEAR(b.d_values[2], 2 * -1.5 / 3, 1e-12);
+
+  // VALUE_CHANGE needs the behaviour values.
+  EXPECT_THROW(ppo_loss(b.batch(false), b.logits.data(), v.data(),
+                        value_clip_params(VfClipMode::kValueChange, 0.5, 1.0), b.d_logits.data(), b.d_values.data()),
+               std::invalid_argument);
+}
+
+// The gradient of VALUE_CHANGE, away from its kinks, matches finite
+// differences of the loss in V (samples: inside the clip, clipped branch
+// taken, clip active but unclipped branch taken, inside).
+TEST(PpoLoss, ValueChangeGradientMatchesFiniteDifferences) {
+  ValueOnlyBatch b({0.0, 0.0, 1.0, 1.0}, {1.0, -3.0, 0.0, 1.5});
+  const std::vector<double> v = {0.3, -1.0, 2.2, 0.9};
+  const PpoLossParams p = value_clip_params(VfClipMode::kValueChange, 0.5, 0.7);
+  b.loss(v, p);
+  const std::vector<double> analytic = b.d_values;
+  for (std::size_t t = 0; t < v.size(); ++t) {
+    std::vector<double> plus = v, minus = v;
+    plus[t] += 1e-6;
+    minus[t] -= 1e-6;
+    const double numeric = (b.loss(plus, p).total_loss - b.loss(minus, p).total_loss) / 2e-6;
+    EXPECT_NEAR(analytic[t], numeric, 1e-6) << "sample " << t;
+  }
 }
 
 }  // namespace

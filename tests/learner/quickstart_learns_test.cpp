@@ -13,8 +13,8 @@
 #include <string>
 #include <vector>
 
-#include "progress_csv.h"
-#include "swarmrl_binary.h"
+#include "tests/common/progress_csv.h"
+#include "tests/common/swarmrl_binary.h"
 
 namespace {
 namespace fs = std::filesystem;

@@ -1,4 +1,4 @@
-#include "run_dir.h"
+#include "learner/run_dir.h"
 
 #include <gtest/gtest.h>
 
@@ -6,48 +6,70 @@
 #include <fstream>
 #include <sstream>
 
-#include "checkpoint.h"
-#include "config_io.h"
-#include "progress_line.h"
-#include "training_session.h"
+#include "idl/config_io.h"
+#include "learner/checkpoint.h"
+#include "learner/progress_line.h"
+#include "learner/training_session.h"
+#include "tests/common/files.h"
+#include "tests/common/fragment_builder.h"
 
 namespace swarmrl::learner {
 namespace {
 namespace fs = std::filesystem;
+using testing::slurp;
 
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
+// A 3-input model, smaller than any env's observation: the session trains
+// whatever spec it is given.
+ModelSpec toy_spec() {
+  ModelSpec spec;
+  spec.obs_size = 3;
+  spec.num_actions = 4;
+  spec.hidden_sizes = {8, 8};
+  return spec;
 }
 
 class RunDirTest : public ::testing::Test {
  protected:
-  void SetUp() override {
-    root_ = fs::temp_directory_path() / ("swarmrl_run_" + std::to_string(::getpid()) + "_" +
-                                         ::testing::UnitTest::GetInstance()->current_test_info()->name());
-    fs::remove_all(root_);
-  }
-  void TearDown() override { fs::remove_all(root_); }
-  fs::path root_;
+  testing::ScratchDir scratch_{"run"};
+  const fs::path root_ = scratch_.path();
 };
+
+// The column names are the files' contract (RLlib-style, unchanged since the
+// first run; new columns only at the end): pinned here, not derived from the code under test.
+constexpr const char* kTrainingHeader =
+    "training_iteration,timesteps_total,episode_reward_mean,episode_len_mean,episodes_this_iter,"
+    "full_coverage_rate,kl,entropy,kl_coeff,vf_loss,policy_loss,steps_per_s,time_total_s,learn_"
+    "time_s,"
+    "env_steps_total,episodes_total,vf_explained_var,clip_fraction,grad_norm,policy_version,policy_"
+    "lag_mean,"
+    "policy_lag_max,sample_time_share,learn_time_share";
 
 TEST_F(RunDirTest, WritesCsvAndJsonlRowsWithAFixedHeader) {
   RunDirectory run((root_ / "r").string(), false);
   MetricsRow a;
-  a.set("training_iteration", 1);
-  a.set("episode_reward_mean", -12.5);
+  a.training.training_iteration = 1;
+  a.training.episode_reward_mean = -12.5;
   run.append_metrics(a);
   MetricsRow b;
-  b.set("training_iteration", 2);
-  b.set("episode_reward_mean", std::nan(""));
-  b.set("extra", 3);  // a late column goes to result.jsonl, not the CSV header
+  b.training.training_iteration = 2;
+  b.training.episode_reward_mean = std::nan("");
+  b.transport = TransportMetrics{};
+  b.transport->num_fragments = 3;  // late columns go to result.jsonl, not the CSV header
   run.append_metrics(b);
-  EXPECT_EQ(slurp(root_ / "r/progress.csv"), "training_iteration,episode_reward_mean\n1,-12.5\n2,NaN\n");
-  EXPECT_EQ(slurp(root_ / "r/result.jsonl"),
-            "{\"training_iteration\":1,\"episode_reward_mean\":-12.5}\n"
-            "{\"training_iteration\":2,\"episode_reward_mean\":null,\"extra\":3}\n");
+  std::string tail;
+  for (int i = 0; i < 21; ++i) tail += ",0";
+  EXPECT_EQ(slurp(root_ / "r/progress.csv"),
+            std::string(kTrainingHeader) + "\n1,0,-12.5" + tail + "\n2,0,NaN" + tail + "\n");
+  const std::string jsonl = slurp(root_ / "r/result.jsonl");
+  const auto second = jsonl.find('\n') + 1;
+  EXPECT_EQ(
+      jsonl.find("\"training_iteration\":1,\"timesteps_total\":0,\"episode_reward_mean\":-12.5,"),
+      1u)
+      << jsonl;
+  EXPECT_EQ(jsonl.find("\"num_fragments\""), jsonl.find("\"num_fragments\":3,\"alive_actors\":0"))
+      << jsonl;
+  EXPECT_GT(jsonl.find("\"num_fragments\""), second) << "only the second row has transport columns";
+  EXPECT_NE(jsonl.find("\"episode_reward_mean\":null", second), std::string::npos) << jsonl;
 }
 
 TEST_F(RunDirTest, RefusesToOverwriteARunAndResumesOnlyWithACheckpoint) {
@@ -56,7 +78,7 @@ TEST_F(RunDirTest, RefusesToOverwriteARunAndResumesOnlyWithACheckpoint) {
   {
     RunDirectory run(dir, false);
     MetricsRow a;
-    a.set("training_iteration", 1);
+    a.training.training_iteration = 1;
     run.append_metrics(a);
   }
   EXPECT_THROW(RunDirectory(dir, false), std::runtime_error);
@@ -88,40 +110,35 @@ TEST_F(RunDirTest, SessionResumesWhereItStopped) {
   config.mutable_trainer()->set_iterations(2);
   config.mutable_ppo()->set_minibatch_size(2);
   config.mutable_ppo()->set_num_epochs(1);
-  TrajectoryFragment f;
-  f.obs_size = 3;
-  f.num_actions = 4;
-  const float obs[3] = {1, 2, 3}, logits[4] = {0, 0, 0, 0};
-  f.push(obs, 1, 2.0f, std::log(0.25f), logits, 0.0f, true, false, 0);
-  f.push(obs, 2, -1.0f, std::log(0.25f), logits, 0.0f, true, false, 0);
-  f.episodes.push_back({1.0, 1, true, 1.0});
+  const TrajectoryFragment f =
+      testing::learner_fragment({.obs_size = 3, .num_actions = 4}, 2, {{1.0, 1, true, 1.0}});
   SessionOptions opts;
   opts.run_dir = (root_ / "s").string();
   opts.progress = false;
   std::vector<float> weights;
   {
-    TrainingSession s(config, 3, 4, opts);
-    s.train_iteration({f}, MetricsRow{}, {Rng(9).state()});
+    TrainingSession s(config, toy_spec(), opts);
+    s.train_iteration({f}, std::nullopt, {env::Rng(9).state()});
     EXPECT_FALSE(s.done());
-    s.train_iteration({f}, MetricsRow{}, {Rng(9).state()});
+    s.train_iteration({f}, std::nullopt, {env::Rng(9).state()});
     EXPECT_TRUE(s.done());
     weights = s.weights();
   }
   config.mutable_trainer()->set_iterations(3);
   opts.resume = true;
-  TrainingSession r(config, 3, 4, opts);
+  TrainingSession r(config, toy_spec(), opts);
   EXPECT_EQ(r.iteration(), 2);
   EXPECT_EQ(r.policy_version(), 2);
   EXPECT_EQ(r.weights(), weights);
   ASSERT_EQ(r.resumed_worker_rngs().size(), 1u);
-  EXPECT_EQ(r.resumed_worker_rngs()[0], Rng(9).state());
-  const MetricsRow row = r.train_iteration({f}, MetricsRow{}, {});
-  EXPECT_EQ(row.get("training_iteration"), 3);
-  EXPECT_EQ(row.get("timesteps_total"), 6);
-  EXPECT_EQ(row.get("full_coverage_rate"), 1.0);
+  EXPECT_EQ(r.resumed_worker_rngs()[0], env::Rng(9).state());
+  const MetricsRow row = r.train_iteration({f}, std::nullopt, {});
+  EXPECT_EQ(row.training.training_iteration, 3);
+  EXPECT_EQ(row.training.timesteps_total, 6);
+  EXPECT_EQ(row.training.full_coverage_rate, 1.0);
   // Another env config refuses to resume.
   config.mutable_env()->set_width(6);
-  EXPECT_THROW(TrainingSession(config, 3, 4, opts), CheckpointError);
+  EXPECT_THROW(TrainingSession(config, toy_spec(), opts), CheckpointError);
 }
 
 TEST(ProgressLine, PlainLinesWhenPipedRedrawnOnATerminal) {
@@ -136,7 +153,8 @@ TEST(ProgressLine, PlainLinesWhenPipedRedrawnOnATerminal) {
   info.entropy = 1.2;
   info.time_left_s = 75;
   EXPECT_EQ(format_progress(info),
-            "iter 3/10  steps 12000  4000 steps/s  reward -50.2  coverage 50%  kl 0.0100  entropy 1.200  left 1:15");
+            "iter 3/10  steps 12000  4000 steps/s  reward -50.2  coverage 50%  kl 0.0100  entropy "
+            "1.200  left 1:15");
   char* buf = nullptr;
   std::size_t size = 0;
   std::FILE* mem = open_memstream(&buf, &size);

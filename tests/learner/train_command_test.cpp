@@ -2,17 +2,13 @@
 // checkpoint:` through the real binary on a tiny mission.
 #include <gtest/gtest.h>
 
-#include "swarmrl_binary.h"
+#include "tests/common/swarmrl_binary.h"
 
-#include <sys/wait.h>
-#include <unistd.h>
-
-#include <array>
-#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
 #include <string>
+#include <vector>
 
 namespace {
 namespace fs = std::filesystem;
@@ -20,26 +16,24 @@ namespace fs = std::filesystem;
 using Result = swarmrl::testing::CommandResult;
 Result run(const std::string& args) { return swarmrl::testing::run_swarmrl(args); }
 using swarmrl::testing::slurp;
+using swarmrl::testing::spit;
 
 class TrainCommand : public ::testing::Test {
  protected:
-  void SetUp() override {
-    root_ = fs::temp_directory_path() / ("swarmrl_train_" + std::to_string(::getpid()) + "_" +
-                                         ::testing::UnitTest::GetInstance()->current_test_info()->name());
-    fs::remove_all(root_);
-    fs::create_directories(root_);
-    config_ = root_ / "tiny.pbtxt";
+  TrainCommand() {
     std::ofstream(config_) << "env { width: 4 height: 4 num_obstacles: 1 }\n"
                               "model { hidden_sizes: [16] }\n"
                               "ppo { train_batch_size: 200 minibatch_size: 50 num_epochs: 2 }\n"
                               "actor { num_envs: 2 fragment_length: 20 num_actors: 2 }\n"
                               "trainer { eval_episodes: 10 }\n";
   }
-  void TearDown() override { fs::remove_all(root_); }
   std::string train(const std::string& extra) const {
-    return "train --local --config " + config_.string() + " --runs-dir " + root_.string() + " " + extra;
+    return "train --local --config " + config_.string() + " --runs-dir " + root_.string() + " " +
+           extra;
   }
-  fs::path root_, config_;
+  swarmrl::testing::ScratchDir scratch_{"train"};
+  const fs::path root_ = scratch_.path();
+  const fs::path config_ = root_ / "tiny.pbtxt";
 };
 
 TEST_F(TrainCommand, WritesTheRunDirectoryAndResumes) {
@@ -52,7 +46,8 @@ TEST_F(TrainCommand, WritesTheRunDirectoryAndResumes) {
   }
   const std::string csv = slurp(dir / "progress.csv");
   EXPECT_EQ(csv.rfind("training_iteration,timesteps_total,episode_reward_mean,episode_len_mean,"
-                      "episodes_this_iter,full_coverage_rate,kl,entropy,kl_coeff,vf_loss,policy_loss,steps_per_s",
+                      "episodes_this_iter,full_coverage_rate,kl,entropy,kl_coeff,vf_loss,policy_"
+                      "loss,steps_per_s",
                       0),
             0u)
       << csv;
@@ -73,8 +68,9 @@ TEST_F(TrainCommand, WritesTheRunDirectoryAndResumes) {
   EXPECT_EQ(n, 4);  // header + 3 iterations
 
   // Evaluating the checkpoint.
-  r = run("eval --config " + (dir / "config.pbtxt").string() + " --policy checkpoint:" +
-          (dir / "checkpoints/best.ckpt").string() + " --deterministic --episodes 5 --out " + (root_ / "ev").string());
+  r = run("eval --config " + (dir / "config.pbtxt").string() +
+          " --policy checkpoint:" + (dir / "checkpoints/best.ckpt").string() +
+          " --deterministic --episodes 5 --out " + (root_ / "ev").string());
   EXPECT_EQ(r.exit_code, 0) << r.output;
   EXPECT_TRUE(fs::exists(root_ / "ev/report.json"));
 }
@@ -85,18 +81,19 @@ TEST_F(TrainCommand, RefusesCorruptOrForeignCheckpoints) {
   const std::string good = slurp(latest);
   std::string bad = good;
   bad[bad.size() / 2] = static_cast<char>(bad[bad.size() / 2] ^ 1);
-  std::ofstream(latest, std::ios::binary | std::ios::trunc) << bad;
+  spit(latest, bad);
   Result r = run(train("--run r --iterations 2 --resume"));
   EXPECT_EQ(r.exit_code, 1);
   EXPECT_NE(r.output.find("latest.ckpt"), std::string::npos) << r.output;
-  std::ofstream(latest, std::ios::binary | std::ios::trunc) << good.substr(0, good.size() - 7);
+  spit(latest, good.substr(0, good.size() - 7));
   r = run(train("--run r --iterations 2 --resume"));
   EXPECT_EQ(r.exit_code, 1) << r.output;
-  std::ofstream(latest, std::ios::binary | std::ios::trunc) << good;
+  spit(latest, good);
   r = run(train("--run r --iterations 2 --resume --set env.width=5"));
   EXPECT_EQ(r.exit_code, 1);
   EXPECT_NE(r.output.find("another env/model config"), std::string::npos) << r.output;
-  r = run("eval --policy checkpoint:" + (root_ / "nope.ckpt").string() + " --out " + (root_ / "ev").string());
+  r = run("eval --policy checkpoint:" + (root_ / "nope.ckpt").string() + " --out " +
+          (root_ / "ev").string());
   EXPECT_EQ(r.exit_code, 1);
   EXPECT_NE(r.output.find("nope.ckpt"), std::string::npos) << r.output;
 }
@@ -116,18 +113,113 @@ TEST_F(TrainCommand, BadInputIsNamed) {
   EXPECT_NE(r.output.find("--run NAME"), std::string::npos) << r.output;
 }
 
+// Issue 12: a train batch of 2e9 agent-steps once grew the learner to an
+// out-of-memory kill; now `swarmrl train` refuses it before any process or
+// run directory exists, with the estimate and the limit.
+TEST_F(TrainCommand, RefusesWhatCannotFitInMemory) {
+  for (const std::string mode : {"--local ", ""}) {
+    const Result r = run("train " + mode + "--config " + config_.string() + " --runs-dir " + root_.string() +
+                         " --run huge --set ppo.train_batch_size=2000000000 --iterations 1");
+    EXPECT_EQ(r.exit_code, 1) << mode << r.output;
+    EXPECT_NE(r.output.find("of memory"), std::string::npos) << r.output;
+    EXPECT_NE(r.output.find("available ("), std::string::npos) << r.output;
+    EXPECT_NE(r.output.find("ppo.train_batch_size"), std::string::npos) << r.output;
+    EXPECT_FALSE(fs::exists(root_ / "huge")) << mode;
+  }
+}
+
+TEST_F(TrainCommand, RunDirectoryHoldsTheMemoryEstimate) {
+  ASSERT_EQ(run(train("--run r --iterations 1 --set trainer.eval_episodes=0")).exit_code, 0);
+  const std::string json = slurp(root_ / "r" / "resources.json");
+  // tiny.pbtxt: 200 agent-steps, rounds of 2 actors x 2 envs x 2 UAVs x 20 steps.
+  EXPECT_NE(json.find("\"learner_batch_transitions\": 359"), std::string::npos) << json;
+  EXPECT_NE(json.find("\"limit_bytes\": "), std::string::npos) << json;
+}
+
 TEST_F(TrainCommand, ReportDrawsTheFigures) {
   ASSERT_EQ(run(train("--run r --iterations 2")).exit_code, 0);
   const Result r = run("report --run " + (root_ / "r").string() + " --episodes 4");
   ASSERT_EQ(r.exit_code, 0) << r.output;
-  for (const char* f : {"report.md", "figures/fig3_learning_curve.png", "figures/fig4_visit_histogram.png",
-                        "figures/fig5_wind_load.png", "figures/fig2_mission_policy.png",
-                        "figures/fig2_mission_baseline.png", "figures/fig2_mission_baseline-wind.png",
-                        "eval/policy/report.json", "eval/baseline-wind/report.json"}) {
+  for (const char* f :
+       {"report.md", "figures/fig3_learning_curve.png", "figures/fig4_visit_histogram.png",
+        "figures/fig5_wind_load.png", "figures/fig2_mission_policy.png",
+        "figures/fig2_mission_baseline.png", "figures/fig2_mission_baseline-wind.png",
+        "figures/fig2_mission_baseline-replan.png", "eval/policy/report.json",
+        "eval/baseline-wind/report.json", "eval/baseline-replan/report.json"}) {
     EXPECT_TRUE(fs::exists(root_ / "r" / f)) << f;
     EXPECT_GT(fs::file_size(root_ / "r" / f), 100u) << f;
   }
-  EXPECT_NE(slurp(root_ / "r/report.md").find("| full-coverage rate |"), std::string::npos);
+  const std::string md = slurp(root_ / "r/report.md");
+  EXPECT_NE(md.find("| full-coverage rate |"), std::string::npos);
+  // The dynamics' metrics are always there; a static run has no failures and no dynamic figures.
+  EXPECT_NE(md.find("| failure rate | 0.000 | 0.000 | 0.000 | 0.000 |"), std::string::npos) << md;
+  EXPECT_NE(md.find("| full-coverage rate after a failure | n/a | n/a | n/a | n/a |"),
+            std::string::npos)
+      << md;
+  EXPECT_EQ(md.find("## Dynamics"), std::string::npos) << md;
+  EXPECT_FALSE(fs::exists(root_ / "r/figures/condition_over_mission.png"));
+}
+
+// The cells of report.md's row `name`, one per policy.
+std::vector<std::string> row(const std::string& md, const std::string& name) {
+  const auto start = md.find("| " + name + " |");
+  if (start == std::string::npos) return {};
+  std::istringstream line(
+      md.substr(start + name.size() + 4, md.find('\n', start) - start - name.size() - 4));
+  std::vector<std::string> cells;
+  std::string cell;
+  while (std::getline(line, cell, '|')) {
+    if (cell.size() > 2) cells.push_back(cell.substr(1, cell.size() - 2));
+  }
+  return cells;
+}
+
+// A tiny run with every dynamic on: one UAV fails suddenly in step 1 of every
+// mission, the wind turns after step 1 or 2.
+TEST_F(TrainCommand, ReportOfADynamicRunDrawsConditionAndFailures) {
+  std::string config = slurp(config_);
+  config.replace(config.find("num_obstacles: 1"), 16,
+                 "num_obstacles: 1 wear_head: 5 wear_cross: 1 wear_tail: 5 wearout_max: 0.5 "
+                 "sudden_failure_prob: 1 sudden_failure_last_step: 1 wind_shift_prob: 1 "
+                 "wind_shift_last_step: 2");
+  spit(config_, config);
+  ASSERT_EQ(run(train("--run d --iterations 2")).exit_code, 0);
+  const Result r = run("report --run " + (root_ / "d").string() + " --episodes 6");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  for (const char* f :
+       {"figures/condition_over_mission.png", "figures/failure_rates.png",
+        "figures/failure_mission_policy.png", "figures/failure_mission_baseline.png",
+        "figures/failure_mission_baseline-wind.png",
+        "figures/failure_mission_baseline-replan.png"}) {
+    EXPECT_TRUE(fs::exists(root_ / "d" / f)) << f;
+    EXPECT_GT(fs::file_size(root_ / "d" / f), 1000u) << f;
+  }
+  const std::string md = slurp(root_ / "d/report.md");
+  EXPECT_NE(md.find("## Dynamics"), std::string::npos) << md;
+  EXPECT_NE(md.find("figures/condition_over_mission.png"), std::string::npos);
+  // Every mission loses a UAV in step 1 (the planners never crash there).
+  const auto failures = row(md, "failure rate");
+  ASSERT_EQ(failures.size(), 4u) << md;
+  for (std::size_t p = 1; p < 4; ++p) EXPECT_EQ(failures[p], "1.000") << md;
+  const auto availability = row(md, "availability");
+  ASSERT_EQ(availability.size(), 4u) << md;
+  for (const auto& a : availability) EXPECT_LE(std::stod(a), 0.5) << md;
+  EXPECT_EQ(row(md, "mean condition loss, bad UAVs").size(), 4u) << md;
+  EXPECT_EQ(row(md, "wear-out rate").size(), 4u) << md;
+  // The condition data: step 0 .. longest mission, 6 columns (bad, good: mean p10 p90) per policy.
+  std::istringstream dat(slurp(root_ / "d/figures/condition_over_mission.dat"));
+  std::string line;
+  std::getline(dat, line);  // header comment
+  int rows = 0;
+  while (std::getline(dat, line)) {
+    std::istringstream cells(line);
+    std::string c;
+    int n = 0;
+    while (cells >> c) ++n;
+    EXPECT_EQ(n, 1 + 4 * 6) << line;
+    ++rows;
+  }
+  EXPECT_GT(rows, 2);
 }
 
 }  // namespace

@@ -1,11 +1,12 @@
-#include "trainer.h"
+#include "learner/trainer.h"
 
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <vector>
 
-#include "categorical.h"
+#include "idl/swarmrl.pb.h"
+#include "learner/categorical.h"
 
 namespace swarmrl::learner {
 namespace {
@@ -44,7 +45,7 @@ TEST(Trainer, OneUpdateMatchesHandComputation) {
   const std::int64_t n = trainer.model().num_params();
   ASSERT_EQ(n, 2 + 2 + 1 + 1);
   trainer.restore(std::vector<float>(n, 0.0f), std::vector<float>(n, 0.0f), std::vector<float>(n, 0.0f),
-                  0, 0.2, Rng(1).state(), 0);
+                  0, 0.2, env::Rng(1).state(), 0);
   const TrainStats s = trainer.train({two_bandit_pulls()});
   EXPECT_EQ(s.num_samples, 2);
   EXPECT_EQ(s.num_updates, 1);
@@ -94,7 +95,7 @@ TEST(Trainer, RejectsMalformedFragments) {
 // Samples one action for `obs` with the trainer's current weights.
 struct Sampler {
   InferenceModel model;
-  Rng rng;
+  env::Rng rng;
   Sampler(const ModelSpec& spec, std::uint64_t seed) : model(spec, 1), rng(seed) {}
   int act(const float* obs, float* logits, float* logp, float* value) {
     model.evaluate(obs, 1);
@@ -195,6 +196,112 @@ TEST(Trainer, SolvesAShortCorridor) {
   }
   EXPECT_EQ(cell, kCells - 1);
   EXPECT_EQ(steps, kCells - 1);
+}
+
+// The RLlib options map from the config, with today's behaviour as defaults.
+TEST(PpoParams, RllibOptionsFromConfigAndTheirDefaults) {
+  pb::PpoConfig ppo;
+  PpoParams p = PpoParams::from_config(ppo);
+  EXPECT_EQ(p.vf_clip, VfClip::kSquaredError);
+  EXPECT_EQ(p.count_steps_by, StepCount::kAgentSteps);
+  EXPECT_FALSE(p.max_steps_terminal);
+  EXPECT_EQ(static_cast<float>(p.logits_init_std), 0.01f);
+  EXPECT_EQ(p.value_init_std, 1.0);
+  ppo.set_vf_clip(pb::PpoConfig::VALUE_CHANGE);
+  ppo.set_count_steps_by(pb::PpoConfig::ENV_STEPS);
+  ppo.set_max_steps_end(pb::PpoConfig::TERMINAL);
+  ppo.set_value_init_std(0.01);
+  p = PpoParams::from_config(ppo);
+  EXPECT_EQ(p.vf_clip, VfClip::kValueChange);
+  EXPECT_EQ(p.count_steps_by, StepCount::kEnvSteps);
+  EXPECT_TRUE(p.max_steps_terminal);
+  EXPECT_EQ(p.value_init_std, 0.01);
+  ppo.set_logits_init_std(0);
+  try {
+    PpoParams::from_config(ppo);
+    FAIL() << "logits_init_std 0 accepted";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("ppo.logits_init_std"), std::string::npos) << e.what();
+  }
+}
+
+// count_steps_by by hand: a fragment of 2 envs x 5 steps with 2 UAVs holds
+// 10 env steps and up to 20 transitions (here 17: a UAV crashed).
+TEST(PpoParams, CountedStepsOfAFragment) {
+  TrajectoryFragment f;
+  f.obs_size = 1;
+  f.num_actions = 2;
+  f.env_steps = 10;
+  const float x = 0, logits[2] = {0, 0};
+  for (int i = 0; i < 17; ++i) f.push(&x, 0, 0.0f, std::log(0.5f), logits, 0.0f, i == 16, false, 0.0f);
+  PpoParams p;
+  EXPECT_EQ(p.counted_steps(f), 17);
+  EXPECT_EQ(p.steps_per_env_step(2), 2);
+  p.count_steps_by = StepCount::kEnvSteps;
+  EXPECT_EQ(p.counted_steps(f), 10);
+  EXPECT_EQ(p.steps_per_env_step(2), 1);
+}
+
+// logits_init_std / value_init_std: normc sets each output unit's weight row
+// to that norm; the defaults give today's weights bit for bit.
+TEST(Trainer, OutputLayerInitialisationStds) {
+  ModelSpec spec;
+  spec.obs_size = 5;
+  spec.num_actions = 4;
+  spec.hidden_sizes = {6};
+  PpoParams p = small_params();
+  const ActorCritic model(spec);
+  EXPECT_EQ(Trainer(spec, p, 9).weights(), model.initial_params(9));
+  p.logits_init_std = 0.5;
+  p.value_init_std = 0.01;
+  const Trainer t(spec, p, 9);
+  const auto row_norm = [&](const Mlp& mlp, std::int64_t base, int unit) {
+    const int l = mlp.num_layers() - 1;
+    double n2 = 0;
+    for (int j = 0; j < mlp.layer_in(l); ++j) {
+      const double w = t.weights()[base + mlp.weight_offset(l) + static_cast<std::int64_t>(j) * mlp.layer_out(l) + unit];
+      n2 += w * w;
+    }
+    return std::sqrt(n2);
+  };
+  for (int a = 0; a < 4; ++a) EXPECT_NEAR(row_norm(model.policy(), 0, a), 0.5, 1e-6);
+  EXPECT_NEAR(row_norm(model.value(), model.value_offset(), 0), 0.01, 1e-8);
+  // Hidden layers keep norm 1.0, drawn from the same stream as the default.
+  EXPECT_EQ(t.weights()[0], model.initial_params(9)[0]);
+}
+
+// trainer.learner_threads 2: the policy and the value net of each update run
+// on two threads; the weights, Adam moments and statistics after several
+// iterations equal one thread's bit for bit.
+TEST(Trainer, TwoThreadsGiveTheSameResultBitForBit) {
+  const ModelSpec spec{3, 4, {32, 32}, Activation::kTanh, {}};
+  PpoParams p;
+  p.lr = 1e-3;
+  p.minibatch_size = 50;
+  p.num_epochs = 3;
+  p.entropy_coeff = 0.01;
+  Trainer one(spec, p, 4, 1), two(spec, p, 4, 2);
+  Sampler sampler(spec, 3);
+  for (int it = 0; it < 4; ++it) {
+    sampler.model.set_weights(one.weights(), one.policy_version());
+    TrajectoryFragment f;
+    f.obs_size = 3;
+    f.num_actions = 4;
+    float logits[4], logp, value;
+    for (int i = 0; i < 200; ++i) {
+      const float obs[3] = {std::sin(0.1f * i), std::cos(0.3f * i), 0.01f * (i % 17)};
+      const int a = sampler.act(obs, logits, &logp, &value);
+      f.push(obs, a, a == 2 ? 1.0f : -0.1f, logp, logits, value, i % 20 == 19, false, 0.0f);
+    }
+    const TrainStats s1 = one.train({f});
+    const TrainStats s2 = two.train({f});
+    ASSERT_EQ(one.weights(), two.weights()) << "iteration " << it;
+    EXPECT_EQ(s1.policy_loss, s2.policy_loss);
+    EXPECT_EQ(s1.vf_loss, s2.vf_loss);
+    EXPECT_EQ(s1.kl, s2.kl);
+  }
+  EXPECT_EQ(one.adam().m(), two.adam().m());
+  EXPECT_NE(one.weights(), Trainer(spec, p, 4, 2).weights());  // it did train
 }
 
 }  // namespace

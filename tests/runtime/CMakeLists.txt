@@ -2,6 +2,9 @@ swarmrl_add_test(factory_test SOURCES factory_test.cpp LIBS swarmrl_transport LA
 if(SWARMRL_WITH_FASTDDS)
   target_compile_definitions(factory_test PRIVATE SWARMRL_HAVE_FASTDDS)
 endif()
+add_subdirectory(security)
+# The vendors' DDS-Security log lines summarised (runtime/transport/vendor_log.h).
+swarmrl_add_test(vendor_log_test SOURCES vendor_log_test.cpp LIBS swarmrl_vendor_log LABELS unit)
 if(SWARMRL_WITH_FASTDDS)
   add_subdirectory(fastdds)
 endif()
@@ -10,5 +13,16 @@ if(SWARMRL_WITH_CYCLONEDDS)
 endif()
 # runtime/process: pure pieces (no DDS traffic).
 swarmrl_add_test(process_test SOURCES batch_assembler_test.cpp fragment_codec_test.cpp
-  transport_config_test.cpp monitor_view_test.cpp supervisor_test.cpp
+  transport_config_test.cpp monitor_view_test.cpp
   LIBS swarmrl_process_core LABELS unit)
+# runtime/process pieces that start or signal processes.
+swarmrl_add_test(process_control_test SOURCES supervisor_test.cpp
+  LIBS swarmrl_process_core LABELS process)
+# StopRule against an in-memory Control reader.
+swarmrl_add_test(stop_rule_test SOURCES stop_rule_test.cpp LIBS swarmrl_process_core LABELS unit)
+swarmrl_add_test(learner_follower_test SOURCES learner_follower_test.cpp LIBS swarmrl_process_core LABELS unit)
+# Signals sent to the test process and watchdogs that end (death-test) children.
+swarmrl_add_test(stop_signals_test SOURCES stop_signals_test.cpp LIBS swarmrl_process_core LABELS process)
+swarmrl_add_test(shutdown_watchdog_test SOURCES shutdown_watchdog_test.cpp LIBS swarmrl_process_core LABELS process)
+# The mission state codec and command checks of fielded missions.
+swarmrl_add_test(mission_codec_test SOURCES mission_codec_test.cpp LIBS swarmrl_process_core swarmrl_env LABELS unit)

@@ -1,4 +1,4 @@
-#include "batch_assembler.h"
+#include "runtime/process/batch_assembler.h"
 
 #include <gtest/gtest.h>
 
@@ -18,6 +18,8 @@ TEST(BatchAssemblerTest, QuotaCoversTheBatchWithEveryUavAlive) {
   EXPECT_EQ(fragments_per_actor(4000, 2, 8, 50, 2), 3);  // 800 per fragment, 1600 per round
   EXPECT_EQ(fragments_per_actor(200, 2, 2, 25, 2), 1);
   EXPECT_EQ(fragments_per_actor(1, 4, 1, 1, 1), 1);
+  // ppo.count_steps_by ENV_STEPS: 400 env steps per fragment, 800 per round.
+  EXPECT_EQ(fragments_per_actor(4000, 2, 8, 50, 1), 5);
 }
 
 TEST(BatchAssemblerTest, SyncWaitsForTheQuotaOfEveryExpectedActorAndOrdersTheBatch) {

@@ -3,7 +3,7 @@
 
 #include <algorithm>
 
-#include "transport.h"
+#include "runtime/transport/transport.h"
 
 namespace swarmrl {
 namespace {

@@ -1,28 +1,29 @@
-#include "fragment_codec.h"
+#include "runtime/process/fragment_codec.h"
 
 #include <gtest/gtest.h>
 
 #include <cmath>
 
+#include "tests/common/fragment_builder.h"
+
 namespace swarmrl::process {
 namespace {
 
 const RunIdentity kRun{"run", 99};
+constexpr std::uint64_t kLearner = 0x1EA7;
 
+// The message an actor following kLearner sends.
+transport::TrajectoryFragment message_of(const learner::TrajectoryFragment& f) {
+  auto m = to_message(f, kRun);
+  m.learner_id = kLearner;
+  return m;
+}
+
+// Two transitions of 3 observations and 4 actions, the last truncated.
 learner::TrajectoryFragment sample() {
-  learner::TrajectoryFragment f;
-  f.policy_version = 4;
-  f.actor_id = 2;
-  f.sequence = 6;
-  f.obs_size = 3;
-  f.num_actions = 4;
-  f.env_steps = 2;
-  const float obs[3] = {1, 2, 3};
-  const float logits[4] = {0.1f, 0.2f, 0.3f, 0.4f};
-  f.push(obs, 1, 0.5f, -1.2f, logits, 0.3f, false, false, 0.f);
-  f.push(obs, 3, -1.f, -1.1f, logits, 0.2f, false, true, 0.7f);
-  f.episodes.push_back({12.5, 30, true, 0.95});
-  return f;
+  return testing::learner_fragment(
+      {.policy_version = 4, .actor_id = 2, .sequence = 6, .obs_size = 3, .num_actions = 4}, 2,
+      {{12.5, 30, true, 0.95}});
 }
 
 TEST(FragmentCodecTest, RoundTripsThroughTheMessage) {
@@ -46,25 +47,34 @@ TEST(FragmentCodecTest, RoundTripsThroughTheMessage) {
 }
 
 TEST(FragmentCodecTest, ValidatorAcceptsAGoodFragment) {
-  const FragmentValidator v(kRun, 3, 4);
-  EXPECT_EQ(v.check(to_message(sample(), kRun)), FragmentFault::none);
+  const FragmentValidator v(kRun, kLearner, 3, 4);
+  EXPECT_EQ(v.check(message_of(sample())), FragmentFault::none);
 }
 
 TEST(FragmentCodecTest, ValidatorNamesEachFault) {
-  const FragmentValidator v(kRun, 3, 4);
-  auto m = to_message(sample(), kRun);
+  const FragmentValidator v(kRun, kLearner, 3, 4);
+  auto m = message_of(sample());
   auto foreign = m;
   foreign.run_id = "other";
   EXPECT_EQ(v.check(foreign), FragmentFault::foreign_run);
   auto hash = m;
   hash.config_hash = 1;
   EXPECT_EQ(v.check(hash), FragmentFault::config_hash);
+  auto second_learner = m;
+  second_learner.learner_id = kLearner + 1;
+  EXPECT_EQ(v.check(second_learner), FragmentFault::other_learner);
+  auto no_learner = m;  // sampled before any weights: never sent by an actor
+  no_learner.learner_id = 0;
+  EXPECT_EQ(v.check(no_learner), FragmentFault::other_learner);
   auto obs = m;
   obs.obs.pop_back();
   EXPECT_EQ(v.check(obs), FragmentFault::bad_shape);
   auto action = m;
   action.actions[0] = 4;
   EXPECT_EQ(v.check(action), FragmentFault::bad_shape);
+  auto negative = m;
+  negative.actions[1] = -1;
+  EXPECT_EQ(v.check(negative), FragmentFault::bad_shape);
   auto open_end = m;
   open_end.truncated.back() = 0;
   EXPECT_EQ(v.check(open_end), FragmentFault::bad_shape);
@@ -77,6 +87,12 @@ TEST(FragmentCodecTest, ValidatorNamesEachFault) {
   auto inf = m;
   inf.obs[1] = INFINITY;
   EXPECT_EQ(v.check(inf), FragmentFault::non_finite);
+  auto reward = m;
+  reward.rewards[1] = -INFINITY;
+  EXPECT_EQ(v.check(reward), FragmentFault::non_finite);
+  auto logp = m;
+  logp.logp[0] = std::nanf("");
+  EXPECT_EQ(v.check(logp), FragmentFault::non_finite);
 }
 
 TEST(FragmentCodecTest, DropCountsAddUp) {
@@ -84,10 +100,19 @@ TEST(FragmentCodecTest, DropCountsAddUp) {
   d.count(FragmentFault::foreign_run);
   d.count(FragmentFault::non_finite);
   d.count(FragmentFault::none);
+  d.count(FragmentFault::other_learner);
   ++d.stale;
   EXPECT_EQ(d.foreign_run, 1u);
   EXPECT_EQ(d.non_finite, 1u);
-  EXPECT_EQ(d.total(), 3u);
+  EXPECT_EQ(d.other_learner, 1u);
+  EXPECT_EQ(d.total(), 4u);
+  learner::TransportMetrics t;
+  d.report(t);
+  EXPECT_EQ(t.dropped_foreign_run, 1u);
+  EXPECT_EQ(t.dropped_non_finite, 1u);
+  EXPECT_EQ(t.dropped_other_learner, 1u);
+  EXPECT_EQ(t.dropped_stale, 1u);
+  EXPECT_EQ(t.dropped_config_hash + t.dropped_bad_shape, 0u);
 }
 
 TEST(FragmentCodecTest, WeightsChecksumSeesEveryBit) {

@@ -1,4 +1,4 @@
-#include "monitor_view.h"
+#include "runtime/process/monitor_view.h"
 
 #include <gtest/gtest.h>
 
@@ -32,13 +32,20 @@ TEST(MonitorViewTest, TracksAliveActorsOfItsRunOnly) {
 TEST(MonitorViewTest, RendersTheLearnerAndActors) {
   MonitorView v("r");
   EXPECT_NE(v.render().find("learner: not seen"), std::string::npos);
-  v.on_status(status(3));
+  auto watched = status(3);
+  watched.dropped_weights = 17;
+  watched.other_learner_weights = 5;
+  v.on_status(watched);
   transport::TrainingProgress p;
   p.run_id = "r";
   p.iteration = 12;
   p.episode_reward_mean = -3.5;
-  p.coverage_mean = 0.25;
+  p.full_coverage_rate = 0.25;
   p.state = transport::LearnerState::training;
+  p.timesteps_total = 4800;
+  p.version_diff_avg = 0.5;
+  p.version_diff_max = 1;
+  p.transport_wait_share = 0.25;
   v.on_progress(p);
   p.iteration = 11;  // older sample arriving late is ignored
   v.on_progress(p);
@@ -47,6 +54,12 @@ TEST(MonitorViewTest, RendersTheLearnerAndActors) {
   EXPECT_NE(text.find("reward -3.500"), std::string::npos) << text;
   EXPECT_NE(text.find("1 actor(s) alive"), std::string::npos) << text;
   EXPECT_NE(text.find("1234"), std::string::npos) << text;
+  EXPECT_NE(text.find("dropped  2nd"), std::string::npos) << text;
+  EXPECT_NE(text.find("     17    5"), std::string::npos) << text;
+  // Policy lag and time shares from the progress topic, and what follows from them.
+  EXPECT_NE(text.find("policy lag mean 0.50 max 1"), std::string::npos) << text;
+  EXPECT_NE(text.find("sampling 25%  learning+recording 75%"), std::string::npos) << text;
+  EXPECT_NE(text.find("agent-steps/iteration 400"), std::string::npos) << text;
 }
 
 }  // namespace

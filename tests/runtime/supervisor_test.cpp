@@ -1,4 +1,4 @@
-#include "supervisor.h"
+#include "runtime/process/supervisor.h"
 
 #include <gtest/gtest.h>
 #include <signal.h>
@@ -11,33 +11,40 @@ namespace {
 
 using namespace std::chrono_literals;
 
-TEST(SupervisorTest, ReturnsTheMainChildsExitCodeAndStopsTheOthers) {
+// What became of a run of `sh -c MAIN` beside one restartable `sh -c OTHER`.
+struct Outcome {
+  int exit_code;  // of the run: main's
+  pid_t other_pid;
+  int other_restarts;
+};
+
+Outcome run_beside(const char* main_script, const char* other_script) {
   Supervisor s("/bin/sh", 2s);
-  const auto main = s.add({"main", {"-c", "sleep 0.3; exit 3"}, false});
-  const auto other = s.add({"other", {"-c", "exec sleep 30"}, true});
+  const auto main = s.add({"main", {"-c", main_script}, false});
+  const auto other = s.add({"other", {"-c", other_script}, true});
   std::atomic<bool> stop{false};
-  EXPECT_EQ(s.run(main, stop), 3);
-  EXPECT_EQ(s.pid(other), -1);  // reaped
+  const int code = s.run(main, stop);
+  return {code, s.pid(other), s.restarts(other)};
+}
+
+TEST(SupervisorTest, ReturnsTheMainChildsExitCodeAndStopsTheOthers) {
+  const Outcome o = run_beside("sleep 0.3; exit 3", "exec sleep 30");
+  EXPECT_EQ(o.exit_code, 3);
+  EXPECT_EQ(o.other_pid, -1);  // reaped
 }
 
 TEST(SupervisorTest, RestartsADeadChildWithBackoff) {
-  Supervisor s("/bin/sh", 2s);
-  const auto main = s.add({"main", {"-c", "sleep 1.5"}, false});
-  const auto flaky = s.add({"flaky", {"-c", "exit 1"}, true});
-  std::atomic<bool> stop{false};
-  EXPECT_EQ(s.run(main, stop), 0);
+  const Outcome o = run_beside("sleep 1.5", "exit 1");
+  EXPECT_EQ(o.exit_code, 0);
   // 0.5 s then 1 s backoff within 1.5 s: one or two restarts, not a busy loop.
-  EXPECT_GE(s.restarts(flaky), 1);
-  EXPECT_LE(s.restarts(flaky), 3);
+  EXPECT_GE(o.other_restarts, 1);
+  EXPECT_LE(o.other_restarts, 3);
 }
 
 TEST(SupervisorTest, AChildThatExitsCleanlyIsNotRestarted) {
-  Supervisor s("/bin/sh", 2s);
-  const auto main = s.add({"main", {"-c", "sleep 1"}, false});
-  const auto done = s.add({"done", {"-c", "exit 0"}, true});
-  std::atomic<bool> stop{false};
-  EXPECT_EQ(s.run(main, stop), 0);
-  EXPECT_EQ(s.restarts(done), 0);
+  const Outcome o = run_beside("sleep 1", "exit 0");
+  EXPECT_EQ(o.exit_code, 0);
+  EXPECT_EQ(o.other_restarts, 0);
 }
 
 TEST(SupervisorTest, StopRequestEndsEveryChild) {
@@ -51,6 +58,29 @@ TEST(SupervisorTest, StopRequestEndsEveryChild) {
   const auto took = std::chrono::steady_clock::now() - t0;
   EXPECT_GE(took, 900ms);  // SIGTERM ignored: waited for the grace period
   EXPECT_LT(took, 5s);     // then SIGKILL
+}
+
+// kill(): what `swarmrl mission --kill-uav` does: the child is gone (reaped)
+// when kill() returns, is not restarted, and its siblings run on.
+TEST(SupervisorTest, KillEndsOneChildAtOnceAndDoesNotRestartIt) {
+  Supervisor s("/bin/sh", 2s);
+  const auto a = s.add({"a", {"-c", "exec sleep 30"}, true});
+  const auto b = s.add({"b", {"-c", "exec sleep 30"}, true});
+  const pid_t pid_a = s.pid(a);
+  ASSERT_GT(pid_a, 0);
+  s.kill(a);
+  EXPECT_EQ(s.pid(a), -1);
+  EXPECT_EQ(::kill(pid_a, 0), -1) << "the killed child is reaped";
+  EXPECT_GT(s.pid(b), 0);
+  EXPECT_EQ(::kill(s.pid(b), 0), 0) << "its sibling runs on";
+  std::atomic<bool> stop{false};
+  std::thread stopper([&stop] {
+    std::this_thread::sleep_for(1200ms);  // past the first restart backoff (0.5 s)
+    stop = true;
+  });
+  EXPECT_EQ(s.run(b, stop), 130);
+  stopper.join();
+  EXPECT_EQ(s.restarts(a), 0);
 }
 
 }  // namespace

@@ -1,10 +1,10 @@
-#include "transport_config.h"
+#include "runtime/process/transport_config.h"
 
 #include <gtest/gtest.h>
 
 #include <cstdlib>
 
-#include "config_io.h"
+#include "idl/config_io.h"
 
 namespace swarmrl::process {
 namespace {
@@ -12,11 +12,15 @@ namespace {
 class TransportConfigTest : public ::testing::Test {
  protected:
   void SetUp() override {
-    for (const char* v : {"SWARMRL_TRANSPORT", "SWARMRL_DOMAIN_ID", "ROS_DISCOVERY_SERVER"}) ::unsetenv(v);
+    for (const char* v :
+         {"SWARMRL_TRANSPORT", "SWARMRL_DOMAIN_ID", "ROS_DISCOVERY_SERVER", "SWARMRL_SECURITY_DIR"})
+      ::unsetenv(v);
     config::resolve_defaults(config_);
   }
   void TearDown() override {
-    for (const char* v : {"SWARMRL_TRANSPORT", "SWARMRL_DOMAIN_ID", "ROS_DISCOVERY_SERVER"}) ::unsetenv(v);
+    for (const char* v :
+         {"SWARMRL_TRANSPORT", "SWARMRL_DOMAIN_ID", "ROS_DISCOVERY_SERVER", "SWARMRL_SECURITY_DIR"})
+      ::unsetenv(v);
   }
   pb::Config config_;
 };
@@ -64,6 +68,73 @@ TEST_F(TransportConfigTest, BadEnvironmentValuesAreNamed) {
   ::unsetenv("SWARMRL_DOMAIN_ID");
   ::setenv("SWARMRL_TRANSPORT", "zenoh", 1);
   EXPECT_THROW(transport_options(config_, "r", {}), std::invalid_argument);
+}
+
+TEST_F(TransportConfigTest, SecurityDirFlagBeatsEnvironmentBeatsConfigAndNeedsASecureDomain) {
+  EXPECT_EQ(transport_options(config_, "r", {}).security_dir, "");  // off by default
+  config_.mutable_transport()->set_security_dir("from_config");
+  EXPECT_EQ(transport_options(config_, "r", {}).security_dir, "from_config");
+  ::setenv("SWARMRL_SECURITY_DIR", "from_env", 1);
+  EXPECT_EQ(transport_options(config_, "r", {}).security_dir, "from_env");
+  TransportFlags flags;
+  flags.security_dir = "from_flag";
+  EXPECT_EQ(transport_options(config_, "r", flags).security_dir, "from_flag");
+  flags.domain = 231;  // beyond what the security documents cover
+  try {
+    transport_options(config_, "r", flags);
+    FAIL();
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("domain 231 with DDS-Security"), std::string::npos)
+        << e.what();
+  }
+  flags.domain = 230;
+  EXPECT_EQ(transport_options(config_, "r", flags).domain, 230);
+}
+
+// Fast DDS 2.9.1 has no secure Discovery Server: a discovery server and a
+// security directory together are refused from whichever sources they come,
+// the message naming both; each alone is accepted (never security dropped).
+TEST_F(TransportConfigTest, DiscoveryServerWithSecurityIsRefusedNamingBothSources) {
+  const auto refusal = [this](const TransportFlags& flags) {
+    try {
+      transport_options(config_, "r", flags);
+    } catch (const std::invalid_argument& e) {
+      return std::string(e.what());
+    }
+    return std::string("accepted");
+  };
+  TransportFlags flags;
+  flags.discovery_server = "10.0.0.4:11811";
+  EXPECT_EQ(transport_options(config_, "r", flags).discovery_server, "10.0.0.4:11811");
+  flags.security_dir = "keys";
+  std::string why = refusal(flags);
+  EXPECT_NE(why.find("--discovery-server '10.0.0.4:11811' with DDS-Security (--security 'keys')"),
+            std::string::npos)
+      << why;
+  EXPECT_NE(why.find("Fast DDS 2.9.1 has no secure Discovery Server"), std::string::npos) << why;
+  EXPECT_NE(why.find("multicast discovery"), std::string::npos) << why;
+  EXPECT_NE(why.find("Cyclone DDS static peers"), std::string::npos) << why;
+
+  // Environment and config: each named as what it is.
+  const auto expect_refused_naming = [&refusal](const std::string& names) {
+    const std::string text = refusal({});
+    EXPECT_NE(text.find(names + ": Fast DDS 2.9.1"), std::string::npos) << text;
+  };
+  ::setenv("ROS_DISCOVERY_SERVER", "h4:11811", 1);
+  config_.mutable_transport()->set_security_dir("/etc/keys");
+  expect_refused_naming(
+      "ROS_DISCOVERY_SERVER 'h4:11811' with DDS-Security (transport.security_dir '/etc/keys')");
+  ::unsetenv("ROS_DISCOVERY_SERVER");
+  config_.mutable_transport()->set_discovery_server("h5:11811");
+  ::setenv("SWARMRL_SECURITY_DIR", "/run/keys", 1);
+  expect_refused_naming(
+      "transport.discovery_server 'h5:11811' with DDS-Security (SWARMRL_SECURITY_DIR '/run/keys')");
+  ::unsetenv("SWARMRL_SECURITY_DIR");
+  config_.mutable_transport()->clear_security_dir();
+  EXPECT_EQ(transport_options(config_, "r", {}).discovery_server, "h5:11811");
+  config_.mutable_transport()->clear_discovery_server();
+  config_.mutable_transport()->set_security_dir("/etc/keys");
+  EXPECT_EQ(transport_options(config_, "r", {}).security_dir, "/etc/keys");
 }
 
 }  // namespace

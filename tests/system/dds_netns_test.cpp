@@ -5,7 +5,7 @@
 
 #include <string>
 
-#include "system_run.h"
+#include "tests/system/system_run.h"
 
 namespace swarmrl::system_test {
 namespace {

@@ -11,6 +11,14 @@
 #   partition   multicast network; h3's cable is pulled for 6 s while
 #               training runs (a time budget, not an iteration count), then
 #               plugged back: actor 1 must rejoin and training must end by itself
+#   secure      multicast network, DDS-Security: `swarmrl security init --hosts
+#               h1,h2,h3` on the operator's side, each host sees only its own
+#               bundle (NETNS_KEYS, netns.sh) and runs with --security on it
+#   secure-peers  a network without multicast, DDS-Security as in `secure`,
+#               over Cyclone DDS static peers (as in cyclone-peers): the setup
+#               for a secured swarm without multicast, since Fast DDS 2.9.1
+#               has no secure Discovery Server; first a secured learner given
+#               --discovery-server on h1 (refused: exit 1, one message)
 # Leaves in OUT: runs/<run>/ (progress.csv, ...), learner.log, actor0.log,
 # actor1.log, [discovery.log], events.txt. Exit 0 when every process ended by
 # itself with status 0 in time. Namespaces are always removed (trap).
@@ -18,26 +26,45 @@ set -uo pipefail
 here="$(cd "$(dirname "$0")" && pwd)"
 # shellcheck source=netns.sh
 source "$here/netns.sh"
+# shellcheck source=events.sh
+source "$here/events.sh"
 
-scenario=${1:?usage: multihost.sh multicast|discovery|cyclone-peers|partition SWARMRL OUT}
+scenario=${1:?usage: multihost.sh multicast|discovery|cyclone-peers|partition|secure|secure-peers SWARMRL OUT}
 swarmrl=${2:?swarmrl binary}
 out=${3:?output directory}
-mkdir -p "$out"
+events_begin
 config="$here/tiny.pbtxt"
 run="multihost-$scenario"
-P=$(netns_prefix)
-trap 'netns_down "$P"' EXIT
-trap 'exit 130' INT TERM
-netns_sweep
-: >"$out/events.txt"
-event() { echo "$(date +%s.%N | cut -c1-14) $*" | tee -a "$out/events.txt"; }
+netns_begin
 # rows_of CSV: data rows of a progress.csv (0 when there is none)
 rows_of() { if [ -f "$1" ]; then echo $(($(wc -l <"$1") - 1)); else echo 0; fi; }
 
 common=(--config "$config" --run "$run")
 net_flags=()
 learner_sets=()
+actor_security=() # actor K: "${actor_security[@]}" + its host's bundle
 limit=90 # seconds the whole run may take
+
+# Cyclone DDS on a network without multicast: static peers (h1..h3) instead.
+cyclone_static_peers() {
+  export SWARMRL_TRANSPORT=cyclonedds
+  export CYCLONEDDS_URI="<CycloneDDS><Domain><General><AllowMulticast>false</AllowMulticast></General><Discovery><ParticipantIndex>auto</ParticipantIndex><Peers><Peer address=\"$(netns_addr 1)\"/><Peer address=\"$(netns_addr 2)\"/><Peer address=\"$(netns_addr 3)\"/></Peers></Discovery></Domain></CycloneDDS>"
+  event "cyclonedds with static peers $(netns_addr 1) $(netns_addr 2) $(netns_addr 3)"
+}
+
+# DDS-Security: the operator's machine (outside the test hosts) makes the keys
+# and one bundle per host; each host sees only its own (NETNS_KEYS).
+secure_bundles() {
+  "$swarmrl" security init --dir "$out/keys" --actors 2 --hosts h1,h2,h3 >"$out/security-init.log" 2>&1 ||
+    { cat "$out/security-init.log" >&2; exit 1; }
+  export NETNS_KEYS="$out/keys"
+  for k in 1 2 3; do
+    event "h$k keys: $(netns_exec "$P" $k find "$out/keys" -name '*key*.pem' | sed "s|^$out/keys/||" | sort | tr '\n' ' ')"
+  done
+  learner_sets=(--security "$out/keys/hosts/h1")
+  actor_security=(--security "$out/keys/hosts/h")
+}
+
 case "$scenario" in
   multicast)
     netns_up "$P" 3 || exit 1
@@ -64,16 +91,28 @@ case "$scenario" in
     event "discovery server on h4 $(netns_addr 4):11811, clients use discovery:11811"
     ;;
   cyclone-peers)
-    # Cyclone DDS on a network without multicast: static peers instead.
     netns_up "$P" 3 --no-multicast || exit 1
-    export SWARMRL_TRANSPORT=cyclonedds
-    export CYCLONEDDS_URI="<CycloneDDS><Domain><General><AllowMulticast>false</AllowMulticast></General><Discovery><ParticipantIndex>auto</ParticipantIndex><Peers><Peer address=\"$(netns_addr 1)\"/><Peer address=\"$(netns_addr 2)\"/><Peer address=\"$(netns_addr 3)\"/></Peers></Discovery></Domain></CycloneDDS>"
-    event "cyclonedds with static peers $(netns_addr 1) $(netns_addr 2) $(netns_addr 3)"
+    cyclone_static_peers
     ;;
   partition)
     netns_up "$P" 3 || exit 1
     # Train for a time, not a count: the partition must fall inside training.
     learner_sets=(--set trainer.iterations=0 --set trainer.time_budget_s=20)
+    ;;
+  secure)
+    netns_up "$P" 3 || exit 1
+    secure_bundles
+    ;;
+  secure-peers)
+    netns_up "$P" 3 --no-multicast || exit 1
+    secure_bundles
+    # Fast DDS's Discovery Server is refused with security, before anything starts.
+    netns_exec "$P" 1 timeout 10 "$swarmrl" learner "${common[@]}" --runs-dir "$out/refused-runs" \
+      --discovery-server "$(netns_addr 4):11811" "${learner_sets[@]}" >"$out/refused-learner.log" 2>&1
+    refused=$?
+    event "secured learner with --discovery-server: exit $refused, $(wc -l <"$out/refused-learner.log") line(s):" \
+      "$(cut -c1-120 "$out/refused-learner.log" | head -1)"
+    cyclone_static_peers
     ;;
   *)
     echo "multihost: unknown scenario '$scenario'" >&2
@@ -86,11 +125,21 @@ netns_exec "$P" 1 timeout $limit "$swarmrl" learner "${common[@]}" --runs-dir "$
 learner=$!
 event "learner on h1 $(netns_addr 1)"
 for a in 0 1; do
+  security=()
+  [ ${#actor_security[@]} -gt 0 ] && security=("${actor_security[0]}" "${actor_security[1]}$((a + 2))")
   netns_exec "$P" $((a + 2)) timeout $limit "$swarmrl" actor "${common[@]}" --actor-id $a "${net_flags[@]}" \
-    >"$out/actor$a.log" 2>&1 &
+    "${security[@]}" >"$out/actor$a.log" 2>&1 &
   eval "actor$a=\$!"
   event "actor $a on h$((a + 2)) $(netns_addr $((a + 2)))"
 done
+
+if [ "$scenario" = secure ] || [ "$scenario" = secure-peers ]; then
+  # An outsider on h3 without credentials: were security off, it would join as
+  # a third actor (alive_actors 3); secured, the learner never matches it.
+  netns_exec "$P" 3 timeout $limit "$swarmrl" actor "${common[@]}" --actor-id 2 >"$out/outsider.log" 2>&1 &
+  outsider=$!
+  event "outsider actor 2 on h3 without --security"
+fi
 
 progress="$out/runs/$run/progress.csv"
 rows() { rows_of "$progress"; }
@@ -113,20 +162,13 @@ event "learner exited $status after $(rows) iterations"
 for a in 0 1; do
   pid_var="actor$a"
   # The learner's stop command ends the actors; give them a few seconds.
-  for ((i = 0; i < 100; i++)); do kill -0 "${!pid_var}" 2>/dev/null || break; sleep 0.1; done
-  if kill -0 "${!pid_var}" 2>/dev/null; then
-    event "actor $a still running 10 s after the learner ended"
-    fail=1
-  fi
-  wait "${!pid_var}"
-  status=$?
-  event "actor $a exited $status"
-  [ $status -eq 0 ] || fail=1
+  await_end "${!pid_var}" "actor $a" 10 "the learner" || fail=1
+  [ "$ended_status" -eq 0 ] || fail=1
 done
-if [ $fail -ne 0 ]; then
-  for f in learner actor0 actor1; do
-    echo "--- $f.log (last lines)" >&2
-    tail -15 "$out/$f.log" >&2
-  done
+if [ -n "${outsider:-}" ]; then
+  kill -TERM "$outsider" 2>/dev/null
+  wait "$outsider"
+  event "outsider stopped"
 fi
+[ $fail -eq 0 ] || log_tails "$out/learner.log" "$out/actor0.log" "$out/actor1.log"
 exit $fail

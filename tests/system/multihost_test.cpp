@@ -2,14 +2,15 @@
 // (tests/system/multihost.sh): learner on h1, actors on h2 and h3, with
 // multicast discovery, with the Fast DDS Discovery Server or Cyclone static
 // peers on a network without multicast, and through a network partition of
-// one actor host.
+// one actor host; secured with multicast and, without it, over Cyclone
+// static peers.
 #include <gtest/gtest.h>
 
 #include <algorithm>
 #include <string>
 #include <vector>
 
-#include "system_run.h"
+#include "tests/system/system_run.h"
 
 namespace swarmrl::system_test {
 namespace {
@@ -73,6 +74,45 @@ TEST(MultiHost, CycloneStaticPeersWithoutMulticast) {
   if (!is_root()) GTEST_SKIP() << "network namespaces need root";
   const Scenario s = run_scenario("cyclone-peers");
   EXPECT_EQ(s.result.exit_code, 0) << s.result.output;
+  expect_two_actor_iterations(s, 3);
+}
+
+// DDS-Security across hosts: each host holds only the bundle `security init
+// --hosts` made for it (the CA keys and the other identities' keys are not
+// there) and the swarm trains over it; an actor without credentials on h3
+// never joins.
+TEST(MultiHost, SecureSwarmWithOneBundlePerHost) {
+  if (!is_root()) GTEST_SKIP() << "network namespaces need root";
+  const Scenario s = run_scenario("secure");
+  EXPECT_EQ(s.result.exit_code, 0) << s.result.output;
+  EXPECT_NE(s.events.find("h1 keys: hosts/h1/learner/key.pem hosts/h1/monitor/key.pem \n"),
+            std::string::npos)
+      << s.events;
+  EXPECT_NE(s.events.find("h2 keys: hosts/h2/actor-0/key.pem \n"), std::string::npos) << s.events;
+  EXPECT_NE(s.events.find("h3 keys: hosts/h3/actor-1/key.pem \n"), std::string::npos) << s.events;
+  // The outsider without credentials on h3 was never a third actor.
+  EXPECT_NE(s.events.find("outsider actor 2 on h3 without --security"), std::string::npos);
+  expect_two_actor_iterations(s, 3);
+}
+
+// A secured swarm on a network without multicast: Fast DDS 2.9.1 has no
+// secure Discovery Server (a secured learner given --discovery-server is
+// refused with one message), so Cyclone static peers, each host holding only
+// its bundle; the outsider without credentials on h3 never joins.
+TEST(MultiHost, SecureSwarmWithoutMulticastOverCycloneStaticPeers) {
+  if (!is_root()) GTEST_SKIP() << "network namespaces need root";
+  const Scenario s = run_scenario("secure-peers");
+  EXPECT_EQ(s.result.exit_code, 0) << s.result.output;
+  EXPECT_NE(s.events.find("secured learner with --discovery-server: exit 1, 1 line(s): swarmrl "
+                          "learner: error: --discovery-server '10.77.0.4:11811' with DDS-Security"),
+            std::string::npos)
+      << s.events;
+  EXPECT_NE(read_text(s.out + "/refused-learner.log")
+                .find("Fast DDS 2.9.1 has no secure Discovery Server"),
+            std::string::npos);
+  EXPECT_NE(s.events.find("h2 keys: hosts/h2/actor-0/key.pem \n"), std::string::npos) << s.events;
+  EXPECT_NE(s.events.find("cyclonedds with static peers"), std::string::npos) << s.events;
+  EXPECT_NE(s.events.find("outsider actor 2 on h3 without --security"), std::string::npos);
   expect_two_actor_iterations(s, 3);
 }
 

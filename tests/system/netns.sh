@@ -18,6 +18,15 @@ NETNS_SUBNET=${NETNS_SUBNET:-10.77.0}
 
 netns_prefix() { echo "srl$$"; }
 
+# netns_begin: for a script that makes test hosts: sets P to its prefix,
+# removes its namespaces however it exits (trap) and sweeps those of killed runs.
+netns_begin() {
+  P=$(netns_prefix)
+  trap 'netns_down "$P"' EXIT
+  trap 'exit 130' INT TERM
+  netns_sweep
+}
+
 netns_addr() { echo "$NETNS_SUBNET.$1"; } # netns_addr K: the address of host K
 
 # netns_up P N [--no-multicast]
@@ -60,11 +69,23 @@ netns_name() {
 }
 
 # netns_exec P K CMD...: runs CMD on host K with a private /dev/shm.
+# With NETNS_KEYS=DIR (a `swarmrl security init --hosts h1,...` directory)
+# host K sees in DIR only its own bundle DIR/hosts/hK/, as if the operator had
+# copied that one folder there: the CA keys and every other identity's key
+# are hidden under a private tmpfs.
 netns_exec() {
   local p=$1 k=$2
   shift 2
   ip netns exec "${p}h$k" unshare --mount --propagation private \
-    sh -c 'mount -t tmpfs -o size=512m swarmrl-shm /dev/shm && exec "$@"' sh "$@"
+    env NETNS_BUNDLE="${NETNS_KEYS:+$NETNS_KEYS/hosts/h$k}" sh -c '
+      mount -t tmpfs -o size=512m swarmrl-shm /dev/shm || exit 1
+      if [ -n "$NETNS_BUNDLE" ]; then
+        keys=${NETNS_BUNDLE%/hosts/*}
+        cp -a "$NETNS_BUNDLE" /dev/shm/.bundle && mount -t tmpfs -o mode=0755 swarmrl-keys "$keys" &&
+          mkdir -p "$keys/hosts" && cp -a /dev/shm/.bundle "$NETNS_BUNDLE" && rm -rf /dev/shm/.bundle || exit 1
+      fi
+      unset NETNS_BUNDLE
+      exec "$@"' sh "$@"
 }
 
 # netns_cable P K up|down: plugs / unplugs host K's cable at the switch.

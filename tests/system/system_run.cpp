@@ -1,25 +1,18 @@
-#include "system_run.h"
+#include "tests/system/system_run.h"
 
-#include <array>
-#include <cstdio>
+#include <unistd.h>
+
 #include <filesystem>
 #include <fstream>
 #include <sstream>
-#include <sys/wait.h>
-#include <unistd.h>
+
+#include "tests/common/swarmrl_binary.h"
 
 namespace swarmrl::system_test {
 
 ScriptResult run_script(const std::string& script, const std::string& args) {
-  const std::string command = "bash " + std::string(SWARMRL_SOURCE_DIR) + "/tests/system/" + script + " " +
-                              args + " 2>&1 </dev/null";
-  FILE* pipe = popen(command.c_str(), "r");
-  if (pipe == nullptr) return {-1, "popen failed"};
-  std::string output;
-  std::array<char, 4096> buffer{};
-  while (fgets(buffer.data(), buffer.size(), pipe) != nullptr) output += buffer.data();
-  const int status = pclose(pipe);
-  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, output};
+  return testing::run_shell("bash " + std::string(SWARMRL_SOURCE_DIR) + "/tests/system/" + script +
+                            " " + args + " 2>&1 </dev/null");
 }
 
 bool is_root() { return geteuid() == 0; }
@@ -58,11 +51,6 @@ std::vector<CsvRow> read_csv(const std::string& path) {
   return rows;
 }
 
-std::string read_text(const std::string& path) {
-  std::ifstream in(path);
-  std::stringstream text;
-  text << in.rdbuf();
-  return text.str();
-}
+std::string read_text(const std::string& path) { return testing::slurp(path); }
 
 }  // namespace swarmrl::system_test

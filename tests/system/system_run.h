@@ -6,12 +6,11 @@
 #include <string>
 #include <vector>
 
+#include "tests/common/swarmrl_binary.h"
+
 namespace swarmrl::system_test {
 
-struct ScriptResult {
-  int exit_code;       // -1 when the script did not exit normally
-  std::string output;  // stdout and stderr together
-};
+using ScriptResult = testing::CommandResult;
 
 // Runs `bash tests/system/<script> <args>` from the source tree.
 ScriptResult run_script(const std::string& script, const std::string& args = "");

@@ -7,7 +7,7 @@
 #include <filesystem>
 #include <fstream>
 
-#include "transport.h"
+#include "runtime/transport/transport.h"
 
 namespace swarmrl::transport {
 namespace {

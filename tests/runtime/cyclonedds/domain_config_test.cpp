@@ -1,12 +1,13 @@
 // The Cyclone configuration string: built-in large-sample settings, the
 // profile layered after them, and clear errors for what cannot work.
-#include "domain_config.h"
+#include "runtime/cyclonedds/internal/domain_config.h"
 
 #include <gtest/gtest.h>
 
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <initializer_list>
 
 namespace swarmrl::cyclonedds {
 namespace {
@@ -64,16 +65,23 @@ TEST(CycloneDomainConfig, ProfileFileWinsOverEnvironment) {
   std::filesystem::remove(path);
 }
 
-TEST(CycloneDomainConfig, MissingProfileFileIsAClearError) {
-  auto o = options();
-  o.profile_file = "/nonexistent/swarmrl/cyclonedds.xml";
+// domain_config(o) throws a TransportError whose message names every one of
+// `mentions`.
+void expect_refused(const transport::TransportOptions& o,
+                    std::initializer_list<const char*> mentions) {
   try {
     (void)domain_config(o, nullptr);
     FAIL() << "expected TransportError";
   } catch (const transport::TransportError& e) {
-    EXPECT_NE(std::string(e.what()).find("/nonexistent/swarmrl/cyclonedds.xml"), std::string::npos) << e.what();
-    EXPECT_NE(std::string(e.what()).find("expected"), std::string::npos) << e.what();
+    for (const char* m : mentions)
+      EXPECT_NE(std::string(e.what()).find(m), std::string::npos) << e.what();
   }
+}
+
+TEST(CycloneDomainConfig, MissingProfileFileIsAClearError) {
+  auto o = options();
+  o.profile_file = "/nonexistent/swarmrl/cyclonedds.xml";
+  expect_refused(o, {"/nonexistent/swarmrl/cyclonedds.xml", "expected"});
 }
 
 TEST(CycloneDomainConfig, SharedMemoryOnlyMeansLoopbackOnly) {
@@ -88,13 +96,7 @@ TEST(CycloneDomainConfig, NoTransportIsRefused) {
   auto o = options();
   o.udp = false;
   o.shared_memory = false;
-  try {
-    (void)domain_config(o, nullptr);
-    FAIL() << "expected TransportError";
-  } catch (const transport::TransportError& e) {
-    EXPECT_NE(std::string(e.what()).find("udp"), std::string::npos) << e.what();
-    EXPECT_NE(std::string(e.what()).find("expected"), std::string::npos) << e.what();
-  }
+  expect_refused(o, {"udp", "expected"});
 }
 
 }  // namespace

@@ -2,4 +2,3 @@
 # headers: like the backend itself, this test sees them).
 swarmrl_add_test(fastdds_participant_qos_test SOURCES participant_qos_test.cpp
   LIBS swarmrl_transport_fastdds fastrtps fastcdr LABELS unit)
-target_include_directories(fastdds_participant_qos_test PRIVATE ${PROJECT_SOURCE_DIR}/runtime/fastdds)

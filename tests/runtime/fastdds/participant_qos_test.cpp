@@ -8,7 +8,7 @@
 #include <fastdds/rtps/transport/UDPv4TransportDescriptor.h>
 #include <fastrtps/utils/IPLocator.h>
 
-#include "participant.h"
+#include "runtime/fastdds/internal/participant.h"
 
 namespace swarmrl::fastdds {
 namespace {

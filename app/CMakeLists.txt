@@ -1,0 +1,44 @@
+# The `swarmrl` command line: one file per subcommand (commands/), the config
+# resolution every command shares, the policy factory, rendering (render/).
+# Top of the dependency arrows: app -> runtime -> actor, learner -> env.
+add_library(swarmrl_app STATIC
+  config_options.cpp
+  config_validation.cpp
+  episode_options.cpp
+  policy_factory.cpp
+  transport_flags.cpp
+  version.cpp
+  render/episode_render.cpp
+  commands/actor_command.cpp
+  commands/bench_command.cpp
+  commands/bench_env_command.cpp
+  commands/bench_learner_command.cpp
+  commands/bench_transport_command.cpp
+  commands/eval_command.cpp
+  commands/learner_command.cpp
+  commands/mission_command.cpp
+  commands/monitor_command.cpp
+  commands/render_command.cpp
+  commands/report_command.cpp
+  commands/report_figures.cpp
+  commands/rollout_command.cpp
+  commands/security_command.cpp
+  commands/train_command.cpp
+  commands/uav_command.cpp
+  commands/version_command.cpp
+)
+target_link_libraries(swarmrl_app
+  PUBLIC CLI11::CLI11 swarmrl_config swarmrl_env
+  PRIVATE swarmrl_process swarmrl_security swarmrl_actor swarmrl_learner nlohmann_json::nlohmann_json swarmrl_warnings)
+target_compile_definitions(swarmrl_app PRIVATE SWARMRL_VERSION="${PROJECT_VERSION}")
+if(SWARMRL_WITH_FASTDDS)
+  target_compile_definitions(swarmrl_app PRIVATE SWARMRL_HAVE_FASTDDS
+    SWARMRL_FASTDDS_VERSION="${fastrtps_VERSION}")
+endif()
+if(SWARMRL_WITH_CYCLONEDDS)
+  target_compile_definitions(swarmrl_app PRIVATE SWARMRL_HAVE_CYCLONEDDS
+    SWARMRL_CYCLONEDDS_VERSION="${CycloneDDS_VERSION}")
+endif()
+
+add_executable(swarmrl main.cpp)
+target_link_libraries(swarmrl PRIVATE swarmrl_app swarmrl_warnings)

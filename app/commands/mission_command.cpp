@@ -1,0 +1,137 @@
+// `swarmrl mission`: a fielded mission (docs/missions.md). Steps the world,
+// publishes the mission state, applies the commands of the `swarmrl uav`
+// processes (started here with --launch, else elsewhere) and writes the
+// episode log of `swarmrl rollout --log`.
+#include <csignal>
+#include <cstdio>
+#include <memory>
+#include <optional>
+#include <stdexcept>
+
+#include "app/commands.h"
+#include "app/config_options.h"
+#include "app/episode_options.h"
+#include "app/transport_flags.h"
+#include "runtime/process/distributed_train.h"
+#include "runtime/process/mission_process.h"
+#include "runtime/process/stop_signals.h"
+#include "runtime/process/supervisor.h"
+
+namespace swarmrl::cli {
+
+namespace {
+
+struct MissionOptions {
+  EpisodeOptions episodes;
+  std::string mission = "mission";
+  std::string checkpoint;
+  bool launch = false;
+  std::string uav_vendor;
+  int kill_uav = -1;
+  int kill_at_step = 0;
+  TransportFlagValues transport;
+};
+
+// argv of `swarmrl uav` for UAV `id`: the same config and overrides, the
+// same transport flags (or --uav-transport), the checkpoint and seed.
+std::vector<std::string> uav_args(const MissionOptions& o, int id) {
+  std::vector<std::string> args{"uav",        "--id",    std::to_string(id),
+                                "--mission",  o.mission, "--checkpoint",
+                                o.checkpoint, "--seed",  std::to_string(o.episodes.seed)};
+  if (!o.episodes.config.config_path.empty())
+    args.insert(args.end(), {"--config", o.episodes.config.config_path});
+  for (const auto& s : o.episodes.config.overrides) args.insert(args.end(), {"--set", s});
+  if (o.episodes.deterministic) args.push_back("--deterministic");
+  TransportFlagValues t = o.transport;
+  if (!o.uav_vendor.empty()) t.vendor = o.uav_vendor;
+  const auto flags = transport_flag_args(t);
+  args.insert(args.end(), flags.begin(), flags.end());
+  return args;
+}
+
+int run_mission_command(const MissionOptions& o) {
+  process::StopSignals signals;  // before any child or DDS thread exists
+  const pb::Config config = resolve_config(o.episodes.config);
+  const int num_uavs = config.env().num_uavs();
+  if (o.launch && o.checkpoint.empty())
+    throw std::invalid_argument("--launch needs --checkpoint PATH for the UAVs");
+  if (o.kill_uav >= 0) {
+    if (!o.launch)
+      throw std::invalid_argument("--kill-uav needs --launch (the mission kills a UAV it started)");
+    if (o.kill_uav >= num_uavs) {
+      throw std::invalid_argument("--kill-uav " + std::to_string(o.kill_uav) +
+                                  ": this mission has UAVs 0.." + std::to_string(num_uavs - 1));
+    }
+    if (o.kill_at_step < 1) throw std::invalid_argument("--kill-uav needs --at-step T (T >= 1)");
+  }
+  std::optional<EpisodeLogFile> log;
+  if (!o.episodes.log.empty()) log.emplace(o.episodes.log, o.episodes.log_obs);
+
+  process::MissionSettings settings;
+  settings.mission = o.mission;
+  settings.transport = process::transport_options(config, o.mission, o.transport.flags());
+  settings.transport.participant_name = "swarmrl mission " + o.mission;
+  if (!settings.transport.security_dir.empty()) {
+    throw std::invalid_argument(
+        "fielded missions are not secured yet (DDS-Security has no mission or uav role): run "
+        "`swarmrl mission` without --security / SWARMRL_SECURITY_DIR / transport.security_dir");
+  }
+  settings.episodes = o.episodes.episodes;
+  settings.seed = o.episodes.seed;
+  if (log) settings.sinks.push_back(&log->writer());
+
+  process::Supervisor uavs(process::self_executable());
+  std::vector<std::size_t> index(num_uavs);
+  if (o.launch) {
+    for (int i = 0; i < num_uavs; ++i)
+      index[i] = uavs.add({"uav " + std::to_string(i), uav_args(o, i), false});
+    std::fprintf(stderr, "swarmrl mission '%s': started %d UAV process(es)\n", o.mission.c_str(),
+                 num_uavs);
+  }
+  bool killed = false;
+  settings.before_step = [&](int episode, int step) {
+    if (killed || o.kill_uav < 0 || episode != 0 || step != o.kill_at_step) return;
+    std::fprintf(stderr, "swarmrl mission: killing UAV %d (pid %d) with SIGKILL before step %d\n",
+                 o.kill_uav, uavs.pid(index[o.kill_uav]), step);
+    uavs.kill(index[o.kill_uav]);
+    killed = true;
+  };
+  const process::MissionReport report = process::run_mission(config, settings, signals.flag());
+  uavs.stop_all();
+  if (log) log->finish();
+  std::fprintf(
+      stderr,
+      "swarmrl mission '%s': %zu UAV(s) lost, %llu deadline(s) missed, %llu command(s) dropped\n",
+      o.mission.c_str(), report.lost.size(), static_cast<unsigned long long>(report.missed),
+      static_cast<unsigned long long>(report.dropped));
+  return report.exit_code;
+}
+
+}  // namespace
+
+Command add_mission_command(CLI::App& parent) {
+  auto o = std::make_shared<MissionOptions>();
+  Command command = make_command(
+      parent, "mission", "Fly a fielded mission: one `swarmrl uav` process per UAV over DDS");
+  CLI::App& app = *command.app;
+  add_episode_options(app, o->episodes, "Episodes to fly", /*log_required=*/false,
+                      "Episode log to write (JSON Lines; - for stdout), as `swarmrl rollout --log`",
+                      /*with_policy=*/false);
+  app.add_option("--mission", o->mission, "Mission name: the DDS partition")->capture_default_str();
+  app.add_option("--checkpoint", o->checkpoint, "Checkpoint the launched UAVs fly")
+      ->check(CLI::ExistingFile);
+  app.add_flag("--launch", o->launch,
+               "Start one `swarmrl uav` process per UAV (else wait for UAVs started elsewhere)");
+  app.add_option("--uav-transport", o->uav_vendor,
+                 "DDS vendor of the launched UAVs (default: the mission's)")
+      ->check(CLI::IsMember({"fastdds", "cyclonedds"}));
+  app.add_option("--kill-uav", o->kill_uav, "With --launch: SIGKILL this UAV's process ...")
+      ->check(CLI::Range(0, 3));
+  app.add_option("--at-step", o->kill_at_step, "... before step T of the first episode")
+      ->check(CLI::Range(1, 1 << 30));
+  add_transport_flags(app, o->transport);
+  command.run = [o] { return run_mission_command(*o); };
+  return command;
+}
+
+}  // namespace swarmrl::cli

@@ -1,0 +1,74 @@
+// The `swarmrl` command line. Parse errors (unknown subcommand or flag, bad
+// value) exit with code 2; errors that end a command print one message and
+// exit nonzero; nothing here crashes on bad input.
+#include <CLI/CLI.hpp>
+
+#include <exception>
+#include <iostream>
+#include <vector>
+
+#include "app/commands.h"
+#include "app/version.h"
+
+int main(int argc, char** argv) {
+  using namespace swarmrl::cli;
+  CLI::App app{"swarmrl: multi-agent PPO for a condition-aware UAV swarm, over DDS"};
+  app.require_subcommand(1);
+  app.set_version_flag("--version", version_text());
+
+  std::vector<Command> commands;
+  commands.push_back(add_version_command(app));
+  commands.push_back(add_learner_command(app));
+  commands.push_back(add_actor_command(app));
+  commands.push_back(add_monitor_command(app));
+  commands.push_back(add_train_command(app));
+  commands.push_back(add_rollout_command(app));
+  commands.push_back(add_eval_command(app));
+  commands.push_back(add_render_command(app));
+  commands.push_back(add_mission_command(app));
+  commands.push_back(add_uav_command(app));
+  commands.push_back(add_report_command(app));
+  commands.push_back(add_bench_command(app));
+  commands.push_back(add_security_command(app));
+
+  // CLI11 says only "A subcommand is required" for a misspelt one: name it.
+  const auto is_subcommand = [&app](const std::string& name) {
+    for (const auto* sub : app.get_subcommands({})) {
+      if (sub->get_name() == name) return true;
+    }
+    return false;
+  };
+  if (argc > 1 && argv[1][0] != '-' && !is_subcommand(argv[1])) {
+    std::cerr << "swarmrl: unknown subcommand '" << argv[1] << "'; expected one of:";
+    for (const auto* sub : app.get_subcommands({})) std::cerr << " " << sub->get_name();
+    std::cerr << "\nRun with --help for more information.\n";
+    return 2;
+  }
+
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::CallForHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForAllHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForVersion& e) {
+    return app.exit(e);
+  } catch (const CLI::ParseError& e) {
+    app.exit(e);
+    return 2;
+  }
+
+  for (const auto& command : commands) {
+    if (command.app->parsed()) {
+      try {
+        return command.run();
+      } catch (const std::exception& e) {
+        std::cerr << "swarmrl " << command.app->get_name() << ": error: " << e.what() << "\n";
+        return 1;
+      }
+    }
+  }
+  // bench has its own subcommands; reached only if a parent without a runner parsed.
+  std::cerr << app.help() << "\n";
+  return 2;
+}

@@ -1,0 +1,119 @@
+// One row of training metrics per iteration, as progress.csv and
+// result.jsonl hold it (RLlib-style column names). Each field is named for
+// what it is; visit() lists every column once, in file order, so the files,
+// the progress topic and the monitor all read the same names.
+#pragma once
+
+#include <cstdint>
+#include <optional>
+
+#include "learner/train_stats.h"
+
+namespace swarmrl::learner {
+
+// What every training run records (train --local and the DDS learner).
+struct TrainingMetrics {
+  int training_iteration = 0;
+  std::int64_t timesteps_total = 0;  // agent-steps trained on so far
+  double episode_reward_mean = 0;    // over the last 100 episodes; NaN before the first
+  double episode_len_mean = 0;
+  int episodes_this_iter = 0;
+  double full_coverage_rate = 0;  // share of the last 100 episodes that ended COMPLETE
+  TrainStats update;              // this iteration's PPO update
+  double steps_per_s = 0;         // agent-steps per second of this iteration's wall time
+  double time_total_s = 0;
+  double learn_time_s = 0;
+  std::int64_t env_steps_total = 0;
+  std::int64_t episodes_total = 0;
+  std::int64_t policy_version = 0;
+  // Versions between the weights that trained and the weights that sampled
+  // each fragment of the batch (0 in sync mode), mean over fragments and max.
+  double policy_lag_mean = 0;
+  int policy_lag_max = 0;
+  // Shares of this iteration's wall time: sampling (waiting for fragments,
+  // with the previous iteration's recording) and learning (the PPO update).
+  double sample_time_share = 0;
+  double learn_time_share = 0;
+
+  template <class F>
+  void visit(F&& column) const {
+    column("training_iteration", training_iteration);
+    column("timesteps_total", timesteps_total);
+    column("episode_reward_mean", episode_reward_mean);
+    column("episode_len_mean", episode_len_mean);
+    column("episodes_this_iter", episodes_this_iter);
+    column("full_coverage_rate", full_coverage_rate);
+    column("kl", update.kl);
+    column("entropy", update.entropy);
+    column("kl_coeff", update.kl_coeff);
+    column("vf_loss", update.vf_loss);
+    column("policy_loss", update.policy_loss);
+    column("steps_per_s", steps_per_s);
+    column("time_total_s", time_total_s);
+    column("learn_time_s", learn_time_s);
+    column("env_steps_total", env_steps_total);
+    column("episodes_total", episodes_total);
+    column("vf_explained_var", update.vf_explained_var);
+    column("clip_fraction", update.clip_fraction);
+    column("grad_norm", update.grad_norm);
+    column("policy_version", policy_version);
+    column("policy_lag_mean", policy_lag_mean);
+    column("policy_lag_max", policy_lag_max);
+    column("sample_time_share", sample_time_share);
+    column("learn_time_share", learn_time_share);
+  }
+};
+
+// What the distributed learner adds: its batch, its actors and what it
+// dropped (cumulative counts).
+struct TransportMetrics {
+  int num_fragments = 0;
+  int alive_actors = 0;
+  std::uint64_t dropped_foreign_run = 0;
+  std::uint64_t dropped_config_hash = 0;
+  std::uint64_t dropped_bad_shape = 0;
+  std::uint64_t dropped_non_finite = 0;
+  std::uint64_t dropped_stale = 0;
+  std::uint64_t dropped_other_learner = 0;  // sampled for a second learner of the run
+  int other_learners = 0;                   // second learners of the run seen on the domain
+  int version_diff_min = 0;
+  double version_diff_avg = 0;
+  int version_diff_max = 0;
+  double transport_wait_s = 0;
+  double transport_wait_share = 0;  // of the iteration's wall time, waiting for fragments
+
+  template <class F>
+  void visit(F&& column) const {
+    column("num_fragments", num_fragments);
+    column("alive_actors", alive_actors);
+    column("dropped_foreign_run", dropped_foreign_run);
+    column("dropped_config_hash", dropped_config_hash);
+    column("dropped_bad_shape", dropped_bad_shape);
+    column("dropped_non_finite", dropped_non_finite);
+    column("dropped_stale", dropped_stale);
+    column("dropped_other_learner", dropped_other_learner);
+    column("other_learners", other_learners);
+    column("version_diff_min", version_diff_min);
+    column("version_diff_avg", version_diff_avg);
+    column("version_diff_max", version_diff_max);
+    column("transport_wait_s", transport_wait_s);
+    column("transport_wait_share", transport_wait_share);
+  }
+};
+
+struct MetricsRow {
+  TrainingMetrics training;
+  std::optional<TransportMetrics> transport;  // distributed learner only
+
+  // Every column, training first: column(name, value as double).
+  template <class F>
+  void visit(F&& column) const {
+    const auto as_double = [&column](const char* name, auto value) {
+      column(name, static_cast<double>(value));
+    };
+    training.visit(as_double);
+    if (transport) transport->visit(as_double);
+  }
+};
+
+}  // namespace swarmrl::learner

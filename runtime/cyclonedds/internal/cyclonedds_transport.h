@@ -1,0 +1,64 @@
+// transport::Transport on Cyclone DDS 0.10's C API: one participant in a
+// domain configured in code (domain_config.h), the run's publisher and
+// subscriber (partition = run name), the topics with the QoS of qos.h.
+#pragma once
+
+#include <map>
+#include <memory>
+#include <mutex>
+#include <optional>
+
+#include "runtime/cyclonedds/internal/domain.h"
+#include "runtime/cyclonedds/internal/endpoints.h"
+#include "runtime/cyclonedds/internal/log_sink.h"
+#include "runtime/cyclonedds/internal/qos.h"
+#include "runtime/security/identity_files.h"
+#include "runtime/transport/typed_transport.h"
+
+namespace swarmrl::cyclonedds {
+
+class CycloneTransport final : public transport::TypedTransport<CycloneTransport> {
+ public:
+  explicit CycloneTransport(const transport::TransportOptions& options);
+
+  std::string vendor() const override { return "cyclonedds"; }
+  const transport::TransportOptions& options() const override { return options_; }
+
+  template <class Msg>
+  std::unique_ptr<transport::Writer<Msg>> writer() {
+    return std::make_unique<CycloneWriter<Msg>>(make_endpoint(
+        transport::Endpoint::writer, transport::kTopicOf<Msg>, descriptor(Wire<Msg>{})));
+  }
+  template <class Msg>
+  std::unique_ptr<transport::Reader<Msg>> reader() {
+    return std::make_unique<CycloneReader<Msg>>(
+        participant_.get(), make_endpoint(transport::Endpoint::reader, transport::kTopicOf<Msg>,
+                                          descriptor(Wire<Msg>{})));
+  }
+  template <class Msg, class Base>
+  std::unique_ptr<Base> liveliness_reader() {
+    return std::make_unique<CycloneLivelinessReader<Msg, Base>>(
+        participant_.get(), make_endpoint(transport::Endpoint::reader, transport::kTopicOf<Msg>,
+                                          descriptor(Wire<Msg>{})));
+  }
+
+ private:
+  dds_entity_t topic(TopicKind kind, const dds_topic_descriptor_t* descriptor);
+  // A writer (in the run's publisher) or reader (subscriber) of the topic.
+  Entity make_endpoint(transport::Endpoint side, TopicKind kind,
+                       const dds_topic_descriptor_t* descriptor);
+
+  transport::TransportOptions options_;
+  std::optional<security::IdentityFiles> security_files_;  // checked; empty: security off
+  // With security: the vendor's log summarised by us, from before the domain
+  // to after the participant.
+  transport::LogRoute log_route_;
+  std::shared_ptr<Domain> domain_;  // outlives the participant (declared first)
+  Entity participant_;
+  Entity publisher_;
+  Entity subscriber_;
+  std::mutex mutex_;
+  std::map<TopicKind, Entity> topics_;
+};
+
+}  // namespace swarmrl::cyclonedds

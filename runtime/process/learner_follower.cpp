@@ -1,0 +1,82 @@
+#include "runtime/process/learner_follower.h"
+
+#include <cmath>
+#include <utility>
+
+namespace swarmrl::process {
+
+const char* verdict_name(WeightsVerdict verdict) {
+  switch (verdict) {
+    case WeightsVerdict::use:
+      return "used";
+    case WeightsVerdict::invalid:
+      return "another run or config, wrong size, non-finite or checksum mismatch";
+    case WeightsVerdict::backwards:
+      return "older than the weights in use";
+    case WeightsVerdict::other_learner:
+      return "from a second learner of this run";
+  }
+  return "unknown";
+}
+
+LearnerFollower::LearnerFollower(RunIdentity identity, std::int64_t num_params,
+                                 Clock::duration silence)
+    : identity_(std::move(identity)), num_params_(num_params), silence_(silence) {}
+
+bool LearnerFollower::valid(const transport::PolicyWeights& w) const {
+  if (w.run_id != identity_.run_id || w.config_hash != identity_.config_hash || w.learner_id == 0)
+    return false;
+  if (static_cast<std::int64_t>(w.params.size()) != num_params_) return false;
+  for (const float v : w.params) {
+    if (!std::isfinite(v)) return false;
+  }
+  return weights_checksum(w.params) == w.checksum;
+}
+
+void LearnerFollower::follow(const transport::PolicyWeights& w, Clock::time_point now) {
+  followed_ = w.learner_id;
+  last_version_ = w.policy_version;
+  last_heard_ = now;
+}
+
+bool LearnerFollower::followed_gone(int matched_learners, Clock::time_point now) const {
+  return followed_ == 0 || (matched_learners <= 1 && now - last_heard_ > silence_);
+}
+
+WeightsVerdict LearnerFollower::offer(transport::PolicyWeights& w, int matched_learners,
+                                      Clock::time_point now) {
+  if (!valid(w)) {
+    ++dropped_;
+    return WeightsVerdict::invalid;
+  }
+  if (w.learner_id != followed_ && followed_gone(matched_learners, now)) {
+    follow(w, now);
+    held_.reset();
+    return WeightsVerdict::use;
+  }
+  if (w.learner_id != followed_) {
+    ++other_learner_;
+    if (!held_ || held_->learner_id != w.learner_id || held_->policy_version <= w.policy_version) {
+      held_ = std::move(w);
+    }
+    return WeightsVerdict::other_learner;
+  }
+  if (w.policy_version < last_version_) {
+    ++dropped_;
+    return WeightsVerdict::backwards;
+  }
+  last_version_ = w.policy_version;
+  last_heard_ = now;
+  return WeightsVerdict::use;
+}
+
+std::optional<transport::PolicyWeights> LearnerFollower::take_over(int matched_learners,
+                                                                   Clock::time_point now) {
+  if (!held_ || !followed_gone(matched_learners, now)) return std::nullopt;
+  auto w = std::move(held_);
+  held_.reset();
+  follow(*w, now);
+  return w;
+}
+
+}  // namespace swarmrl::process

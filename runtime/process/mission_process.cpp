@@ -1,0 +1,255 @@
+#include "runtime/process/mission_process.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <string>
+
+#include "env/coverage_env.h"
+#include "idl/config_io.h"
+#include "runtime/process/mission_codec.h"
+#include "runtime/process/random_id.h"
+
+namespace swarmrl::process {
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+using namespace std::chrono_literals;
+
+class Mission {
+ public:
+  Mission(const pb::Config& config, const MissionSettings& settings, const std::atomic<bool>& stop)
+      : settings_(settings),
+        stop_(stop),
+        scenario_(env::Scenario::from_config(config.env())),
+        env_(scenario_),
+        obs_(static_cast<std::size_t>(scenario_.num_uavs) * scenario_.obs_size()),
+        actions_(scenario_.num_uavs, -1),
+        answered_(scenario_.num_uavs, 0),
+        misses_(scenario_.num_uavs, 0),
+        lost_(scenario_.num_uavs, 0),
+        stopped_(scenario_.num_uavs, 0),
+        lost_after_(config.mission().lost_after_missed()),
+        join_timeout_(std::chrono::duration<double>(config.mission().join_timeout_s())),
+        transport_(transport::make_transport(settings.transport)),
+        state_writer_(transport_->make_mission_state_writer()),
+        commands_(transport_->make_uav_command_reader()),
+        health_(transport_->make_uav_health_reader()) {
+    context_.run_id = settings.mission;
+    context_.config_hash = config::config_hash(config);
+    context_.mission_id = random_process_id();
+    context_.num_uavs = scenario_.num_uavs;
+    state_.run_id = context_.run_id;
+    state_.config_hash = context_.config_hash;
+    state_.mission_id = context_.mission_id;
+  }
+
+  MissionReport run() {
+    if (!wait_for_uavs()) {
+      report_.exit_code = stop_.load() ? 130 : 1;
+      finish();
+      return report_;
+    }
+    for (int k = 0; k < settings_.episodes && !stop_.load(); ++k) fly_episode(k);
+    if (stop_.load()) report_.exit_code = 130;
+    finish();
+    return report_;
+  }
+
+ private:
+  // Every UAV has said it is there (health), reads the state and writes
+  // commands: the first state and commands are not published into the void.
+  bool wait_for_uavs() {
+    const int n = scenario_.num_uavs;
+    const auto deadline = Clock::now() + join_timeout_;
+    std::vector<std::uint8_t> seen(n, 0);
+    int joined = 0;
+    while (joined < n || state_writer_->matched() < n || commands_->matched() < n) {
+      if (stop_.load()) return false;
+      if (Clock::now() >= deadline) {
+        std::string missing;
+        for (int i = 0; i < n; ++i) {
+          if (!seen[i]) missing += (missing.empty() ? "" : ", ") + std::to_string(i);
+        }
+        std::fprintf(stderr,
+                     "swarmrl mission: UAV(s) %s of mission '%s' did not join within %.0f s "
+                     "(start them with `swarmrl uav --mission %s --id I`, or use --launch)\n",
+                     missing.empty() ? "(their readers or writers)" : missing.c_str(),
+                     settings_.mission.c_str(), join_timeout_.count(), settings_.mission.c_str());
+        return false;
+      }
+      transport::UavHealth health;
+      while (health_->take(health, 20ms)) {
+        if (!valid_health(health)) continue;
+        if (!seen[health.uav_id]) ++joined;
+        seen[health.uav_id] = 1;
+      }
+    }
+    return true;
+  }
+
+  bool valid_health(const transport::UavHealth& h) const {
+    return h.run_id == context_.run_id && h.config_hash == context_.config_hash && h.uav_id >= 0 &&
+           h.uav_id < scenario_.num_uavs;
+  }
+
+  void fly_episode(int k) {
+    env_.reset(env::rollout_seed(settings_.seed, k), obs_.data());
+    context_.episode = k;
+    // A UAV lost earlier stays lost: inactive from the start of step 1.
+    for (int i = 0; i < scenario_.num_uavs; ++i) {
+      misses_[i] = 0;
+      if (lost_[i]) env_.fail_externally(i);
+    }
+    for (auto* sink : settings_.sinks) sink->on_begin(env_, k, obs_.data());
+    while (!env_.done()) {
+      if (stop_.load()) return;
+      const int step = env_.steps() + 1;
+      if (settings_.before_step) settings_.before_step(k, step);
+      context_.step = step;
+      collect_commands();
+      const env::StepResult result = env_.step(actions_.data(), obs_.data(), nullptr);
+      for (auto* sink : settings_.sinks) sink->on_step(env_, result, obs_.data());
+    }
+    for (auto* sink : settings_.sinks) sink->on_end(env_, k);
+    publish(k + 1 < settings_.episodes ? transport::MissionPhase::episode_over
+                                       : transport::MissionPhase::finished);
+  }
+
+  bool waiting_on(int i) const {
+    return env_.active(i) && !env_.external_failure_pending(i) && !answered_[i];
+  }
+
+  // Until every active UAV answered step context_.step or was lost: the
+  // state goes out again at every deadline, each silent UAV counts a miss.
+  void collect_commands() {
+    const int n = scenario_.num_uavs;
+    std::fill(answered_.begin(), answered_.end(), 0);
+    std::fill(actions_.begin(), actions_.end(), -1);
+    publish(transport::MissionPhase::flying);
+    auto deadline = Clock::now() + settings_.transport.command_deadline;
+    transport::UavCommand command;
+    transport::UavHealth health;
+    while (!stop_.load()) {
+      int waiting = 0;
+      for (int i = 0; i < n; ++i) waiting += waiting_on(i);
+      if (waiting == 0) break;
+      if (commands_->take(command, 5ms)) accept(command);
+      while (health_->take(health, 0ms)) {
+        if (valid_health(health) && health.state == transport::UavState::stopping)
+          lose(health.uav_id, "stopped");
+      }
+      for (const int id : health_->take_lost()) {
+        if (id >= 0 && id < n) lose(id, "its health lost liveliness (process or link gone)");
+      }
+      if (Clock::now() < deadline) continue;
+      for (int i = 0; i < n; ++i) {
+        if (!waiting_on(i)) continue;
+        ++report_.missed;
+        if (++misses_[i] >= lost_after_) {
+          lose(i, ("missed " + std::to_string(misses_[i]) + " command deadlines").c_str());
+        }
+      }
+      publish(transport::MissionPhase::flying);
+      deadline = Clock::now() + settings_.transport.command_deadline;
+    }
+  }
+
+  void accept(const transport::UavCommand& command) {
+    const CommandVerdict verdict = judge_command(command, context_);
+    if (verdict != CommandVerdict::accepted) {
+      // A repeated answer to a republished state is stale, not an error.
+      if (!(verdict == CommandVerdict::stale && command.episode == context_.episode &&
+            command.step < context_.step)) {
+        ++report_.dropped;
+      }
+      return;
+    }
+    const int i = command.uav_id;
+    if (!env_.active(i) || env_.external_failure_pending(i) || answered_[i]) return;
+    actions_[i] = command.action;
+    answered_[i] = 1;
+    misses_[i] = 0;
+  }
+
+  void lose(int i, const char* why) {
+    if (lost_[i]) return;
+    lost_[i] = 1;
+    report_.lost.push_back(i);
+    std::fprintf(stderr, "swarmrl mission: UAV %d lost in episode %d before step %d: %s\n", i,
+                 context_.episode, context_.step, why);
+    if (env_.active(i) && !env_.done() && !env_.external_failure_pending(i))
+      env_.fail_externally(i);
+  }
+
+  void publish(transport::MissionPhase phase) {
+    env_.field_state(field_);
+    put_field(field_, scenario_.width, scenario_.height, state_);
+    state_.episode = context_.episode;
+    state_.seq = ++seq_;
+    state_.phase = phase;
+    if (!state_writer_->write(state_)) {
+      std::fprintf(stderr, "swarmrl mission: publishing the state of step %d failed\n",
+                   context_.step);
+    }
+  }
+
+  // Tells the UAVs the mission is over and waits (briefly) until each has
+  // stopped or is gone, so that the last state is not lost with the writer.
+  void finish() {
+    const int n = scenario_.num_uavs;
+    const auto deadline = Clock::now() + 3s;
+    transport::UavHealth health;
+    auto republish = Clock::now();
+    publish(transport::MissionPhase::finished);
+    while (Clock::now() < deadline) {
+      while (health_->take(health, 20ms)) {
+        if (valid_health(health) && health.state == transport::UavState::stopping)
+          stopped_[health.uav_id] = 1;
+      }
+      for (const int id : health_->take_lost()) {
+        if (id >= 0 && id < n) stopped_[id] = 1;
+      }
+      int open = 0;
+      for (int i = 0; i < n; ++i) open += !stopped_[i] && !lost_[i];
+      if (open == 0 || state_writer_->matched() == 0) break;
+      if (Clock::now() - republish > 200ms) {
+        publish(transport::MissionPhase::finished);
+        republish = Clock::now();
+      }
+    }
+  }
+
+  const MissionSettings& settings_;
+  const std::atomic<bool>& stop_;
+  env::Scenario scenario_;
+  env::CoverageEnv env_;
+  std::vector<float> obs_;
+  std::vector<std::int32_t> actions_;
+  std::vector<std::uint8_t> answered_;
+  std::vector<int> misses_;
+  std::vector<std::uint8_t> lost_, stopped_;
+  int lost_after_;
+  std::chrono::duration<double> join_timeout_;
+  CommandContext context_;
+  env::FieldState field_;
+  transport::MissionState state_;
+  std::uint64_t seq_ = 0;
+  MissionReport report_;
+  // Entities after the transport: destroyed before it.
+  std::unique_ptr<transport::Transport> transport_;
+  std::unique_ptr<transport::Writer<transport::MissionState>> state_writer_;
+  std::unique_ptr<transport::Reader<transport::UavCommand>> commands_;
+  std::unique_ptr<transport::UavHealthReader> health_;
+};
+
+}  // namespace
+
+MissionReport run_mission(const pb::Config& config, const MissionSettings& settings,
+                          const std::atomic<bool>& stop) {
+  Mission mission(config, settings, stop);
+  return mission.run();
+}
+
+}  // namespace swarmrl::process

@@ -1,0 +1,166 @@
+#include "runtime/process/uav_process.h"
+
+#include <unistd.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <stdexcept>
+#include <vector>
+
+#include "actor/checkpoint_policy.h"
+#include "env/coverage_env.h"
+#include "idl/config_io.h"
+#include "runtime/process/mission_codec.h"
+
+namespace swarmrl::process {
+
+namespace {
+
+using namespace std::chrono_literals;
+using Clock = std::chrono::steady_clock;
+
+// How long a UAV that has flown waits without any mission state before it
+// concludes the mission has lost it (its link is cut) or is gone. The mission
+// republishes its state at every command deadline while it waits, and loses a
+// silent UAV after lost_after_missed deadlines, or once its health's lease
+// runs out: the backends' participant lease, 2 x liveliness_lease_s, bounds
+// that. One deadline more than the earlier of the two.
+std::chrono::milliseconds silence_limit(const pb::Config& config,
+                                        const transport::TransportOptions& t) {
+  const auto by_deadlines = t.command_deadline * (config.mission().lost_after_missed() + 1);
+  const auto by_lease = std::chrono::duration_cast<std::chrono::milliseconds>(
+                            std::chrono::duration<double>(2 * t.liveliness_lease_s)) +
+                        t.command_deadline;
+  return std::min(by_deadlines, by_lease);
+}
+
+class Uav {
+ public:
+  Uav(const pb::Config& config, const UavSettings& settings)
+      : settings_(settings),
+        scenario_(env::Scenario::from_config(config.env())),
+        env_(scenario_),
+        policy_(settings.checkpoint, scenario_, settings.deterministic,
+                env::derive_seed(settings.seed, static_cast<std::uint64_t>(settings.uav_id))),
+        obs_(static_cast<std::size_t>(scenario_.num_uavs) * scenario_.obs_size(), 0.0f),
+        config_hash_(config::config_hash(config)),
+        silence_limit_(silence_limit(config, settings.transport)),
+        transport_(transport::make_transport(settings.transport)),
+        states_(transport_->make_mission_state_reader()),
+        commands_(transport_->make_uav_command_writer()),
+        health_writer_(transport_->make_uav_health_writer()) {
+    if (settings.uav_id < 0 || settings.uav_id >= scenario_.num_uavs) {
+      throw std::invalid_argument("--id " + std::to_string(settings.uav_id) +
+                                  ": this mission has UAVs 0.." +
+                                  std::to_string(scenario_.num_uavs - 1));
+    }
+    health_.uav_id = command_.uav_id = settings.uav_id;
+    health_.run_id = command_.run_id = settings.mission;
+    health_.config_hash = command_.config_hash = config_hash_;
+    health_.policy_version = command_.policy_version =
+        static_cast<std::uint64_t>(policy_.checkpoint().policy_version());
+    health_.pid = static_cast<std::int32_t>(::getpid());
+  }
+
+  int run(const std::atomic<bool>& stop) {
+    send_health(transport::UavState::starting, -1);
+    transport::MissionState state;
+    bool heard = false;  // armed by the first state: before it the mission may wait for joins
+    auto last_state = Clock::now();
+    while (!stop.load()) {
+      if (!states_->take(state, 100ms)) {
+        if (heard && Clock::now() - last_state > silence_limit_) {
+          std::fprintf(stderr,
+                       "swarmrl uav %d: no mission state for %.1f s (by then the mission loses a "
+                       "silent UAV): the mission has lost this UAV or is gone; stopping\n",
+                       settings_.uav_id, std::chrono::duration<double>(silence_limit_).count());
+          send_health(transport::UavState::stopping, health_.condition);
+          return 1;
+        }
+        // Health is VOLATILE: until the mission answers, say it again, so a
+        // mission whose reader matched after the first sample still sees us.
+        if (health_.state == transport::UavState::starting) {
+          sent_health_ = false;
+          send_health(transport::UavState::starting, health_.condition);
+        }
+        continue;
+      }
+      if (state.run_id != settings_.mission || state.config_hash != config_hash_) {
+        ++dropped_;
+        continue;
+      }
+      heard = true;
+      last_state = Clock::now();
+      if (state.phase == transport::MissionPhase::finished) {
+        send_health(transport::UavState::stopping, health_.condition);
+        return 0;
+      }
+      if (state.phase == transport::MissionPhase::flying) answer(state);
+    }
+    send_health(transport::UavState::stopping, health_.condition);
+    return 130;
+  }
+
+ private:
+  void answer(const transport::MissionState& state) {
+    const int i = settings_.uav_id;
+    get_field(state, field_);
+    try {
+      env_.restore_field(field_);
+    } catch (const std::invalid_argument& e) {
+      if (dropped_++ == 0)
+        std::fprintf(stderr, "swarmrl uav %d: dropped a mission state: %s\n", i, e.what());
+      return;
+    }
+    send_health(transport::UavState::flying, env_.condition_hundredths(i));
+    if (!env_.active(i)) return;
+    const bool repeat = command_.mission_id == state.mission_id &&
+                        command_.episode == state.episode && command_.step == state.step + 1;
+    if (!repeat) {
+      // Only row i is filled: the others are not this UAV's to see.
+      env_.write_observation(i, obs_.data() + static_cast<std::size_t>(i) * scenario_.obs_size());
+      command_.action = policy_.act_one(obs_.data(), scenario_.num_uavs, i);
+      command_.mission_id = state.mission_id;
+      command_.episode = state.episode;
+      command_.step = state.step + 1;
+    }
+    // A republished state (the mission did not get our command in time) gets
+    // the same command again.
+    if (!commands_->write(command_))
+      std::fprintf(stderr, "swarmrl uav %d: sending a command failed\n", i);
+  }
+
+  void send_health(transport::UavState state, std::int32_t condition) {
+    if (state == health_.state && condition == health_.condition && sent_health_) return;
+    health_.state = state;
+    health_.condition = condition;
+    sent_health_ = health_writer_->write(health_);
+  }
+
+  const UavSettings& settings_;
+  env::Scenario scenario_;
+  env::CoverageEnv env_;
+  actor::CheckpointPolicy policy_;
+  std::vector<float> obs_;
+  std::uint64_t config_hash_;
+  std::chrono::milliseconds silence_limit_;
+  env::FieldState field_;
+  transport::UavCommand command_;
+  transport::UavHealth health_;
+  bool sent_health_ = false;
+  std::uint64_t dropped_ = 0;
+  std::unique_ptr<transport::Transport> transport_;
+  std::unique_ptr<transport::Reader<transport::MissionState>> states_;
+  std::unique_ptr<transport::Writer<transport::UavCommand>> commands_;
+  std::unique_ptr<transport::Writer<transport::UavHealth>> health_writer_;
+};
+
+}  // namespace
+
+int run_uav(const pb::Config& config, const UavSettings& settings, const std::atomic<bool>& stop) {
+  Uav uav(config, settings);
+  return uav.run(stop);
+}
+
+}  // namespace swarmrl::process

@@ -1,0 +1,6 @@
+swarmrl_add_test(cli_test SOURCES cli_test.cpp LABELS process)
+add_dependencies(cli_test swarmrl)
+swarmrl_add_test(env_commands_test SOURCES env_commands_test.cpp LIBS nlohmann_json::nlohmann_json LABELS process)
+add_dependencies(env_commands_test swarmrl)
+swarmrl_add_test(config_resolution_test SOURCES config_resolution_test.cpp LIBS swarmrl_app LABELS unit)
+swarmrl_add_test(episode_render_test SOURCES episode_render_test.cpp LIBS swarmrl_app LABELS unit)

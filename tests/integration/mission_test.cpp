@@ -1,0 +1,231 @@
+// Fielded missions over real DDS on loopback (docs/missions.md): `swarmrl
+// mission --launch` starts one `swarmrl uav` process per UAV. Each vendor and
+// both mixed pairings ("MISSION+UAVS"); domains 192..195 (exactness),
+// 224..225 (a killed UAV) and 64..65 (a killed mission), each test its own
+// partition.
+#include <gtest/gtest.h>
+
+#include <nlohmann/json.hpp>
+
+#include <chrono>
+#include <filesystem>
+#include <fstream>
+#include <memory>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include "tests/common/files.h"
+#include "tests/common/swarmrl_binary.h"
+#include "tests/integration/dds_test_util.h"
+#include "tests/integration/process_harness.h"
+
+namespace swarmrl {
+namespace {
+
+namespace fs = std::filesystem;
+using namespace std::chrono_literals;
+using testing::ChildProcess;
+
+const std::string& kTiny = testing::kTinyConfig;
+
+// One tiny checkpoint for every test of this binary (`train --local`).
+class MissionTest : public ::testing::TestWithParam<std::string> {
+ protected:
+  static void SetUpTestSuite() {
+    root_ = fs::temp_directory_path() / ("swarmrl_mission_ckpt_" + std::to_string(::getpid()));
+    fs::remove_all(root_);
+    const auto r =
+        testing::run_swarmrl("train --local --config " + kTiny + " --runs-dir " + root_.string() +
+                             " --run tiny --set trainer.eval_episodes=0");
+    ASSERT_EQ(r.exit_code, 0) << r.output;
+    checkpoint_ = (root_ / "tiny/checkpoints/latest.ckpt").string();
+    ASSERT_TRUE(fs::exists(checkpoint_));
+  }
+  static void TearDownTestSuite() { fs::remove_all(root_); }
+
+  // swarmrl mission --launch on the pairing's vendors.
+  std::vector<std::string> mission_args(int base, const std::string& name, const std::string& log,
+                                        const std::vector<std::string>& extra) const {
+    std::vector<std::string> args{"mission",
+                                  "--config",
+                                  kTiny,
+                                  "--checkpoint",
+                                  checkpoint_,
+                                  "--launch",
+                                  "--mission",
+                                  testing::test_partition(name),
+                                  "--log",
+                                  log,
+                                  "--transport",
+                                  testing::learner_vendor(GetParam()),
+                                  "--uav-transport",
+                                  testing::actor_vendor(GetParam()),
+                                  "--domain",
+                                  std::to_string(testing::test_domain(base, GetParam())),
+                                  "--set",
+                                  "mission.join_timeout_s=30"};
+    args.insert(args.end(), extra.begin(), extra.end());
+    return args;
+  }
+
+  static inline fs::path root_;
+  static inline std::string checkpoint_;
+};
+
+std::vector<nlohmann::json> read_lines(const std::string& path) {
+  std::vector<nlohmann::json> lines;
+  std::ifstream in(path);
+  for (std::string line; std::getline(in, line);) lines.push_back(nlohmann::json::parse(line));
+  return lines;
+}
+
+// The strongest check that each UAV builds its observation exactly as the
+// env does: greedy moves from UAV processes give the rollout's log, byte for
+// byte, over several episodes.
+TEST_P(MissionTest, DeterministicMissionLogEqualsRollout) {
+  testing::ScratchDir dir("mission_exact", /*keep_on_failure=*/true);
+  const std::string rollout_log = dir.file("rollout.jsonl"),
+                    mission_log = dir.file("mission.jsonl");
+  const auto r =
+      testing::run_swarmrl("rollout --config " + kTiny + " --policy checkpoint:" + checkpoint_ +
+                           " --deterministic --episodes 3 --seed 5 --log " + rollout_log);
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+
+  ChildProcess mission(
+      mission_args(192, "exact", mission_log,
+                   // No UAV may be lost on a loaded machine: long
+                   // lease, no miss limit that matters.
+                   {"--deterministic", "--episodes", "3", "--seed", "5", "--set",
+                    "transport.liveliness_lease_s=10", "--set", "mission.lost_after_missed=1000"}),
+      dir.file("mission.out"));
+  ASSERT_TRUE(testing::exits_cleanly(mission, 120s));
+
+  const std::string expected = testing::slurp(rollout_log);
+  const std::string actual = testing::slurp(mission_log);
+  ASSERT_FALSE(expected.empty());
+  EXPECT_EQ(expected, actual) << mission.log();
+  int ends = 0;
+  for (const auto& line : read_lines(mission_log)) ends += line["type"] == "end";
+  EXPECT_EQ(ends, 3);
+  EXPECT_NE(mission.log().find("0 UAV(s) lost"), std::string::npos) << mission.log();
+}
+
+// --kill-uav 1 --at-step T: UAV 1's process is SIGKILLed before step T; the
+// mission fails it at step T (failed true, action -1 from then on), UAV 0
+// flies on, and the mission ends without a hang.
+// Per vendor (the mixed pairings are covered by the exactness test).
+class MissionKillTest : public MissionTest {};
+
+TEST_P(MissionKillTest, KilledUavIsFailedAtItsStepAndTheSurvivorFliesOn) {
+  testing::ScratchDir dir("mission_kill", /*keep_on_failure=*/true);
+  // An episode in which both UAVs survive step 1 and step 2 is flown (the
+  // tiny policy crashes early in most).
+  int seed = -1;
+  for (int s = 0; s < 20 && seed < 0; ++s) {
+    const std::string probe = dir.file("probe.jsonl");
+    const auto r =
+        testing::run_swarmrl("rollout --config " + kTiny + " --policy checkpoint:" + checkpoint_ +
+                             " --deterministic --seed " + std::to_string(s) + " --log " + probe);
+    ASSERT_EQ(r.exit_code, 0) << r.output;
+    const auto lines = read_lines(probe);
+    if (lines.size() >= 4 && lines[1]["active"][0] == true && lines[1]["active"][1] == true)
+      seed = s;
+  }
+  ASSERT_GE(seed, 0) << "no seed keeps both UAVs through step 1";
+  const int kill_step = 2;
+  const std::string log = dir.file("mission.jsonl");
+  ChildProcess mission(
+      mission_args(
+          224, "kill", log,
+          {"--deterministic", "--seed", std::to_string(seed), "--kill-uav", "1", "--at-step",
+           std::to_string(kill_step), "--set", "mission.command_deadline_s=0.5", "--set",
+           "mission.lost_after_missed=4", "--set", "transport.liveliness_lease_s=2"}),
+      dir.file("mission.out"));
+  ASSERT_TRUE(testing::exits_cleanly(mission, 90s));
+  EXPECT_NE(mission.log().find("UAV 1 lost in episode 0 before step 2"), std::string::npos)
+      << mission.log();
+
+  const auto lines = read_lines(log);
+  ASSERT_GE(lines.size(), 2u + kill_step);
+  int flown_after = 0;
+  for (const auto& line : lines) {
+    if (line["type"] != "step") continue;
+    const int t = line["t"];
+    if (t < kill_step) {
+      EXPECT_NE(line["actions"][1], -1) << "step " << t;
+      EXPECT_EQ(line["failed"][1], false) << "step " << t;
+    } else {
+      EXPECT_EQ(line["actions"][1], -1) << "step " << t;
+      EXPECT_EQ(line["failed"][1], t == kill_step) << "step " << t;
+      EXPECT_EQ(line["active"][1], false) << "step " << t;
+      if (line["actions"][0] != -1) ++flown_after;
+    }
+  }
+  EXPECT_GE(flown_after, 1) << "UAV 0 flies on after UAV 1 is lost";
+  ASSERT_EQ(lines.back()["type"], "end");
+  EXPECT_EQ(lines.back()["failed"][1], true);
+}
+
+// The mission process SIGKILLed mid-mission (it cannot say `finished`): each
+// UAV, hearing no mission state for lost_after_missed + 1 command deadlines
+// (here 1.5 s, before 2 x lease + one deadline = 2.5 s),
+// stops by itself with exit status 1 and says why, instead of waiting forever.
+class MissionGoneTest : public MissionTest {};
+
+TEST_P(MissionGoneTest, UavsStopByThemselvesWhenTheMissionIsGone) {
+  testing::ScratchDir dir("mission_gone", /*keep_on_failure=*/true);
+  const std::string log = dir.file("mission.jsonl");
+  const std::vector<std::string> common{
+      "--config",    kTiny,
+      "--mission",   testing::test_partition("gone"),
+      "--transport", GetParam(),
+      "--domain",    std::to_string(testing::test_domain(64, GetParam())),
+      "--set",       "mission.command_deadline_s=0.5",
+      "--set",       "mission.lost_after_missed=2"};
+  auto with = [&common](std::vector<std::string> args) {
+    args.insert(args.end(), common.begin(), common.end());
+    return args;
+  };
+  ChildProcess mission(with({"mission", "--episodes", "100000", "--log", log}),
+                       dir.file("mission.out"));
+  std::vector<std::unique_ptr<ChildProcess>> uavs;
+  for (int i = 0; i < 2; ++i) {
+    uavs.push_back(std::make_unique<ChildProcess>(
+        with({"uav", "--id", std::to_string(i), "--checkpoint", checkpoint_}),
+        dir.file("uav" + std::to_string(i) + ".out")));
+  }
+  ASSERT_TRUE(mission.started());
+  // Flying: the (buffered) episode log has reached the disk.
+  const auto flying_by = std::chrono::steady_clock::now() + 60s;
+  while (!fs::exists(log) || fs::file_size(log) == 0) {
+    ASSERT_TRUE(mission.running()) << mission.log();
+    ASSERT_LT(std::chrono::steady_clock::now(), flying_by) << "the mission never flew\n"
+                                                           << mission.log();
+    std::this_thread::sleep_for(20ms);
+  }
+  mission.kill(SIGKILL);
+  const auto killed = std::chrono::steady_clock::now();
+  for (int i = 0; i < 2; ++i) {
+    const auto code = uavs[i]->wait(20s);
+    ASSERT_TRUE(code.has_value()) << "UAV " << i << " hung after the mission died\n"
+                                  << uavs[i]->log();
+    EXPECT_EQ(*code, 1) << uavs[i]->log();
+    EXPECT_NE(
+        uavs[i]->log().find("swarmrl uav " + std::to_string(i) + ": no mission state for 1.5 s"),
+        std::string::npos)
+        << uavs[i]->log();
+  }
+  // 1.5 s of silence, not the 20 s bound: at most a few seconds after the kill.
+  EXPECT_LT(std::chrono::steady_clock::now() - killed, 8s);
+}
+
+INSTANTIATE_TEST_SUITE_P(Pairings, MissionTest, ::testing::ValuesIn(testing::pairings()),
+                         [](const auto& info) { return testing::pairing_name(info.param); });
+INSTANTIATE_TEST_SUITE_P(Vendors, MissionKillTest, ::testing::ValuesIn(testing::vendors()),
+                         [](const auto& info) { return info.param; });
+INSTANTIATE_TEST_SUITE_P(Vendors, MissionGoneTest, ::testing::ValuesIn(testing::vendors()),
+                         [](const auto& info) { return info.param; });
+
+}  // namespace
+}  // namespace swarmrl
