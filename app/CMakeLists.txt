@@ -6,6 +6,7 @@ add_library(swarmrl_app STATIC
   config_validation.cpp
   episode_options.cpp
   policy_factory.cpp
+  text_file.cpp
   transport_flags.cpp
   version.cpp
   render/episode_render.cpp
@@ -27,6 +28,11 @@ add_library(swarmrl_app STATIC
   commands/uav_command.cpp
   commands/version_command.cpp
 )
+# CLI11 is header-only: every file that includes it compiles all of it again
+# (about 15 s a file in release, 45 s under the sanitizers). The app's files
+# build as two unity batches instead of one compile each, a third of the
+# build's time; the sources stay one file per subcommand.
+set_target_properties(swarmrl_app PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 13)
 target_link_libraries(swarmrl_app
   PUBLIC CLI11::CLI11 swarmrl_config swarmrl_env
   PRIVATE swarmrl_process swarmrl_security swarmrl_actor swarmrl_learner nlohmann_json::nlohmann_json swarmrl_warnings)

@@ -7,6 +7,7 @@
 
 #include <functional>
 #include <string>
+#include <type_traits>
 #include <vector>
 
 namespace swarmrl::cli {
@@ -21,5 +22,14 @@ inline Command make_command(CLI::App& parent, const std::string& name, const std
   return {parent.add_subcommand(name, description), {}};
 }
 
+// An option whose value must lie in [min, max], its default shown in --help.
+template <class T>
+CLI::Option* add_ranged_option(CLI::App& app, const std::string& name, T& value,
+                               const std::string& description, std::type_identity_t<T> min,
+                               std::type_identity_t<T> max) {
+  return app.add_option(name, value, description)
+      ->check(CLI::Range(min, max))
+      ->capture_default_str();
+}
 
 }  // namespace swarmrl::cli

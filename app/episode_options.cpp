@@ -3,6 +3,7 @@
 #include <iostream>
 #include <stdexcept>
 
+#include "app/command.h"
 #include "app/policy_factory.h"
 
 namespace swarmrl::cli {
@@ -14,7 +15,7 @@ void add_episode_options(CLI::App& app, EpisodeOptions& o, const std::string& wh
     app.add_option("--policy", o.policy, "Policy: " + policy_specs())->capture_default_str();
   app.add_flag("--deterministic", o.deterministic,
                "checkpoint:PATH acts greedily (most probable action) instead of sampling");
-  app.add_option("--episodes", o.episodes, what)->check(CLI::Range(1, 100'000'000))->capture_default_str();
+  add_ranged_option(app, "--episodes", o.episodes, what, 1, 100'000'000);
   app.add_option("--seed", o.seed, "Seed; episode k uses episode_seed(seed, 0, 0, k)")->capture_default_str();
   auto* log = app.add_option("--log", o.log, log_help);
   if (log_required) log->required();

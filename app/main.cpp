@@ -16,20 +16,14 @@ int main(int argc, char** argv) {
   app.require_subcommand(1);
   app.set_version_flag("--version", version_text());
 
+  // In the order --help lists them.
   std::vector<Command> commands;
-  commands.push_back(add_version_command(app));
-  commands.push_back(add_learner_command(app));
-  commands.push_back(add_actor_command(app));
-  commands.push_back(add_monitor_command(app));
-  commands.push_back(add_train_command(app));
-  commands.push_back(add_rollout_command(app));
-  commands.push_back(add_eval_command(app));
-  commands.push_back(add_render_command(app));
-  commands.push_back(add_mission_command(app));
-  commands.push_back(add_uav_command(app));
-  commands.push_back(add_report_command(app));
-  commands.push_back(add_bench_command(app));
-  commands.push_back(add_security_command(app));
+  for (auto* add : {add_version_command, add_learner_command, add_actor_command,
+                    add_monitor_command, add_train_command, add_rollout_command, add_eval_command,
+                    add_render_command, add_mission_command, add_uav_command, add_report_command,
+                    add_bench_command, add_security_command}) {
+    commands.push_back(add(app));
+  }
 
   // CLI11 says only "A subcommand is required" for a misspelt one: name it.
   const auto is_subcommand = [&app](const std::string& name) {

@@ -64,17 +64,26 @@ struct TrainingMetrics {
   }
 };
 
+// Fragments the distributed learner dropped so far, by reason; progress.csv's
+// dropped_<reason> columns.
+struct DroppedFragments {
+  std::uint64_t foreign_run = 0;
+  std::uint64_t config_hash = 0;
+  std::uint64_t bad_shape = 0;
+  std::uint64_t non_finite = 0;
+  std::uint64_t stale = 0;          // policy version too old for the mode
+  std::uint64_t other_learner = 0;  // sampled for a second learner of the run
+  std::uint64_t total() const {
+    return foreign_run + config_hash + bad_shape + non_finite + stale + other_learner;
+  }
+};
+
 // What the distributed learner adds: its batch, its actors and what it
 // dropped (cumulative counts).
 struct TransportMetrics {
   int num_fragments = 0;
   int alive_actors = 0;
-  std::uint64_t dropped_foreign_run = 0;
-  std::uint64_t dropped_config_hash = 0;
-  std::uint64_t dropped_bad_shape = 0;
-  std::uint64_t dropped_non_finite = 0;
-  std::uint64_t dropped_stale = 0;
-  std::uint64_t dropped_other_learner = 0;  // sampled for a second learner of the run
+  DroppedFragments dropped;
   int other_learners = 0;                   // second learners of the run seen on the domain
   int version_diff_min = 0;
   double version_diff_avg = 0;
@@ -86,12 +95,12 @@ struct TransportMetrics {
   void visit(F&& column) const {
     column("num_fragments", num_fragments);
     column("alive_actors", alive_actors);
-    column("dropped_foreign_run", dropped_foreign_run);
-    column("dropped_config_hash", dropped_config_hash);
-    column("dropped_bad_shape", dropped_bad_shape);
-    column("dropped_non_finite", dropped_non_finite);
-    column("dropped_stale", dropped_stale);
-    column("dropped_other_learner", dropped_other_learner);
+    column("dropped_foreign_run", dropped.foreign_run);
+    column("dropped_config_hash", dropped.config_hash);
+    column("dropped_bad_shape", dropped.bad_shape);
+    column("dropped_non_finite", dropped.non_finite);
+    column("dropped_stale", dropped.stale);
+    column("dropped_other_learner", dropped.other_learner);
     column("other_learners", other_learners);
     column("version_diff_min", version_diff_min);
     column("version_diff_avg", version_diff_avg);

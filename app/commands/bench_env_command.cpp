@@ -78,12 +78,8 @@ Command add_bench_env_command(CLI::App& bench) {
   Command command = make_command(bench, "env", "Env agent-steps per second on one core (random actions)");
   CLI::App& app = *command.app;
   add_config_options(app, *options, /*required=*/false);
-  app.add_option("--seconds", options->seconds, "Measuring time")
-      ->check(CLI::Range(0.01, 3600.0))
-      ->capture_default_str();
-  app.add_option("--envs", options->envs, "Envs in the batch")
-      ->check(CLI::Range(1, 65536))
-      ->capture_default_str();
+  add_ranged_option(app, "--seconds", options->seconds, "Measuring time", 0.01, 3600.0);
+  add_ranged_option(app, "--envs", options->envs, "Envs in the batch", 1, 65536);
   command.run = [options] {
     const pb::Config config = resolve_config(*options);
     const env::Scenario scenario = env::Scenario::from_config(config.env());

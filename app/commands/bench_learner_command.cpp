@@ -32,8 +32,7 @@ struct CpuClock {
     return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
   }
 };
-using Clock = CpuClock;
-double seconds_since(double t) { return Clock::now() - t; }
+double seconds_since(double t) { return CpuClock::now() - t; }
 
 // A synthetic train batch of one-step segments with random observations.
 learner::TrajectoryFragment synthetic_fragment(int n, int obs_size, int num_actions, std::uint64_t seed) {
@@ -80,24 +79,23 @@ struct GemmReference {
   }
 };
 
+struct LearnerBenchOptions : ConfigOptions {
+  int epochs = 4;
+  double inference_seconds = 1.0;
+};
+
 }  // namespace
 
 Command add_bench_learner_command(CLI::App& bench) {
-  struct Options : ConfigOptions {
-    int epochs = 4;
-    double inference_seconds = 1.0;
-  };
-  auto options = std::make_shared<Options>();
+  auto options = std::make_shared<LearnerBenchOptions>();
   Command command = make_command(bench, 
       "learner", "PPO update GFLOP/s beside a plain Eigen GEMM of the same shapes; policy inference samples/s");
   CLI::App& app = *command.app;
   add_config_options(app, *options, /*required=*/false);
-  app.add_option("--epochs", options->epochs, "PPO epochs over one train batch to time")
-      ->check(CLI::Range(1, 1000))
-      ->capture_default_str();
-  app.add_option("--inference-seconds", options->inference_seconds, "Measuring time of the inference part")
-      ->check(CLI::Range(0.01, 3600.0))
-      ->capture_default_str();
+  add_ranged_option(app, "--epochs", options->epochs, "PPO epochs over one train batch to time", 1,
+                    1000);
+  add_ranged_option(app, "--inference-seconds", options->inference_seconds,
+                    "Measuring time of the inference part", 0.01, 3600.0);
   command.run = [options] {
     const int epochs = options->epochs;
     const pb::Config config =
@@ -117,7 +115,7 @@ Command add_bench_learner_command(CLI::App& bench) {
     const std::vector<learner::TrajectoryFragment> batch{
         synthetic_fragment(params.train_batch_size, spec.obs_size, spec.num_actions, 3)};
     trainer.train(batch);  // warm-up
-    auto t0 = Clock::now();
+    auto t0 = CpuClock::now();
     const learner::TrainStats stats = trainer.train(batch);
     const double train_s = seconds_since(t0);
     const double update_gflops = trainer.flops_per_update() * stats.num_updates / train_s / 1e9;
@@ -125,7 +123,7 @@ Command add_bench_learner_command(CLI::App& bench) {
     GemmReference gemm(trainer.model(), m);
     gemm.run();
     int reps = 0;
-    t0 = Clock::now();
+    t0 = CpuClock::now();
     while (reps < stats.num_updates || seconds_since(t0) < 0.5) {
       gemm.run();
       ++reps;
@@ -138,7 +136,7 @@ Command add_bench_learner_command(CLI::App& bench) {
     inference.set_weights(trainer.weights(), 1);
     std::vector<float> obs(static_cast<std::size_t>(agents) * spec.obs_size, 0.5f);
     long long samples = 0;
-    t0 = Clock::now();
+    t0 = CpuClock::now();
     while (seconds_since(t0) < options->inference_seconds) {
       for (int i = 0; i < 50; ++i) inference.evaluate(obs.data(), agents);
       samples += 50LL * agents;
@@ -147,7 +145,7 @@ Command add_bench_learner_command(CLI::App& bench) {
     learner::InferenceModel single(spec, 1);
     single.set_weights(trainer.weights(), 1);
     long long singles = 0;
-    t0 = Clock::now();
+    t0 = CpuClock::now();
     while (seconds_since(t0) < options->inference_seconds / 2) {
       for (int i = 0; i < 200; ++i) single.evaluate(obs.data(), 1);
       singles += 200;

@@ -10,21 +10,12 @@
 #include "app/config_options.h"
 #include "app/episode_options.h"
 #include "app/policy_factory.h"
+#include "app/text_file.h"
 #include "env/episode_log.h"
 #include "env/eval_metrics.h"
 #include "idl/config_io.h"
 
 namespace swarmrl::cli {
-namespace {
-
-void write_file(const std::filesystem::path& path, const std::string& text) {
-  std::ofstream out(path, std::ios::binary | std::ios::trunc);
-  out << text;
-  out.flush();
-  if (!out) throw std::runtime_error("cannot write '" + path.string() + "'");
-}
-
-}  // namespace
 
 Command add_eval_command(CLI::App& parent) {
   struct Options : EpisodeOptions {

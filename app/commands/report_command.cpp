@@ -111,9 +111,8 @@ Command add_report_command(CLI::App& parent) {
       ->check(CLI::ExistingDirectory);
   app.add_option("--checkpoint", options->checkpoint, "best | latest | a checkpoint file")
       ->capture_default_str();
-  app.add_option("--episodes", options->episodes, "Evaluation missions per policy")
-      ->check(CLI::Range(1, 1000000))
-      ->capture_default_str();
+  add_ranged_option(app, "--episodes", options->episodes, "Evaluation missions per policy", 1,
+                    1000000);
   app.add_option("--seed", options->seed,
                  "Seed of the evaluation missions (the same for every policy)")
       ->capture_default_str();

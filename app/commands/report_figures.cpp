@@ -61,13 +61,6 @@ constexpr const char* kPolicyColours[] = {"#2060a0", "#c03030", "#30a030", "#a06
 
 }  // namespace
 
-void write_file(const fs::path& path, const std::string& text) {
-  std::ofstream out(path, std::ios::binary | std::ios::trunc);
-  out << text;
-  out.flush();
-  if (!out) throw std::runtime_error("cannot write '" + path.string() + "'");
-}
-
 void figure_learning_curve(const fs::path& run, const fs::path& figures,
                            const std::vector<Evaluated>& evals) {
   const fs::path data = figures / "learning_curve.dat";

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "app/render/episode_render.h"
+#include "app/text_file.h"
 #include "env/eval_metrics.h"
 
 namespace swarmrl::cli {
@@ -19,8 +20,6 @@ struct Evaluated {
   env::EvalReport report;
   std::string log_path;
 };
-
-void write_file(const std::filesystem::path& path, const std::string& text);
 
 void figure_learning_curve(const std::filesystem::path& run, const std::filesystem::path& figures,
                            const std::vector<Evaluated>& evals);

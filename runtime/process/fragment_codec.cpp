@@ -1,9 +1,12 @@
 #include "runtime/process/fragment_codec.h"
 
+#include <array>
 #include <cmath>
 #include <cstring>
 #include <type_traits>
 #include <utility>
+
+#include "runtime/transport/enum_name.h"
 
 namespace swarmrl::process {
 
@@ -74,53 +77,19 @@ learner::TrajectoryFragment to_learner(transport::TrajectoryFragment&& m) {
   return f;
 }
 
-const char* fault_name(FragmentFault fault) {
-  switch (fault) {
-    case FragmentFault::none:
-      return "none";
-    case FragmentFault::foreign_run:
-      return "foreign_run";
-    case FragmentFault::config_hash:
-      return "config_hash";
-    case FragmentFault::other_learner:
-      return "other_learner";
-    case FragmentFault::bad_shape:
-      return "bad_shape";
-    case FragmentFault::non_finite:
-      return "non_finite";
-  }
-  return "?";
-}
+// Indexed by FragmentFault, in its order.
+constexpr std::array<const char*, 6> kFaultNames{"none",          "foreign_run", "config_hash",
+                                                 "other_learner", "bad_shape",   "non_finite"};
+
+const char* fault_name(FragmentFault fault) { return transport::name_in(kFaultNames, fault); }
 
 void DropCounts::count(FragmentFault fault) {
-  switch (fault) {
-    case FragmentFault::foreign_run:
-      ++foreign_run;
-      break;
-    case FragmentFault::config_hash:
-      ++config_hash;
-      break;
-    case FragmentFault::other_learner:
-      ++other_learner;
-      break;
-    case FragmentFault::bad_shape:
-      ++bad_shape;
-      break;
-    case FragmentFault::non_finite:
-      ++non_finite;
-      break;
-    case FragmentFault::none:
-      break;
-  }
-}
-
-void DropCounts::report(learner::TransportMetrics& t) const {
-  t.dropped_foreign_run = foreign_run;
-  t.dropped_config_hash = config_hash;
-  t.dropped_bad_shape = bad_shape;
-  t.dropped_non_finite = non_finite;
-  t.dropped_stale = stale;
-  t.dropped_other_learner = other_learner;
+  // Indexed by FragmentFault like kFaultNames; none counts nowhere.
+  using D = learner::DroppedFragments;
+  constexpr std::array<std::uint64_t D::*, 6> kCounter{
+      nullptr, &D::foreign_run, &D::config_hash, &D::other_learner, &D::bad_shape, &D::non_finite};
+  const auto i = static_cast<std::size_t>(fault);
+  if (i < kCounter.size() && kCounter[i] != nullptr) ++(this->*kCounter[i]);
 }
 
 FragmentValidator::FragmentValidator(RunIdentity identity, std::uint64_t learner_id, int obs_size,

@@ -30,19 +30,10 @@ enum class FragmentFault { none, foreign_run, config_hash, other_learner, bad_sh
 const char* fault_name(FragmentFault fault);
 
 // Counters of dropped fragments, as written to progress.csv.
-struct DropCounts {
-  std::uint64_t foreign_run = 0;
-  std::uint64_t config_hash = 0;
-  std::uint64_t bad_shape = 0;
-  std::uint64_t non_finite = 0;
-  std::uint64_t stale = 0;  // policy version too old for the mode
-  std::uint64_t other_learner = 0;
-  std::uint64_t total() const {
-    return foreign_run + config_hash + bad_shape + non_finite + stale + other_learner;
-  }
+struct DropCounts : learner::DroppedFragments {
   void count(FragmentFault fault);
   // Into the learner's metrics row (progress.csv's dropped_* columns).
-  void report(learner::TransportMetrics& t) const;
+  void report(learner::TransportMetrics& t) const { t.dropped = *this; }
 };
 
 class FragmentValidator {

@@ -1,22 +1,18 @@
 #include "runtime/process/learner_follower.h"
 
+#include <array>
 #include <cmath>
 #include <utility>
+
+#include "runtime/transport/enum_name.h"
 
 namespace swarmrl::process {
 
 const char* verdict_name(WeightsVerdict verdict) {
-  switch (verdict) {
-    case WeightsVerdict::use:
-      return "used";
-    case WeightsVerdict::invalid:
-      return "another run or config, wrong size, non-finite or checksum mismatch";
-    case WeightsVerdict::backwards:
-      return "older than the weights in use";
-    case WeightsVerdict::other_learner:
-      return "from a second learner of this run";
-  }
-  return "unknown";
+  constexpr std::array<const char*, 4> kNames{
+      "used", "another run or config, wrong size, non-finite or checksum mismatch",
+      "older than the weights in use", "from a second learner of this run"};
+  return transport::name_in(kNames, verdict, "unknown");
 }
 
 LearnerFollower::LearnerFollower(RunIdentity identity, std::int64_t num_params,

@@ -1,6 +1,9 @@
 #include "runtime/process/mission_codec.h"
 
+#include <array>
+
 #include "env/scenario.h"
+#include "runtime/transport/enum_name.h"
 
 namespace swarmrl::process {
 
@@ -29,19 +32,9 @@ void get_field(const transport::MissionState& in, env::FieldState& out) {
 #undef SWARMRL_FIELD_ARRAYS
 
 const char* command_verdict_name(CommandVerdict verdict) {
-  switch (verdict) {
-    case CommandVerdict::accepted:
-      return "accepted";
-    case CommandVerdict::foreign:
-      return "foreign";
-    case CommandVerdict::stale:
-      return "stale";
-    case CommandVerdict::unknown_uav:
-      return "unknown_uav";
-    case CommandVerdict::bad_action:
-      break;
-  }
-  return "bad_action";
+  constexpr std::array<const char*, 5> kNames{"accepted", "foreign", "stale", "unknown_uav",
+                                              "bad_action"};
+  return transport::name_in(kNames, verdict, "bad_action");
 }
 
 CommandVerdict judge_command(const transport::UavCommand& c, const CommandContext& context) {

@@ -1,38 +1,23 @@
 #include "runtime/process/monitor_view.h"
 
 #include <algorithm>
+#include <array>
 #include <cstdio>
+
+#include "runtime/transport/enum_name.h"
 
 namespace swarmrl::process {
 
 namespace {
 
 const char* state_name(transport::ActorState s) {
-  switch (s) {
-    case transport::ActorState::starting:
-      return "starting";
-    case transport::ActorState::waiting_for_weights:
-      return "waiting";
-    case transport::ActorState::running:
-      return "running";
-    case transport::ActorState::stopping:
-      return "stopping";
-  }
-  return "?";
+  constexpr std::array<const char*, 4> kNames{"starting", "waiting", "running", "stopping"};
+  return transport::name_in(kNames, s);
 }
 
 const char* state_name(transport::LearnerState s) {
-  switch (s) {
-    case transport::LearnerState::starting:
-      return "starting";
-    case transport::LearnerState::training:
-      return "training";
-    case transport::LearnerState::finished:
-      return "finished";
-    case transport::LearnerState::failed:
-      return "failed";
-  }
-  return "?";
+  constexpr std::array<const char*, 4> kNames{"starting", "training", "finished", "failed"};
+  return transport::name_in(kNames, s);
 }
 
 }  // namespace

@@ -5,7 +5,9 @@
 #pragma once
 
 #include <algorithm>
+#include <array>
 
+#include "runtime/transport/enum_name.h"
 #include "runtime/transport/transport.h"
 
 namespace swarmrl::transport {
@@ -22,42 +24,19 @@ enum class TopicKind {
 };
 
 template <class Message>
-inline constexpr TopicKind kTopicOf = TopicKind::control;  // specialised below for every message
-template <>
-inline constexpr TopicKind kTopicOf<PolicyWeights> = TopicKind::weights;
-template <>
-inline constexpr TopicKind kTopicOf<TrajectoryFragment> = TopicKind::trajectories;
-template <>
-inline constexpr TopicKind kTopicOf<ActorStatus> = TopicKind::actor_status;
-template <>
-inline constexpr TopicKind kTopicOf<TrainingProgress> = TopicKind::progress;
-template <>
-inline constexpr TopicKind kTopicOf<MissionState> = TopicKind::mission_state;
-template <>
-inline constexpr TopicKind kTopicOf<UavCommand> = TopicKind::uav_command;
-template <>
-inline constexpr TopicKind kTopicOf<UavHealth> = TopicKind::uav_health;
+inline constexpr TopicKind kTopicOf = TopicKind::control;  // specialised for every message:
+#define SWARMRL_TOPIC_OF(Message, kind, stem, ReaderType) \
+  template <>                                             \
+  inline constexpr TopicKind kTopicOf<Message> = TopicKind::kind;
+SWARMRL_TOPICS(SWARMRL_TOPIC_OF)
+#undef SWARMRL_TOPIC_OF
 
 constexpr const char* topic_name(TopicKind kind) {
-  switch (kind) {
-    case TopicKind::weights:
-      return kWeightsTopic;
-    case TopicKind::trajectories:
-      return kTrajectoriesTopic;
-    case TopicKind::actor_status:
-      return kActorStatusTopic;
-    case TopicKind::progress:
-      return kProgressTopic;
-    case TopicKind::mission_state:
-      return kMissionStateTopic;
-    case TopicKind::uav_command:
-      return kUavCommandTopic;
-    case TopicKind::uav_health:
-      return kUavHealthTopic;
-    case TopicKind::control:
-      break;
-  }
-  return kControlTopic;
+  // In TopicKind's order.
+  constexpr std::array<const char*, 8> kNames{
+      kWeightsTopic, kTrajectoriesTopic, kActorStatusTopic, kProgressTopic,
+      kControlTopic, kMissionStateTopic, kUavCommandTopic,  kUavHealthTopic};
+  return name_in(kNames, kind, kControlTopic);
 }
 
 enum class Endpoint { writer, reader };
@@ -87,47 +66,34 @@ inline int trajectory_reader_depth(const TransportOptions& options) {
 }
 
 inline TopicQos topic_qos(TopicKind kind, Endpoint side, const TransportOptions& options) {
-  TopicQos qos;
   switch (kind) {
     case TopicKind::weights:
     case TopicKind::control:
       // Keyed by learner_id: with one keyless KEEP_LAST 1 instance a second
       // learner's sample could replace the followed learner's newest one
       // before an actor took it, and a sync actor would wait for it forever.
-      qos.transient_local = true;
-      qos.keep_last = 1;
-      qos.max_instances = kMaxKeyedLearners;
-      break;
+      return {.transient_local = true, .keep_last = 1, .max_instances = kMaxKeyedLearners};
     case TopicKind::progress:
-      qos.transient_local = true;
-      qos.keep_last = kProgressHistoryDepth;
-      break;
+      return {.transient_local = true, .keep_last = kProgressHistoryDepth};
     case TopicKind::actor_status:
     case TopicKind::uav_health:
-      qos.keep_last = 1;
-      qos.liveliness = true;
-      qos.max_instances = kMaxKeyedMembers;
-      break;
+      return {.keep_last = 1, .liveliness = true, .max_instances = kMaxKeyedMembers};
     case TopicKind::mission_state:
       // The UAVs need only the newest picture; the mission republishes it
       // while it waits, so a lost sample costs one deadline, not the mission.
-      qos.keep_last = 1;
-      break;
+      return {.keep_last = 1};
     case TopicKind::uav_command:
-      qos.keep_last = 1;
-      qos.deadline = true;
-      qos.max_instances = kMaxKeyedMembers;
-      break;
+      return {.keep_last = 1, .deadline = true, .max_instances = kMaxKeyedMembers};
     case TopicKind::trajectories:
       // Back-pressure: at most trajectory_history_depth fragments
       // unacknowledged at an actor; a full learner reader stops
       // acknowledging, so a learner that does not keep up slows the actors
       // down instead of losing fragments or growing without bound.
-      qos.max_samples = side == Endpoint::writer ? std::max(1, options.trajectory_history_depth)
-                                                 : trajectory_reader_depth(options);
-      break;
+      return {.max_samples = side == Endpoint::writer
+                                 ? std::max(1, options.trajectory_history_depth)
+                                 : trajectory_reader_depth(options)};
   }
-  return qos;
+  return {};
 }
 
 }  // namespace swarmrl::transport

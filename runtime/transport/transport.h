@@ -151,6 +151,19 @@ using UavHealthReader = LivelinessReader<UavHealth>;
 inline std::int32_t instance_key(const ActorStatus& status) { return status.actor_id; }
 inline std::int32_t instance_key(const UavHealth& health) { return health.uav_id; }
 
+// Every topic once, in TopicKind's order (topics.h): its message, its kind,
+// the stem of Transport's make_<stem>_writer()/make_<stem>_reader(), and the
+// reader type those return (liveliness readers for the keyed status topics).
+#define SWARMRL_TOPICS(X)                                                     \
+  X(PolicyWeights, weights, weights, Reader<PolicyWeights>)                   \
+  X(TrajectoryFragment, trajectories, trajectory, Reader<TrajectoryFragment>) \
+  X(ActorStatus, actor_status, actor_status, ActorStatusReader)               \
+  X(TrainingProgress, progress, progress, Reader<TrainingProgress>)           \
+  X(Control, control, control, Reader<Control>)                               \
+  X(MissionState, mission_state, mission_state, Reader<MissionState>)         \
+  X(UavCommand, uav_command, uav_command, Reader<UavCommand>)                 \
+  X(UavHealth, uav_health, uav_health, UavHealthReader)
+
 // One DomainParticipant in options.domain with the transports of options.
 // Entities made by a Transport must be destroyed before it (RAII order).
 class Transport {
@@ -159,22 +172,13 @@ class Transport {
   virtual std::string vendor() const = 0;
   virtual const TransportOptions& options() const = 0;
 
-  virtual std::unique_ptr<Writer<PolicyWeights>> make_weights_writer() = 0;
-  virtual std::unique_ptr<Reader<PolicyWeights>> make_weights_reader() = 0;
-  virtual std::unique_ptr<Writer<TrajectoryFragment>> make_trajectory_writer() = 0;
-  virtual std::unique_ptr<Reader<TrajectoryFragment>> make_trajectory_reader() = 0;
-  virtual std::unique_ptr<Writer<ActorStatus>> make_actor_status_writer() = 0;
-  virtual std::unique_ptr<ActorStatusReader> make_actor_status_reader() = 0;
-  virtual std::unique_ptr<Writer<TrainingProgress>> make_progress_writer() = 0;
-  virtual std::unique_ptr<Reader<TrainingProgress>> make_progress_reader() = 0;
-  virtual std::unique_ptr<Writer<Control>> make_control_writer() = 0;
-  virtual std::unique_ptr<Reader<Control>> make_control_reader() = 0;
-  virtual std::unique_ptr<Writer<MissionState>> make_mission_state_writer() = 0;
-  virtual std::unique_ptr<Reader<MissionState>> make_mission_state_reader() = 0;
-  virtual std::unique_ptr<Writer<UavCommand>> make_uav_command_writer() = 0;
-  virtual std::unique_ptr<Reader<UavCommand>> make_uav_command_reader() = 0;
-  virtual std::unique_ptr<Writer<UavHealth>> make_uav_health_writer() = 0;
-  virtual std::unique_ptr<UavHealthReader> make_uav_health_reader() = 0;
+  // make_<stem>_writer() and make_<stem>_reader() of every topic of
+  // SWARMRL_TOPICS: make_weights_writer(), make_trajectory_reader(), ...
+#define SWARMRL_DECLARE_ENDPOINT_MAKERS(Message, kind, stem, ReaderType) \
+  virtual std::unique_ptr<Writer<Message>> make_##stem##_writer() = 0;   \
+  virtual std::unique_ptr<ReaderType> make_##stem##_reader() = 0;
+  SWARMRL_TOPICS(SWARMRL_DECLARE_ENDPOINT_MAKERS)
+#undef SWARMRL_DECLARE_ENDPOINT_MAKERS
 };
 
 // Vendors compiled into this binary, in registration order ("fastdds", ...).

@@ -9,6 +9,7 @@
 #pragma once
 
 #include <memory>
+#include <type_traits>
 
 #include "runtime/transport/topics.h"
 #include "runtime/transport/transport.h"
@@ -18,57 +19,28 @@ namespace swarmrl::transport {
 template <class Backend>
 class TypedTransport : public Transport {
  public:
-  std::unique_ptr<Writer<PolicyWeights>> make_weights_writer() final {
-    return self().template writer<PolicyWeights>();
+#define SWARMRL_DEFINE_ENDPOINT_MAKERS(Message, kind, stem, ReaderType) \
+  std::unique_ptr<Writer<Message>> make_##stem##_writer() final {       \
+    return self().template writer<Message>();                           \
+  }                                                                     \
+  std::unique_ptr<ReaderType> make_##stem##_reader() final {            \
+    return reader_of<Message, ReaderType>();                            \
   }
-  std::unique_ptr<Reader<PolicyWeights>> make_weights_reader() final {
-    return self().template reader<PolicyWeights>();
-  }
-  std::unique_ptr<Writer<TrajectoryFragment>> make_trajectory_writer() final {
-    return self().template writer<TrajectoryFragment>();
-  }
-  std::unique_ptr<Reader<TrajectoryFragment>> make_trajectory_reader() final {
-    return self().template reader<TrajectoryFragment>();
-  }
-  std::unique_ptr<Writer<ActorStatus>> make_actor_status_writer() final {
-    return self().template writer<ActorStatus>();
-  }
-  std::unique_ptr<ActorStatusReader> make_actor_status_reader() final {
-    return self().template liveliness_reader<ActorStatus, ActorStatusReader>();
-  }
-  std::unique_ptr<Writer<TrainingProgress>> make_progress_writer() final {
-    return self().template writer<TrainingProgress>();
-  }
-  std::unique_ptr<Reader<TrainingProgress>> make_progress_reader() final {
-    return self().template reader<TrainingProgress>();
-  }
-  std::unique_ptr<Writer<Control>> make_control_writer() final {
-    return self().template writer<Control>();
-  }
-  std::unique_ptr<Reader<Control>> make_control_reader() final {
-    return self().template reader<Control>();
-  }
-  std::unique_ptr<Writer<MissionState>> make_mission_state_writer() final {
-    return self().template writer<MissionState>();
-  }
-  std::unique_ptr<Reader<MissionState>> make_mission_state_reader() final {
-    return self().template reader<MissionState>();
-  }
-  std::unique_ptr<Writer<UavCommand>> make_uav_command_writer() final {
-    return self().template writer<UavCommand>();
-  }
-  std::unique_ptr<Reader<UavCommand>> make_uav_command_reader() final {
-    return self().template reader<UavCommand>();
-  }
-  std::unique_ptr<Writer<UavHealth>> make_uav_health_writer() final {
-    return self().template writer<UavHealth>();
-  }
-  std::unique_ptr<UavHealthReader> make_uav_health_reader() final {
-    return self().template liveliness_reader<UavHealth, UavHealthReader>();
-  }
+  SWARMRL_TOPICS(SWARMRL_DEFINE_ENDPOINT_MAKERS)
+#undef SWARMRL_DEFINE_ENDPOINT_MAKERS
 
  private:
   Backend& self() { return static_cast<Backend&>(*this); }
+
+  // A plain reader, or for a keyed status topic the backend's liveliness one.
+  template <class Message, class ReaderType>
+  std::unique_ptr<ReaderType> reader_of() {
+    if constexpr (std::is_same_v<ReaderType, Reader<Message>>) {
+      return self().template reader<Message>();
+    } else {
+      return self().template liveliness_reader<Message, ReaderType>();
+    }
+  }
 };
 
 }  // namespace swarmrl::transport

@@ -196,6 +196,20 @@ void expect_lost_once(transport::LivelinessReader<Msg>& reader, std::int32_t id)
   EXPECT_TRUE(reader.take_lost().empty()) << "each loss is reported once";
 }
 
+// A second participant runs `while_alive` on it; when it goes away, `reader`
+// reports `id` lost exactly once (and not before).
+template <class Msg, class WhileAlive>
+void expect_lost_once_after(const transport::TransportOptions& options,
+                            transport::LivelinessReader<Msg>& reader, std::int32_t id,
+                            WhileAlive&& while_alive) {
+  {
+    auto other = make_transport(options);
+    while_alive(*other);
+    EXPECT_TRUE(reader.take_lost().empty());
+  }  // its participant goes away
+  expect_lost_once(reader, id);
+}
+
 // A fielded mission's topics (domains 228..229): the state and a command
 // arrive whole, and a UAV whose participant goes away is reported lost once
 // on uav_health, by the same reader code as actor_status.
@@ -205,67 +219,30 @@ TEST_P(TransportTest, MissionTopicsCarryStateCommandsAndLostUavs) {
   auto state_writer = mission->make_mission_state_writer();
   auto commands = mission->make_uav_command_reader();
   auto health = mission->make_uav_health_reader();
-  {
-    auto uav = make_transport(options);
-    auto states = uav->make_mission_state_reader();
-    auto command_writer = uav->make_uav_command_writer();
-    auto health_writer = uav->make_uav_health_writer();
+  expect_lost_once_after(options, *health, 1, [&](transport::Transport& uav) {
+    auto states = uav.make_mission_state_reader();
+    auto command_writer = uav.make_uav_command_writer();
+    auto health_writer = uav.make_uav_health_writer();
     ASSERT_TRUE(state_writer->wait_for_matched(1, 5s));
     ASSERT_TRUE(command_writer->wait_for_matched(1, 5s));
     ASSERT_TRUE(health_writer->wait_for_matched(1, 5s));
-
-    transport::MissionState state;
-    state.run_id = options.partition;
-    state.mission_id = 77;
-    state.step = 4;
-    state.width = 3;
-    state.height = 2;
-    state.visits = {-1, 0, 1, 2, 0, 3};
-    state.x = {0, 2};
-    state.y = {1, 1};
-    state.active = {1, 0};
-    state.conditions = {35, 100};
-    state.history = {0, 1, 2, 3, -1, -1, -1, -1, -1, -1};
-    state.wind_x = 0.6;
-    state.wind_y = -0.8;
-    state.phase = transport::MissionPhase::flying;
-    testing::expect_delivered(*state_writer, *states, state);
-
-    transport::UavCommand command;
-    command.uav_id = 1;
-    command.run_id = options.partition;
-    command.mission_id = 77;
-    command.step = 5;
-    command.action = 2;
-    testing::expect_delivered(*command_writer, *commands, command);
-
-    transport::UavHealth h;
-    h.uav_id = 1;
-    h.run_id = options.partition;
-    h.condition = 35;
-    h.state = transport::UavState::flying;
-    testing::expect_delivered(*health_writer, *health, h);
-    EXPECT_TRUE(health->take_lost().empty());
-  }  // the UAV's participant goes away
-  expect_lost_once(*health, 1);
+    const std::string& run = options.partition;
+    testing::expect_delivered(*state_writer, *states, testing::sample_mission_state(run));
+    testing::expect_delivered(*command_writer, *commands, testing::sample_uav_command(1, run));
+    testing::expect_delivered(*health_writer, *health, testing::sample_uav_health(1, run));
+  });
 }
 
 TEST_P(TransportTest, ActorStatusReportsLostLivelinessOnce) {
   auto options = test_options(GetParam(), 116, "liveliness");
   auto learner = make_transport(options);
   auto reader = learner->make_actor_status_reader();
-  {
-    auto actor = make_transport(options);
-    auto writer = actor->make_actor_status_writer();
+  expect_lost_once_after(options, *reader, 3, [&](transport::Transport& actor) {
+    auto writer = actor.make_actor_status_writer();
     ASSERT_TRUE(writer->wait_for_matched(1, 5s));
-    transport::ActorStatus s;
-    s.actor_id = 3;
-    s.run_id = options.partition;
-    s.state = transport::ActorState::running;
-    testing::expect_delivered(*writer, *reader, s);  // every field, actor_id 3 and running included
-    EXPECT_TRUE(reader->take_lost_actors().empty());
-  }  // the actor's participant goes away
-  expect_lost_once(*reader, 3);
+    // Every field, actor_id 3 and running included.
+    testing::expect_delivered(*writer, *reader, testing::sample_status(3, options.partition));
+  });
 }
 
 TEST_P(TransportTest, LateMonitorGetsTheLast100ProgressRows) {

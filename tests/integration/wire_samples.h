@@ -111,6 +111,32 @@ inline transport::Control sample_control(std::uint64_t seq, const std::string& r
           .command = transport::ControlCommand::stop};
 }
 
+// A fielded mission's picture: a 3x2 field, UAV 0 flying, UAV 1 failed.
+inline transport::MissionState sample_mission_state(const std::string& run = kSampleRun) {
+  transport::MissionState state{
+      .run_id = run, .mission_id = 77, .step = 4, .width = 3, .height = 2};
+  state.visits = {-1, 0, 1, 2, 0, 3};
+  state.x = {0, 2};
+  state.y = {1, 1};
+  state.active = {1, 0};
+  state.conditions = {35, 100};
+  state.history = {0, 1, 2, 3, -1, -1, -1, -1, -1, -1};
+  state.wind_x = 0.6;
+  state.wind_y = -0.8;
+  state.phase = transport::MissionPhase::flying;
+  return state;
+}
+
+inline transport::UavCommand sample_uav_command(std::int32_t uav,
+                                                const std::string& run = kSampleRun) {
+  return {.uav_id = uav, .run_id = run, .mission_id = 77, .step = 5, .action = 2};
+}
+
+inline transport::UavHealth sample_uav_health(std::int32_t uav,
+                                              const std::string& run = kSampleRun) {
+  return {.uav_id = uav, .run_id = run, .condition = 35, .state = transport::UavState::flying};
+}
+
 // Arrays are compared whole (a difference in an 8 MB vector is not printed).
 template <class T>
 void expect_same_field(const char* name, const T& expected, const T& actual) {

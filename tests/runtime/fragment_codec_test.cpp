@@ -108,11 +108,11 @@ TEST(FragmentCodecTest, DropCountsAddUp) {
   EXPECT_EQ(d.total(), 4u);
   learner::TransportMetrics t;
   d.report(t);
-  EXPECT_EQ(t.dropped_foreign_run, 1u);
-  EXPECT_EQ(t.dropped_non_finite, 1u);
-  EXPECT_EQ(t.dropped_other_learner, 1u);
-  EXPECT_EQ(t.dropped_stale, 1u);
-  EXPECT_EQ(t.dropped_config_hash + t.dropped_bad_shape, 0u);
+  EXPECT_EQ(t.dropped.foreign_run, 1u);
+  EXPECT_EQ(t.dropped.non_finite, 1u);
+  EXPECT_EQ(t.dropped.other_learner, 1u);
+  EXPECT_EQ(t.dropped.stale, 1u);
+  EXPECT_EQ(t.dropped.config_hash + t.dropped.bad_shape, 0u);
 }
 
 TEST(FragmentCodecTest, WeightsChecksumSeesEveryBit) {

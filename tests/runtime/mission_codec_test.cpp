@@ -47,8 +47,6 @@ class JudgeCommand : public ::testing::Test {
   transport::UavCommand command{.uav_id = 1,
                                 .run_id = std::string("m"),
                                 .config_hash = 7,
-                                .policy_version = 0,
-                                .learner_id = 0,
                                 .mission_id = 99,
                                 .episode = 2,
                                 .step = 5,

@@ -6,55 +6,69 @@
 
 #include <nlohmann/json.hpp>
 
+#include <initializer_list>
 #include <sstream>
 #include <string>
+#include <utility>
 
 #include "tests/system/system_run.h"
 
 namespace swarmrl::system_test {
 namespace {
 
-// `compose.sh OUT SWARMRL VARIANT` into a fresh OUT; it must exit 0.
-ScriptResult run_compose(const std::string& out, const std::string& variant) {
-  const ScriptResult r =
-      run_script("compose.sh", out + " " SWARMRL_BINARY_DIR "/bin/swarmrl " + variant);
+// podman needs root here.
+class Compose : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    if (!is_root()) GTEST_SKIP() << "podman needs root here";
+  }
+};
+
+struct ComposeRun {
+  std::string out;  // compose.sh's output folder
+  ScriptResult result;
+};
+
+// `compose.sh OUT SWARMRL VARIANT` into a fresh OUT named `name`; it must exit 0.
+ComposeRun run_compose(const std::string& name, const std::string& variant) {
+  const std::string out = fresh_output_dir(name);
+  ScriptResult r = run_script("compose.sh", out + " " SWARMRL_BINARY_DIR "/bin/swarmrl " + variant);
   EXPECT_EQ(r.exit_code, 0) << r.output << read_text(out + "/compose.log");
-  return r;
+  return {out, std::move(r)};
 }
 
-TEST(Compose, LearnerAndTwoActorsTrainInContainers) {
-  if (!is_root()) GTEST_SKIP() << "podman needs root here";
-  const std::string out = fresh_output_dir("compose");
-  const ScriptResult r = run_compose(out, "plain");
-  // progress.csv was copied out of the `runs` volume before the tear-down.
+// progress.csv, copied out of the `runs` volume before the tear-down: three
+// iterations, both actors alive in each.
+void expect_three_iterations_of_two_actors(const std::string& out, const ScriptResult& r) {
   const auto progress = read_csv(out + "/progress.csv");
   ASSERT_EQ(progress.size(), 3u) << r.output;
   for (std::size_t i = 0; i < progress.size(); ++i) {
     EXPECT_EQ(progress[i].at("training_iteration"), std::to_string(i + 1));
     EXPECT_EQ(progress[i].at("alive_actors"), "2") << "iteration " << i + 1;
   }
-  // Both actor containers ran and ended by themselves (the learner's stop).
+}
+
+// Every container of `names` (service_replica) ran and ended by itself, exit 0.
+void expect_exited_cleanly(const std::string& out, std::initializer_list<const char*> names) {
   const std::string containers = read_text(out + "/containers.txt");
-  EXPECT_NE(containers.find("_actor_1 Exited (0)"), std::string::npos) << containers;
-  EXPECT_NE(containers.find("_actor_2 Exited (0)"), std::string::npos) << containers;
-  EXPECT_NE(containers.find("_learner_1 Exited (0)"), std::string::npos) << containers;
+  for (const std::string name : names) {
+    EXPECT_NE(containers.find("_" + name + " Exited (0)"), std::string::npos) << containers;
+  }
+}
+
+TEST_F(Compose, LearnerAndTwoActorsTrainInContainers) {
+  const auto [out, r] = run_compose("compose", "plain");
+  expect_three_iterations_of_two_actors(out, r);
+  // Both actor containers ended by themselves (the learner's stop).
+  expect_exited_cleanly(out, {"actor_1", "actor_2", "learner_1"});
 }
 
 // deploy/docker-compose.secure.yml: DDS-Security on, each container mounts
 // the swarm's public files and only its own identity (never the CA keys).
-TEST(Compose, SecureLearnerAndTwoActorsEachMountOnlyTheirOwnKey) {
-  if (!is_root()) GTEST_SKIP() << "podman needs root here";
-  const std::string out = fresh_output_dir("compose-secure");
-  const ScriptResult r = run_compose(out, "secure");
-  const auto progress = read_csv(out + "/progress.csv");
-  ASSERT_EQ(progress.size(), 3u) << r.output;
-  for (std::size_t i = 0; i < progress.size(); ++i) {
-    EXPECT_EQ(progress[i].at("alive_actors"), "2") << "iteration " << i + 1;
-  }
-  const std::string containers = read_text(out + "/containers.txt");
-  for (const std::string service : {"learner", "actor-0", "actor-1"}) {
-    EXPECT_NE(containers.find("_" + service + "_1 Exited (0)"), std::string::npos) << containers;
-  }
+TEST_F(Compose, SecureLearnerAndTwoActorsEachMountOnlyTheirOwnKey) {
+  const auto [out, r] = run_compose("compose-secure", "secure");
+  expect_three_iterations_of_two_actors(out, r);
+  expect_exited_cleanly(out, {"learner_1", "actor-0_1", "actor-1_1"});
   // mounts.txt: one line per container, "NAME SOURCE:DESTINATION ...".
   const std::string mounts = read_text(out + "/mounts.txt");
   const std::string keys = out + "/keys/";
@@ -75,10 +89,8 @@ TEST(Compose, SecureLearnerAndTwoActorsEachMountOnlyTheirOwnKey) {
 // deploy/docker-compose.mission.yml: the mission container and one container
 // per UAV (each its own `swarmrl uav`, one DDS participant) fly 3 episodes of
 // a checkpoint; greedy moves, so the log is the rollout's of the same mission.
-TEST(Compose, MissionAndOneContainerPerUavFlyTheCheckpoint) {
-  if (!is_root()) GTEST_SKIP() << "podman needs root here";
-  const std::string out = fresh_output_dir("compose-mission");
-  const ScriptResult r = run_compose(out, "mission");
+TEST_F(Compose, MissionAndOneContainerPerUavFlyTheCheckpoint) {
+  const auto [out, r] = run_compose("compose-mission", "mission");
   const std::string log = read_text(out + "/mission.jsonl");
   ASSERT_FALSE(log.empty()) << r.output << read_text(out + "/compose.log");
   EXPECT_EQ(log, read_text(out + "/rollout.jsonl"));
@@ -94,10 +106,7 @@ TEST(Compose, MissionAndOneContainerPerUavFlyTheCheckpoint) {
   }
   EXPECT_EQ(ends, 3);
   EXPECT_EQ(first_steps, 3);
-  const std::string containers = read_text(out + "/containers.txt");
-  for (const std::string service : {"mission", "uav-0", "uav-1"}) {
-    EXPECT_NE(containers.find("_" + service + "_1 Exited (0)"), std::string::npos) << containers;
-  }
+  expect_exited_cleanly(out, {"mission_1", "uav-0_1", "uav-1_1"});
   EXPECT_NE(read_text(out + "/compose.log").find("0 UAV(s) lost"), std::string::npos);
   // The tear-down left no container, volume or image of the test's project.
   EXPECT_EQ(read_text(out + "/leftovers.txt"), "containers 0 volumes 0 images 0\n");

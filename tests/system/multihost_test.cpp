@@ -22,13 +22,26 @@ struct Scenario {
   std::string events;
 };
 
+// network namespaces need root.
+class MultiHost : public ::testing::Test {
+ protected:
+  void SetUp() override {}
+};
+
+// multihost.sh NAME; every scenario ends by itself, in time, with exit 0.
 Scenario run_scenario(const std::string& name) {
   Scenario s;
   s.out = fresh_output_dir("multihost-" + name);
   s.result = run_script("multihost.sh", name + " " + SWARMRL_BINARY_DIR "/bin/swarmrl " + s.out);
   s.progress = read_csv(s.out + "/runs/multihost-" + name + "/progress.csv");
   s.events = read_text(s.out + "/events.txt");
+  EXPECT_EQ(s.result.exit_code, 0) << s.result.output;
   return s;
+}
+
+// events.txt, the script's account of what happened, holds `text`.
+void expect_event(const Scenario& s, const std::string& text) {
+  EXPECT_NE(s.events.find(text), std::string::npos) << text << "\nnot in:\n" << s.events;
 }
 
 int as_int(const CsvRow& row, const std::string& column) {
@@ -47,33 +60,25 @@ void expect_two_actor_iterations(const Scenario& s, std::size_t iterations) {
   }
 }
 
-TEST(MultiHost, LearnerAndTwoActorHostsWithMulticastDiscovery) {
-  if (!is_root()) GTEST_SKIP() << "network namespaces need root";
+TEST_F(MultiHost, LearnerAndTwoActorHostsWithMulticastDiscovery) {
   const Scenario s = run_scenario("multicast");
-  EXPECT_EQ(s.result.exit_code, 0) << s.result.output;
   expect_two_actor_iterations(s, 3);
-  EXPECT_NE(s.events.find("actor 1 exited 0"), std::string::npos) << s.events;
+  expect_event(s, "actor 1 exited 0");
 }
 
-TEST(MultiHost, DiscoveryServerOnAFourthHostWithoutMulticast) {
-  if (!is_root()) GTEST_SKIP() << "network namespaces need root";
+TEST_F(MultiHost, DiscoveryServerOnAFourthHostWithoutMulticast) {
   const Scenario s = run_scenario("discovery");
-  EXPECT_EQ(s.result.exit_code, 0) << s.result.output;
   // The control run proves the network really has no multicast: without the
   // server nobody met and the learner trained nothing until its timeout.
-  EXPECT_NE(s.events.find("control without discovery server: learner exit 124 after 0 iterations"),
-            std::string::npos)
-      << s.events;
+  expect_event(s, "control without discovery server: learner exit 124 after 0 iterations");
   expect_two_actor_iterations(s, 3);
 }
 
 // Without multicast Cyclone needs no server: CYCLONEDDS_URI lists the peers.
 // (DdsNetns.DiscoveryAcrossHostsWithAndWithoutMulticast shows that without
 // peers nobody meets on this network.)
-TEST(MultiHost, CycloneStaticPeersWithoutMulticast) {
-  if (!is_root()) GTEST_SKIP() << "network namespaces need root";
+TEST_F(MultiHost, CycloneStaticPeersWithoutMulticast) {
   const Scenario s = run_scenario("cyclone-peers");
-  EXPECT_EQ(s.result.exit_code, 0) << s.result.output;
   expect_two_actor_iterations(s, 3);
 }
 
@@ -81,17 +86,13 @@ TEST(MultiHost, CycloneStaticPeersWithoutMulticast) {
 // --hosts` made for it (the CA keys and the other identities' keys are not
 // there) and the swarm trains over it; an actor without credentials on h3
 // never joins.
-TEST(MultiHost, SecureSwarmWithOneBundlePerHost) {
-  if (!is_root()) GTEST_SKIP() << "network namespaces need root";
+TEST_F(MultiHost, SecureSwarmWithOneBundlePerHost) {
   const Scenario s = run_scenario("secure");
-  EXPECT_EQ(s.result.exit_code, 0) << s.result.output;
-  EXPECT_NE(s.events.find("h1 keys: hosts/h1/learner/key.pem hosts/h1/monitor/key.pem \n"),
-            std::string::npos)
-      << s.events;
-  EXPECT_NE(s.events.find("h2 keys: hosts/h2/actor-0/key.pem \n"), std::string::npos) << s.events;
-  EXPECT_NE(s.events.find("h3 keys: hosts/h3/actor-1/key.pem \n"), std::string::npos) << s.events;
+  expect_event(s, "h1 keys: hosts/h1/learner/key.pem hosts/h1/monitor/key.pem \n");
+  expect_event(s, "h2 keys: hosts/h2/actor-0/key.pem \n");
+  expect_event(s, "h3 keys: hosts/h3/actor-1/key.pem \n");
   // The outsider without credentials on h3 was never a third actor.
-  EXPECT_NE(s.events.find("outsider actor 2 on h3 without --security"), std::string::npos);
+  expect_event(s, "outsider actor 2 on h3 without --security");
   expect_two_actor_iterations(s, 3);
 }
 
@@ -99,27 +100,22 @@ TEST(MultiHost, SecureSwarmWithOneBundlePerHost) {
 // secure Discovery Server (a secured learner given --discovery-server is
 // refused with one message), so Cyclone static peers, each host holding only
 // its bundle; the outsider without credentials on h3 never joins.
-TEST(MultiHost, SecureSwarmWithoutMulticastOverCycloneStaticPeers) {
-  if (!is_root()) GTEST_SKIP() << "network namespaces need root";
+TEST_F(MultiHost, SecureSwarmWithoutMulticastOverCycloneStaticPeers) {
   const Scenario s = run_scenario("secure-peers");
-  EXPECT_EQ(s.result.exit_code, 0) << s.result.output;
-  EXPECT_NE(s.events.find("secured learner with --discovery-server: exit 1, 1 line(s): swarmrl "
-                          "learner: error: --discovery-server '10.77.0.4:11811' with DDS-Security"),
-            std::string::npos)
-      << s.events;
+  expect_event(s,
+               "secured learner with --discovery-server: exit 1, 1 line(s): swarmrl "
+               "learner: error: --discovery-server '10.77.0.4:11811' with DDS-Security");
   EXPECT_NE(read_text(s.out + "/refused-learner.log")
                 .find("Fast DDS 2.9.1 has no secure Discovery Server"),
             std::string::npos);
-  EXPECT_NE(s.events.find("h2 keys: hosts/h2/actor-0/key.pem \n"), std::string::npos) << s.events;
-  EXPECT_NE(s.events.find("cyclonedds with static peers"), std::string::npos) << s.events;
-  EXPECT_NE(s.events.find("outsider actor 2 on h3 without --security"), std::string::npos);
+  expect_event(s, "h2 keys: hosts/h2/actor-0/key.pem \n");
+  expect_event(s, "cyclonedds with static peers");
+  expect_event(s, "outsider actor 2 on h3 without --security");
   expect_two_actor_iterations(s, 3);
 }
 
-TEST(MultiHost, PartitionedActorHostRejoinsWithLatestWeights) {
-  if (!is_root()) GTEST_SKIP() << "network namespaces need root";
+TEST_F(MultiHost, PartitionedActorHostRejoinsWithLatestWeights) {
   const Scenario s = run_scenario("partition");
-  EXPECT_EQ(s.result.exit_code, 0) << s.result.output;  // everyone ended by itself, in time
   ASSERT_GT(s.progress.size(), 5u) << s.result.output;
   EXPECT_NE(read_text(s.out + "/learner.log").find("actor 1 lost"), std::string::npos);
   // Phases by alive_actors: 2 (before), 1 (during: training went on), 2 (after).
