@@ -8,12 +8,14 @@ add_library(swarmrl_app STATIC
   policy_factory.cpp
   text_file.cpp
   transport_flags.cpp
+  uav_launch.cpp
   version.cpp
   render/episode_render.cpp
   commands/actor_command.cpp
   commands/bench_command.cpp
   commands/bench_env_command.cpp
   commands/bench_learner_command.cpp
+  commands/bench_mission_command.cpp
   commands/bench_transport_command.cpp
   commands/eval_command.cpp
   commands/learner_command.cpp

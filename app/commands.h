@@ -20,6 +20,7 @@ Command add_bench_command(CLI::App& parent);
 Command add_bench_env_command(CLI::App& bench);
 Command add_bench_transport_command(CLI::App& bench);
 Command add_bench_learner_command(CLI::App& bench);
+Command add_bench_mission_command(CLI::App& bench);
 Command add_report_command(CLI::App& parent);
 Command add_security_command(CLI::App& parent);
 

@@ -145,4 +145,14 @@ void restore_trainer_state(const pb::Checkpoint& checkpoint, Trainer& trainer) {
                   checkpoint.kl_coeff(), rng, checkpoint.policy_version());
 }
 
+pb::Checkpoint untrained_checkpoint(const pb::Config& resolved, std::uint64_t seed) {
+  const Trainer trainer(ModelSpec::from_config(resolved), PpoParams::from_config(resolved.ppo()),
+                        seed);
+  pb::Checkpoint checkpoint;
+  *checkpoint.mutable_config() = resolved;
+  checkpoint.set_config_hash(config::config_hash(resolved));
+  store_trainer_state(trainer, checkpoint);
+  return checkpoint;
+}
+
 }  // namespace swarmrl::learner

@@ -41,4 +41,9 @@ void check_compatible(const pb::Checkpoint& checkpoint, const pb::Config& config
 void store_trainer_state(const Trainer& trainer, pb::Checkpoint& checkpoint);
 void restore_trainer_state(const pb::Checkpoint& checkpoint, Trainer& trainer);
 
+// A checkpoint of `resolved`'s policy as training starts (weights drawn with
+// `seed`, nothing trained): what a benchmark that needs a policy of the right
+// size, not a good one, flies.
+pb::Checkpoint untrained_checkpoint(const pb::Config& resolved, std::uint64_t seed);
+
 }  // namespace swarmrl::learner

@@ -15,6 +15,7 @@ Command add_bench_command(CLI::App& parent) {
   areas->push_back(add_bench_env_command(*command.app));
   areas->push_back(add_bench_transport_command(*command.app));
   areas->push_back(add_bench_learner_command(*command.app));
+  areas->push_back(add_bench_mission_command(*command.app));
   command.run = [areas] {
     for (const auto& area : *areas) {
       if (area.app->parsed()) return area.run();

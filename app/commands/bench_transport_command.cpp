@@ -23,6 +23,7 @@
 #include <vector>
 
 #include "app/commands.h"
+#include "app/percentile.h"
 #include "app/transport_flags.h"
 #include "runtime/process/distributed_train.h"
 #include "runtime/security/documents.h"
@@ -167,12 +168,6 @@ struct BenchEnd {
   std::unique_ptr<transport::Reader<transport::Control>> acks;
   EchoChild child;
 };
-
-double percentile(std::vector<double> v, double p) {
-  std::sort(v.begin(), v.end());
-  const auto i = static_cast<std::size_t>(p * static_cast<double>(v.size() - 1) + 0.5);
-  return v[std::min(i, v.size() - 1)];
-}
 
 void bench_weights(BenchOptions o, std::size_t floats, const char* label) {
   o.run = "bench_w_" + std::to_string(::getpid()) + "_" + o.link + "_" + std::to_string(floats);

@@ -12,6 +12,7 @@
 #include "app/config_options.h"
 #include "app/episode_options.h"
 #include "app/transport_flags.h"
+#include "app/uav_launch.h"
 #include "runtime/process/distributed_train.h"
 #include "runtime/process/mission_process.h"
 #include "runtime/process/stop_signals.h"
@@ -32,21 +33,17 @@ struct MissionOptions {
   TransportFlagValues transport;
 };
 
-// argv of `swarmrl uav` for UAV `id`: the same config and overrides, the
-// same transport flags (or --uav-transport), the checkpoint and seed.
-std::vector<std::string> uav_args(const MissionOptions& o, int id) {
-  std::vector<std::string> args{"uav",        "--id",    std::to_string(id),
-                                "--mission",  o.mission, "--checkpoint",
-                                o.checkpoint, "--seed",  std::to_string(o.episodes.seed)};
-  if (!o.episodes.config.config_path.empty())
-    args.insert(args.end(), {"--config", o.episodes.config.config_path});
-  for (const auto& s : o.episodes.config.overrides) args.insert(args.end(), {"--set", s});
-  if (o.episodes.deterministic) args.push_back("--deterministic");
-  TransportFlagValues t = o.transport;
-  if (!o.uav_vendor.empty()) t.vendor = o.uav_vendor;
-  const auto flags = transport_flag_args(t);
-  args.insert(args.end(), flags.begin(), flags.end());
-  return args;
+// The launched UAVs: the mission's config, checkpoint and seed, the same
+// transport flags (or --uav-transport).
+UavLaunch uav_launch(const MissionOptions& o) {
+  UavLaunch launch{.config = o.episodes.config,
+                   .mission = o.mission,
+                   .checkpoint = o.checkpoint,
+                   .seed = o.episodes.seed,
+                   .deterministic = o.episodes.deterministic,
+                   .transport = o.transport};
+  if (!o.uav_vendor.empty()) launch.transport.vendor = o.uav_vendor;
+  return launch;
 }
 
 int run_mission_command(const MissionOptions& o) {
@@ -81,10 +78,9 @@ int run_mission_command(const MissionOptions& o) {
   if (log) settings.sinks.push_back(&log->writer());
 
   process::Supervisor uavs(process::self_executable());
-  std::vector<std::size_t> index(num_uavs);
+  std::vector<std::size_t> index;
   if (o.launch) {
-    for (int i = 0; i < num_uavs; ++i)
-      index[i] = uavs.add({"uav " + std::to_string(i), uav_args(o, i), false});
+    index = launch_uavs(uav_launch(o), num_uavs, uavs);
     std::fprintf(stderr, "swarmrl mission '%s': started %d UAV process(es)\n", o.mission.c_str(),
                  num_uavs);
   }

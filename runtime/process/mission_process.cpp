@@ -43,6 +43,9 @@ class Mission {
     state_.run_id = context_.run_id;
     state_.config_hash = context_.config_hash;
     state_.mission_id = context_.mission_id;
+    // No allocation per step: room for every step of every episode.
+    report_.step_latency_s.reserve(static_cast<std::size_t>(settings.episodes) *
+                                   static_cast<std::size_t>(scenario_.max_steps));
   }
 
   MissionReport run() {
@@ -127,14 +130,23 @@ class Mission {
     const int n = scenario_.num_uavs;
     std::fill(answered_.begin(), answered_.end(), 0);
     std::fill(actions_.begin(), actions_.end(), -1);
+    const std::size_t lost_before = report_.lost.size();
+    const auto published = Clock::now();
     publish(transport::MissionPhase::flying);
-    auto deadline = Clock::now() + settings_.transport.command_deadline;
+    auto deadline = published + settings_.transport.command_deadline;
+    bool in_time = true;  // no deadline passed for this step
     transport::UavCommand command;
     transport::UavHealth health;
     while (!stop_.load()) {
       int waiting = 0;
       for (int i = 0; i < n; ++i) waiting += waiting_on(i);
-      if (waiting == 0) break;
+      if (waiting == 0) {
+        if (in_time && report_.lost.size() == lost_before) {
+          report_.step_latency_s.push_back(
+              std::chrono::duration<double>(Clock::now() - published).count());
+        }
+        break;
+      }
       if (commands_->take(command, 5ms)) accept(command);
       while (health_->take(health, 0ms)) {
         if (valid_health(health) && health.state == transport::UavState::stopping)
@@ -144,6 +156,7 @@ class Mission {
         if (id >= 0 && id < n) lose(id, "its health lost liveliness (process or link gone)");
       }
       if (Clock::now() < deadline) continue;
+      in_time = false;
       for (int i = 0; i < n; ++i) {
         if (!waiting_on(i)) continue;
         ++report_.missed;

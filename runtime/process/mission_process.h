@@ -37,6 +37,10 @@ struct MissionReport {
   std::vector<int> lost;      // UAV ids lost, in the order they were lost
   std::uint64_t dropped = 0;  // commands dropped (foreign, stale, unknown id, bad action)
   std::uint64_t missed = 0;   // deadlines missed, over all UAVs
+  // Seconds from publishing a step's state to the last command of it, for
+  // every step that every active UAV answered in time (no deadline missed, no
+  // UAV lost): `swarmrl bench mission`'s step latency.
+  std::vector<double> step_latency_s;
 };
 
 MissionReport run_mission(const pb::Config& config, const MissionSettings& settings,

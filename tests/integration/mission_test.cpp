@@ -8,6 +8,7 @@
 #include <nlohmann/json.hpp>
 
 #include <chrono>
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <memory>
@@ -220,11 +221,51 @@ TEST_P(MissionGoneTest, UavsStopByThemselvesWhenTheMissionIsGone) {
   EXPECT_LT(std::chrono::steady_clock::now() - killed, 8s);
 }
 
+// The value of the line "NAME: VALUE ..." of a bench's output; NaN if absent.
+double bench_value(const std::string& output, const std::string& name) {
+  const auto at = output.find("\n" + name + ": ");
+  if (at == std::string::npos) return std::nan("");
+  return std::stod(output.substr(at + name.size() + 3));
+}
+
+class BenchMissionTest : public ::testing::TestWithParam<std::string> {};
+
+// `swarmrl bench mission` (domains 88..89) flies one mission per swarm size
+// with real UAV processes and prints what it timed; the figures themselves
+// are measured by the bench, not asserted here.
+TEST_P(BenchMissionTest, PrintsStepLatencyAndInferenceOfEachSwarmSize) {
+  const auto r = testing::run_swarmrl(
+      "bench mission --config " + kTiny + " --uavs 1 2 --episodes 2 --inference-calls 50" +
+      " --transport " + GetParam() + " --domain " +
+      std::to_string(testing::test_domain(88, GetParam())) + " --set mission.join_timeout_s=30");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  for (const std::string size : {"uav_1", "uavs_2"}) {
+    const double steps = bench_value(r.output, size + "_steps_timed");
+    const double p50 = bench_value(r.output, size + "_step_latency_p50_ms");
+    const double p99 = bench_value(r.output, size + "_step_latency_p99_ms");
+    const double inference = bench_value(r.output, size + "_inference_p50_ms");
+    EXPECT_GE(steps, 2) << size << "\n" << r.output;  // at least a step per episode
+    EXPECT_GT(p50, 0) << size << "\n" << r.output;
+    EXPECT_GE(p99, p50) << size << "\n" << r.output;
+    EXPECT_GT(inference, 0) << size << "\n" << r.output;
+  }
+  EXPECT_NE(r.output.find("swarm: 2 UAV process(es) over " + GetParam()), std::string::npos)
+      << r.output;
+}
+
+TEST(BenchMission, RefusesASwarmSizeTheEnvDoesNotHave) {
+  const auto r = testing::run_swarmrl("bench mission --uavs 5");
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_NE(r.output.find("--uavs"), std::string::npos) << r.output;
+}
+
 INSTANTIATE_TEST_SUITE_P(Pairings, MissionTest, ::testing::ValuesIn(testing::pairings()),
                          [](const auto& info) { return testing::pairing_name(info.param); });
 INSTANTIATE_TEST_SUITE_P(Vendors, MissionKillTest, ::testing::ValuesIn(testing::vendors()),
                          [](const auto& info) { return info.param; });
 INSTANTIATE_TEST_SUITE_P(Vendors, MissionGoneTest, ::testing::ValuesIn(testing::vendors()),
+                         [](const auto& info) { return info.param; });
+INSTANTIATE_TEST_SUITE_P(Vendors, BenchMissionTest, ::testing::ValuesIn(testing::vendors()),
                          [](const auto& info) { return info.param; });
 
 }  // namespace

@@ -196,8 +196,9 @@ void expect_lost_once(transport::LivelinessReader<Msg>& reader, std::int32_t id)
   EXPECT_TRUE(reader.take_lost().empty()) << "each loss is reported once";
 }
 
-// A second participant runs `while_alive` on it; when it goes away, `reader`
-// reports `id` lost exactly once (and not before).
+// A second participant runs `while_alive` on it (which checks that nothing
+// is lost while its writers live: a writer's end unregisters its instance);
+// when the participant goes away, `reader` reports `id` lost exactly once.
 template <class Msg, class WhileAlive>
 void expect_lost_once_after(const transport::TransportOptions& options,
                             transport::LivelinessReader<Msg>& reader, std::int32_t id,
@@ -205,7 +206,6 @@ void expect_lost_once_after(const transport::TransportOptions& options,
   {
     auto other = make_transport(options);
     while_alive(*other);
-    EXPECT_TRUE(reader.take_lost().empty());
   }  // its participant goes away
   expect_lost_once(reader, id);
 }
@@ -230,6 +230,7 @@ TEST_P(TransportTest, MissionTopicsCarryStateCommandsAndLostUavs) {
     testing::expect_delivered(*state_writer, *states, testing::sample_mission_state(run));
     testing::expect_delivered(*command_writer, *commands, testing::sample_uav_command(1, run));
     testing::expect_delivered(*health_writer, *health, testing::sample_uav_health(1, run));
+    EXPECT_TRUE(health->take_lost().empty());
   });
 }
 
@@ -242,6 +243,7 @@ TEST_P(TransportTest, ActorStatusReportsLostLivelinessOnce) {
     ASSERT_TRUE(writer->wait_for_matched(1, 5s));
     // Every field, actor_id 3 and running included.
     testing::expect_delivered(*writer, *reader, testing::sample_status(3, options.partition));
+    EXPECT_TRUE(reader->take_lost_actors().empty());
   });
 }
 
