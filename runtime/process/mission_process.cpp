@@ -30,6 +30,8 @@ class Mission {
         misses_(scenario_.num_uavs, 0),
         lost_(scenario_.num_uavs, 0),
         stopped_(scenario_.num_uavs, 0),
+        joined_pid_(scenario_.num_uavs, 0),
+        refused_pid_(scenario_.num_uavs, 0),
         lost_after_(config.mission().lost_after_missed()),
         join_timeout_(std::chrono::duration<double>(config.mission().join_timeout_s())),
         transport_(transport::make_transport(settings.transport)),
@@ -87,6 +89,7 @@ class Mission {
         if (!valid_health(health)) continue;
         if (!seen[health.uav_id]) ++joined;
         seen[health.uav_id] = 1;
+        joined_pid_[health.uav_id] = health.pid;
       }
     }
     return true;
@@ -112,6 +115,7 @@ class Mission {
       if (settings_.before_step) settings_.before_step(k, step);
       context_.step = step;
       collect_commands();
+      if (stop_.load()) return;  // stopped while waiting: the step's commands are not all in
       const env::StepResult result = env_.step(actions_.data(), obs_.data(), nullptr);
       for (auto* sink : settings_.sinks) sink->on_step(env_, result, obs_.data());
     }
@@ -149,8 +153,12 @@ class Mission {
       }
       if (commands_->take(command, 5ms)) accept(command);
       while (health_->take(health, 0ms)) {
-        if (valid_health(health) && health.state == transport::UavState::stopping)
+        if (!valid_health(health)) continue;
+        if (lost_[health.uav_id]) {
+          refuse_returning(health);
+        } else if (health.state == transport::UavState::stopping) {
           lose(health.uav_id, "stopped");
+        }
       }
       for (const int id : health_->take_lost()) {
         if (id >= 0 && id < n) lose(id, "its health lost liveliness (process or link gone)");
@@ -196,9 +204,25 @@ class Mission {
       env_.fail_externally(i);
   }
 
+  // A UAV process speaking for a lost id (restarted, or its link back): it
+  // stays failed; the state it reads tells it so, and it stops.
+  void refuse_returning(const transport::UavHealth& health) {
+    const int i = health.uav_id;
+    if (refused_pid_[i] == health.pid) return;
+    // The lost process itself saying goodbye is not a return.
+    if (health.pid == joined_pid_[i] && health.state == transport::UavState::stopping) return;
+    refused_pid_[i] = health.pid;
+    ++report_.refused;
+    std::fprintf(stderr,
+                 "swarmrl mission: UAV %d (pid %d) is back after being lost: refused, it stays "
+                 "failed for the rest of this mission\n",
+                 i, health.pid);
+  }
+
   void publish(transport::MissionPhase phase) {
     env_.field_state(field_);
     put_field(field_, scenario_.width, scenario_.height, state_);
+    state_.lost = lost_;  // same size every time: no allocation after the first
     state_.episode = context_.episode;
     state_.seq = ++seq_;
     state_.phase = phase;
@@ -243,6 +267,8 @@ class Mission {
   std::vector<std::uint8_t> answered_;
   std::vector<int> misses_;
   std::vector<std::uint8_t> lost_, stopped_;
+  std::vector<std::int32_t> joined_pid_;   // the process each UAV id joined with
+  std::vector<std::int32_t> refused_pid_;  // the last pid refused per UAV id
   int lost_after_;
   std::chrono::duration<double> join_timeout_;
   CommandContext context_;

@@ -37,6 +37,7 @@ struct MissionReport {
   std::vector<int> lost;      // UAV ids lost, in the order they were lost
   std::uint64_t dropped = 0;  // commands dropped (foreign, stale, unknown id, bad action)
   std::uint64_t missed = 0;   // deadlines missed, over all UAVs
+  int refused = 0;            // UAV processes refused for an id already lost
   // Seconds from publishing a step's state to the last command of it, for
   // every step that every active UAV answered in time (no deadline missed, no
   // UAV lost): `swarmrl bench mission`'s step latency.

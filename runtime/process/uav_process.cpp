@@ -6,6 +6,7 @@
 #include <chrono>
 #include <cstdio>
 #include <stdexcept>
+#include <thread>
 #include <vector>
 
 #include "actor/checkpoint_policy.h"
@@ -92,6 +93,14 @@ class Uav {
       }
       heard = true;
       last_state = Clock::now();
+      if (lost_by_mission(state)) {
+        std::fprintf(stderr,
+                     "swarmrl uav %d: mission '%s' has lost UAV %d earlier (it stays failed until "
+                     "the mission ends): a UAV cannot rejoin a mission that lost it; stopping\n",
+                     settings_.uav_id, settings_.mission.c_str(), settings_.uav_id);
+        say_goodbye();
+        return 1;
+      }
       if (state.phase == transport::MissionPhase::finished) {
         send_health(transport::UavState::stopping, health_.condition);
         return 0;
@@ -103,6 +112,22 @@ class Uav {
   }
 
  private:
+  // The state can reach a new UAV before the mission's health reader has
+  // matched it (health is VOLATILE): so that the mission hears who it
+  // refused, the last health waits for that reader, and the process lingers
+  // a moment for the reliable sample to be acknowledged before it ends.
+  void say_goodbye() {
+    health_writer_->wait_for_matched(1, 2s);
+    sent_health_ = false;
+    send_health(transport::UavState::stopping, health_.condition);
+    std::this_thread::sleep_for(200ms);
+  }
+
+  bool lost_by_mission(const transport::MissionState& state) const {
+    const auto i = static_cast<std::size_t>(settings_.uav_id);
+    return i < state.lost.size() && state.lost[i] != 0;
+  }
+
   void answer(const transport::MissionState& state) {
     const int i = settings_.uav_id;
     get_field(state, field_);

@@ -117,7 +117,8 @@
   X(std::vector<std::int32_t>, history)    /* 5 per UAV, most recent first, -1 */ \
   X(double, wind_x)                                                               \
   X(double, wind_y)                                                               \
-  X(MissionPhase, phase)
+  X(MissionPhase, phase)                                                          \
+  X(std::vector<std::uint8_t>, lost) /* per UAV: failed until the mission ends */
 
 // UAV -> mission, swarmrl/uav_command (keyed by uav_id): one move.
 #define SWARMRL_WIRE_FIELDS_UavCommand(X)                        \

@@ -21,7 +21,8 @@ swarmrl_add_test(config_path_test SOURCES config_path_test.cpp
   LIBS swarmrl_transport swarmrl_learner swarmrl_config LABELS integration TIMEOUT 120)
 add_dependencies(config_path_test swarmrl)
 # Fielded missions: swarmrl mission --launch and its swarmrl uav processes
-# (domains 192..195, 224..227), a killed mission (64..65), bench mission (88..89).
+# (domains 192..195, 224..227), a killed mission (64..65), a returning UAV
+# (76..77), bench mission (88..89).
 swarmrl_add_test(mission_test SOURCES mission_test.cpp
   LIBS swarmrl_transport nlohmann_json::nlohmann_json LABELS integration TIMEOUT 240)
 add_dependencies(mission_test swarmrl)

@@ -168,6 +168,45 @@ TEST_P(MissionKillTest, KilledUavIsFailedAtItsStepAndTheSurvivorFliesOn) {
   EXPECT_EQ(lines.back()["failed"][1], true);
 }
 
+// A UAV process started again with the id of a UAV the mission has lost is
+// refused: the state it reads marks its id lost, so it stops with exit 1 and
+// says why, and the mission names it (domains 76..77); the mission flies on.
+TEST_P(MissionKillTest, AUavRestartedAfterBeingLostIsRefusedForTheMission) {
+  testing::ScratchDir dir("mission_rejoin", /*keep_on_failure=*/true);
+  ChildProcess mission(
+      mission_args(76, "rejoin", dir.file("mission.jsonl"),
+                   {"--episodes", "100000", "--kill-uav", "1", "--at-step", "1", "--set",
+                    "mission.command_deadline_s=0.5", "--set", "mission.lost_after_missed=4",
+                    "--set", "transport.liveliness_lease_s=2"}),
+      dir.file("mission.out"));
+  const auto lost_by = std::chrono::steady_clock::now() + 60s;
+  while (mission.log().find("UAV 1 lost in episode 0") == std::string::npos) {
+    ASSERT_TRUE(mission.running()) << mission.log();
+    ASSERT_LT(std::chrono::steady_clock::now(), lost_by) << mission.log();
+    std::this_thread::sleep_for(20ms);
+  }
+  ChildProcess back({"uav", "--id", "1", "--checkpoint", checkpoint_, "--config", kTiny,
+                     "--mission", testing::test_partition("rejoin"), "--transport", GetParam(),
+                     "--domain", std::to_string(testing::test_domain(76, GetParam()))},
+                    dir.file("uav1-again.out"));
+  const auto code = back.wait(30s);
+  ASSERT_TRUE(code.has_value()) << "the returning UAV hung\n" << back.log();
+  EXPECT_EQ(*code, 1) << back.log();
+  EXPECT_NE(back.log().find("swarmrl uav 1: mission '" + testing::test_partition("rejoin") +
+                            "' has lost UAV 1 earlier"),
+            std::string::npos)
+      << back.log();
+  EXPECT_NE(mission.log().find("UAV 1 (pid " + std::to_string(back.pid()) +
+                               ") is back after being lost: refused"),
+            std::string::npos)
+      << mission.log();
+  EXPECT_TRUE(mission.running()) << "the mission flies on with UAV 0\n" << mission.log();
+  mission.kill(SIGINT);
+  const auto mission_code = mission.wait(20s);
+  ASSERT_TRUE(mission_code.has_value()) << mission.log();
+  EXPECT_EQ(*mission_code, 130) << mission.log();
+}
+
 // The mission process SIGKILLed mid-mission (it cannot say `finished`): each
 // UAV, hearing no mission state for lost_after_missed + 1 command deadlines
 // (here 1.5 s, before 2 x lease + one deadline = 2.5 s),

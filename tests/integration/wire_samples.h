@@ -124,6 +124,7 @@ inline transport::MissionState sample_mission_state(const std::string& run = kSa
   state.wind_x = 0.6;
   state.wind_y = -0.8;
   state.phase = transport::MissionPhase::flying;
+  state.lost = {0, 1};
   return state;
 }
 
