@@ -106,6 +106,7 @@ void bench_swarm(const MissionBenchOptions& o, int num_uavs, const std::atomic<b
         "SWARMRL_SECURITY_DIR / transport.security_dir");
   }
   settings.episodes = o.episodes;
+  settings.record_step_latency = true;
   // Between processes of one host Fast DDS takes its shared-memory transport
   // when it is on; Cyclone carries these variable-size samples over UDP.
   const bool shm = settings.transport.vendor == "fastdds" && settings.transport.shared_memory;

@@ -46,8 +46,10 @@ class Mission {
     state_.config_hash = context_.config_hash;
     state_.mission_id = context_.mission_id;
     // No allocation per step: room for every step of every episode.
-    report_.step_latency_s.reserve(static_cast<std::size_t>(settings.episodes) *
-                                   static_cast<std::size_t>(scenario_.max_steps));
+    if (settings.record_step_latency) {
+      report_.step_latency_s.reserve(static_cast<std::size_t>(settings.episodes) *
+                                     static_cast<std::size_t>(scenario_.max_steps));
+    }
   }
 
   MissionReport run() {
@@ -145,7 +147,7 @@ class Mission {
       int waiting = 0;
       for (int i = 0; i < n; ++i) waiting += waiting_on(i);
       if (waiting == 0) {
-        if (in_time && report_.lost.size() == lost_before) {
+        if (settings_.record_step_latency && in_time && report_.lost.size() == lost_before) {
           report_.step_latency_s.push_back(
               std::chrono::duration<double>(Clock::now() - published).count());
         }

@@ -30,6 +30,9 @@ struct MissionSettings {
   // Called before the state of step `step` (1-based) of episode `episode` is
   // published (--kill-uav); may be empty.
   std::function<void(int episode, int step)> before_step;
+  // Fill MissionReport::step_latency_s (`swarmrl bench mission`); its buffer
+  // is reserved for every step of every episode up front.
+  bool record_step_latency = false;
 };
 
 struct MissionReport {
@@ -38,9 +41,9 @@ struct MissionReport {
   std::uint64_t dropped = 0;  // commands dropped (foreign, stale, unknown id, bad action)
   std::uint64_t missed = 0;   // deadlines missed, over all UAVs
   int refused = 0;            // UAV processes refused for an id already lost
-  // Seconds from publishing a step's state to the last command of it, for
-  // every step that every active UAV answered in time (no deadline missed, no
-  // UAV lost): `swarmrl bench mission`'s step latency.
+  // With settings.record_step_latency: seconds from publishing a step's
+  // state to the last command of it, for every step that every active UAV
+  // answered in time (no deadline missed, no UAV lost).
   std::vector<double> step_latency_s;
 };
 
