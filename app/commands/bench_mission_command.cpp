@@ -123,6 +123,7 @@ void bench_swarm(const MissionBenchOptions& o, int num_uavs, const std::atomic<b
               num_uavs, uavs);
   const process::MissionReport report = process::run_mission(config, settings, stop);
   uavs.stop_all();
+  if (report.exit_code == 130) return;  // stopped (Ctrl-C): the command ends with 130
   if (report.exit_code != 0) {
     throw std::runtime_error("the mission of " + std::to_string(num_uavs) +
                              " UAVs ended with exit code " + std::to_string(report.exit_code));

@@ -48,8 +48,8 @@ TEST(Cli, HelpListsSubcommands) {
   const auto section = r.output.find("Subcommands:");
   ASSERT_NE(section, std::string::npos) << r.output;
   const std::string listed = r.output.substr(section);
-  for (const char* name : {"version", "learner", "actor", "monitor", "train", "rollout", "eval", "render",
-                           "bench", "report"}) {
+  for (const char* name : {"version", "learner", "actor", "monitor", "train", "rollout", "eval",
+                           "render", "mission", "uav", "report", "bench", "security"}) {
     EXPECT_TRUE(lists_on_own_line(listed, name)) << name << " is not listed:\n" << listed;
   }
 }
