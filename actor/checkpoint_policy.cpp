@@ -9,13 +9,13 @@
 namespace swarmrl::actor {
 namespace {
 
-pb::Checkpoint load_for(const std::string& path, const env::Scenario& scenario) {
-  pb::Checkpoint ckpt = learner::read_checkpoint(path);
+pb::Checkpoint fit_for(pb::Checkpoint ckpt, const std::string& what,
+                       const env::Scenario& scenario) {
   if (ckpt.obs_size() != scenario.obs_size() || ckpt.num_actions() != env::kNumActions) {
-    throw std::invalid_argument("checkpoint '" + path + "' was trained on observations of size " +
-                                std::to_string(ckpt.obs_size()) + "; this scenario's are " +
-                                std::to_string(scenario.obs_size()) +
-                                " (width*height + 31 + 4*(num_uavs-1)): evaluate it with its run's config");
+    throw std::invalid_argument(
+        what + " was trained on observations of size " + std::to_string(ckpt.obs_size()) +
+        "; this scenario's are " + std::to_string(scenario.obs_size()) +
+        " (width*height + 31 + 4*(num_uavs-1)): evaluate it with its run's config");
   }
   return ckpt;
 }
@@ -28,11 +28,21 @@ learner::ModelSpec spec_of(const pb::Checkpoint& ckpt) {
 
 CheckpointPolicy::CheckpointPolicy(const std::string& path, const env::Scenario& scenario,
                                    bool deterministic, std::uint64_t seed)
-    : checkpoint_(load_for(path, scenario)),
+    : CheckpointPolicy(
+          fit_for(learner::read_checkpoint(path), "checkpoint '" + path + "'", scenario), scenario,
+          deterministic, seed) {}
+
+CheckpointPolicy::CheckpointPolicy(pb::Checkpoint checkpoint, const env::Scenario& scenario,
+                                   bool deterministic, std::uint64_t seed)
+    : checkpoint_(fit_for(std::move(checkpoint), "the policy", scenario)),
       model_(spec_of(checkpoint_), scenario.num_uavs),
       deterministic_(deterministic),
       rng_(env::derive_seed(seed, 0xC4E7)) {
   model_.set_weights(checkpoint_.weights().data(), checkpoint_.weights_size(), checkpoint_.policy_version());
+}
+
+void CheckpointPolicy::set_weights(const std::vector<float>& weights, std::int64_t version) {
+  model_.set_weights(weights, version);
 }
 
 void CheckpointPolicy::act(const env::CoverageEnv& env, const float* obs, std::int32_t* actions) {

@@ -21,6 +21,11 @@ class CheckpointPolicy final : public env::Policy {
   // checks that its model fits `scenario`'s observations (std::invalid_argument).
   CheckpointPolicy(const std::string& path, const env::Scenario& scenario, bool deterministic,
                    std::uint64_t seed);
+  // A checkpoint already in memory (std::invalid_argument if it does not fit
+  // `scenario`), e.g. learner::untrained_checkpoint() of a run's config for a
+  // UAV that flies the weights a learner publishes (set_weights()).
+  CheckpointPolicy(pb::Checkpoint checkpoint, const env::Scenario& scenario, bool deterministic,
+                   std::uint64_t seed);
 
   void act(const env::CoverageEnv& env, const float* obs, std::int32_t* actions) override;
   // The action of UAV `uav` alone (a fielded UAV, `swarmrl uav`): `obs` holds
@@ -31,6 +36,10 @@ class CheckpointPolicy final : public env::Policy {
   std::int32_t act_one(const float* obs, int num_uavs, int uav);
 
   const pb::Checkpoint& checkpoint() const { return checkpoint_; }
+  // Replaces the weights (as many as the model has) and their policy version.
+  void set_weights(const std::vector<float>& weights, std::int64_t version);
+  std::int64_t policy_version() const { return model_.version(); }
+  std::int64_t num_params() const { return model_.model().num_params(); }
 
  private:
   std::int32_t choose(const float* logits);  // greedy or sampled

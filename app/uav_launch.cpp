@@ -3,15 +3,14 @@
 namespace swarmrl::cli {
 
 std::vector<std::string> uav_args(const UavLaunch& launch, int id) {
-  std::vector<std::string> args{"uav",
-                                "--id",
-                                std::to_string(id),
-                                "--mission",
-                                launch.mission,
-                                "--checkpoint",
-                                launch.checkpoint,
-                                "--seed",
-                                std::to_string(launch.seed)};
+  std::vector<std::string> args{"uav",          "--id",   std::to_string(id),         "--mission",
+                                launch.mission, "--seed", std::to_string(launch.seed)};
+  if (launch.follow.empty()) {
+    args.insert(args.end(), {"--checkpoint", launch.checkpoint});
+  } else {
+    args.insert(args.end(), {"--follow", launch.follow});
+    if (!launch.run_config.empty()) args.insert(args.end(), {"--run-config", launch.run_config});
+  }
   if (!launch.config.config_path.empty())
     args.insert(args.end(), {"--config", launch.config.config_path});
   for (const auto& s : launch.config.overrides) args.insert(args.end(), {"--set", s});

@@ -18,7 +18,9 @@ namespace swarmrl::cli {
 struct UavLaunch {
   ConfigOptions config;
   std::string mission;
-  std::string checkpoint;
+  std::string checkpoint;  // or
+  std::string follow;      // a training run whose weights the UAVs fly
+  std::string run_config;  // with follow: that run's config file (empty: config's)
   std::uint64_t seed = 0;
   bool deterministic = false;
   TransportFlagValues transport;

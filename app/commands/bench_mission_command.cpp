@@ -98,13 +98,8 @@ void bench_swarm(const MissionBenchOptions& o, int num_uavs, const std::atomic<b
 
   process::MissionSettings settings;
   settings.mission = mission;
-  settings.transport = process::transport_options(config, mission, o.transport.flags());
-  settings.transport.participant_name = "swarmrl bench mission";
-  if (!settings.transport.security_dir.empty()) {
-    throw std::invalid_argument(
-        "fielded missions are not secured yet: run `swarmrl bench mission` without --security / "
-        "SWARMRL_SECURITY_DIR / transport.security_dir");
-  }
+  RunOptions run{.config = o.config, .run = mission, .transport = o.transport};
+  settings.transport = run_transport(config, run, "swarmrl bench mission", "mission");
   settings.episodes = o.episodes;
   settings.record_step_latency = true;
   // Between processes of one host Fast DDS takes its shared-memory transport
@@ -118,6 +113,9 @@ void bench_swarm(const MissionBenchOptions& o, int num_uavs, const std::atomic<b
   launch_uavs({.config = per_size,
                .mission = mission,
                .checkpoint = checkpoint,
+               .follow = {},
+               .run_config = {},
+               .seed = 0,
                .deterministic = true,
                .transport = o.transport},
               num_uavs, uavs);

@@ -151,11 +151,12 @@ bool wait_ack(transport::Reader<transport::Control>& acks, std::uint64_t seq, st
 // and the participant (one Transport) go.
 template <class Msg>
 struct BenchEnd {
-  using MakeWriter = std::unique_ptr<transport::Writer<Msg>> (transport::Transport::*)();
+  using MakeWriter =
+      std::unique_ptr<transport::Writer<Msg>> (transport::Transport::*)(const std::string&);
 
   BenchEnd(const BenchOptions& o, const std::string& mode, MakeWriter make_writer)
       : participant(transport::make_transport(bench_transport(o))),
-        writer(((*participant).*make_writer)()),
+        writer(((*participant).*make_writer)({})),  // the run's partition
         acks(participant->make_control_reader()),
         child(o, mode) {
     if (!writer->wait_for_matched(1, 20s) || !acks->wait_for_matched(1, 20s)) {

@@ -26,6 +26,8 @@ struct MissionOptions {
   EpisodeOptions episodes;
   std::string mission = "mission";
   std::string checkpoint;
+  std::string follow;
+  std::string run_config;
   bool launch = false;
   std::string uav_vendor;
   int kill_uav = -1;
@@ -39,6 +41,8 @@ UavLaunch uav_launch(const MissionOptions& o) {
   UavLaunch launch{.config = o.episodes.config,
                    .mission = o.mission,
                    .checkpoint = o.checkpoint,
+                   .follow = o.follow,
+                   .run_config = o.run_config,
                    .seed = o.episodes.seed,
                    .deterministic = o.episodes.deterministic,
                    .transport = o.transport};
@@ -50,8 +54,12 @@ int run_mission_command(const MissionOptions& o) {
   process::StopSignals signals;  // before any child or DDS thread exists
   const pb::Config config = resolve_config(o.episodes.config);
   const int num_uavs = config.env().num_uavs();
-  if (o.launch && o.checkpoint.empty())
-    throw std::invalid_argument("--launch needs --checkpoint PATH for the UAVs");
+  if (o.launch && o.checkpoint.empty() && o.follow.empty()) {
+    throw std::invalid_argument(
+        "--launch needs the UAVs' policy: --checkpoint PATH or --follow RUN");
+  }
+  if (!o.launch && !(o.checkpoint.empty() && o.follow.empty()))
+    throw std::invalid_argument("--checkpoint and --follow are for the UAVs --launch starts");
   if (o.kill_uav >= 0) {
     if (!o.launch)
       throw std::invalid_argument("--kill-uav needs --launch (the mission kills a UAV it started)");
@@ -61,18 +69,14 @@ int run_mission_command(const MissionOptions& o) {
     }
     if (o.kill_at_step < 1) throw std::invalid_argument("--kill-uav needs --at-step T (T >= 1)");
   }
-  std::optional<EpisodeLogFile> log;
-  if (!o.episodes.log.empty()) log.emplace(o.episodes.log, o.episodes.log_obs);
-
   process::MissionSettings settings;
   settings.mission = o.mission;
-  settings.transport = process::transport_options(config, o.mission, o.transport.flags());
-  settings.transport.participant_name = "swarmrl mission " + o.mission;
-  if (!settings.transport.security_dir.empty()) {
-    throw std::invalid_argument(
-        "fielded missions are not secured yet (DDS-Security has no mission or uav role): run "
-        "`swarmrl mission` without --security / SWARMRL_SECURITY_DIR / transport.security_dir");
-  }
+  RunOptions run{.config = o.episodes.config, .run = o.mission, .transport = o.transport};
+  // With DDS-Security: identity `mission` (checked before the log is opened);
+  // the launched UAVs get --security too.
+  settings.transport = run_transport(config, run, "swarmrl mission", "mission");
+  std::optional<EpisodeLogFile> log;
+  if (!o.episodes.log.empty()) log.emplace(o.episodes.log, o.episodes.log_obs);
   settings.episodes = o.episodes.episodes;
   settings.seed = o.episodes.seed;
   if (log) settings.sinks.push_back(&log->writer());
@@ -114,8 +118,17 @@ Command add_mission_command(CLI::App& parent) {
                       "Episode log to write (JSON Lines; - for stdout), as `swarmrl rollout --log`",
                       /*with_policy=*/false);
   app.add_option("--mission", o->mission, "Mission name: the DDS partition")->capture_default_str();
-  app.add_option("--checkpoint", o->checkpoint, "Checkpoint the launched UAVs fly")
-      ->check(CLI::ExistingFile);
+  auto* checkpoint =
+      app.add_option("--checkpoint", o->checkpoint, "Checkpoint the launched UAVs fly")
+          ->check(CLI::ExistingFile);
+  auto* follow = app.add_option(
+      "--follow", o->follow,
+      "Instead of --checkpoint: the launched UAVs fly the newest weights of training run RUN");
+  checkpoint->excludes(follow);
+  app.add_option("--run-config", o->run_config,
+                 "With --follow: the config RUN trains with (default: --config)")
+      ->check(CLI::ExistingFile)
+      ->needs(follow);
   app.add_flag("--launch", o->launch,
                "Start one `swarmrl uav` process per UAV (else wait for UAVs started elsewhere)");
   app.add_option("--uav-transport", o->uav_vendor,

@@ -48,12 +48,18 @@ Command add_security_command(CLI::App& parent) {
   auto init = std::make_shared<InitArgs>();
   CLI::App* init_app = app.add_subcommand(
       "init",
-      "Make (or complete) a swarm's security directory: CAs, learner, monitor, actor-0..N-1");
+      "Make (or complete) a swarm's security directory: CAs, learner, monitor, actor-0..N-1, "
+      "mission, uav-0..N-1");
   init_app->add_option("--dir", init->options.dir, "Security directory (created if missing)")
       ->required();
   init_app->add_option("--actors", init->options.actors, "Actor identities actor-0 .. actor-(N-1)")
       ->capture_default_str()
       ->check(CLI::Range(0, 100000));
+  init_app
+      ->add_option("--uavs", init->options.uavs,
+                   "Fielded missions: identities mission and uav-0 .. uav-(N-1) (0: none)")
+      ->capture_default_str()
+      ->check(CLI::Range(0, 64));
   init_app
       ->add_option("--run", init->options.partition,
                    "Runs (DDS partitions) the permissions allow; a pattern, * for any")
@@ -66,8 +72,8 @@ Command add_security_command(CLI::App& parent) {
       ->check(CLI::IsMember({"data", "full"}));
   init_app->add_option(
       "--hosts", init->options.hosts,
-      "H1,H2,...: learner and monitor on H1, actor-K on the hosts after it "
-      "round-robin; one bundle per host in DIR/hosts/<H>/ (its identities' keys only)");
+      "H1,H2,...: learner, monitor and mission on H1, actor-K and uav-K on the hosts "
+      "after it round-robin; one bundle per host in DIR/hosts/<H>/ (its identities' keys only)");
   init_app
       ->add_option("--days", init->options.valid_days,
                    "Validity of the certificates and permissions")

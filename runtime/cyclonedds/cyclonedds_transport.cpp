@@ -71,14 +71,27 @@ CycloneTransport::CycloneTransport(const transport::TransportOptions& options)
           (secure ? " with DDS-Security identity '" + options_.security_identity + "' of " +
                         options_.security_dir
                   : std::string())));
-  Qos partition;
-  partition_qos(options_.partition, partition);
-  publisher_ =
-      Entity(check_entity(dds_create_publisher(participant_.get(), partition.get(), nullptr),
-                          "creating the publisher of partition '" + options_.partition + "'"));
-  subscriber_ =
-      Entity(check_entity(dds_create_subscriber(participant_.get(), partition.get(), nullptr),
-                          "creating the subscriber of partition '" + options_.partition + "'"));
+  group(transport::Endpoint::writer, options_.partition);  // a bad partition fails here
+  group(transport::Endpoint::reader, options_.partition);
+}
+
+dds_entity_t CycloneTransport::group(transport::Endpoint side, const std::string& partition) {
+  const bool writer = side == transport::Endpoint::writer;
+  const std::string& name = partition.empty() ? options_.partition : partition;
+  std::lock_guard lock(mutex_);
+  auto& groups = writer ? publishers_ : subscribers_;
+  auto it = groups.find(name);
+  if (it != groups.end()) return it->second.get();
+  Qos qos;
+  partition_qos(name, qos);
+  Entity created(
+      check_entity(writer ? dds_create_publisher(participant_.get(), qos.get(), nullptr)
+                          : dds_create_subscriber(participant_.get(), qos.get(), nullptr),
+                   std::string(writer ? "creating the publisher" : "creating the subscriber") +
+                       " of partition '" + name + "'"));
+  const dds_entity_t handle = created.get();
+  groups.emplace(name, std::move(created));
+  return handle;
 }
 
 dds_entity_t CycloneTransport::topic(TopicKind kind, const dds_topic_descriptor_t* descriptor) {
@@ -95,13 +108,15 @@ dds_entity_t CycloneTransport::topic(TopicKind kind, const dds_topic_descriptor_
 }
 
 Entity CycloneTransport::make_endpoint(transport::Endpoint side, TopicKind kind,
-                                       const dds_topic_descriptor_t* descriptor) {
+                                       const dds_topic_descriptor_t* descriptor,
+                                       const std::string& partition) {
   const bool writer = side == transport::Endpoint::writer;
   Qos qos;
   (writer ? writer_qos : reader_qos)(kind, options_, qos);
   const dds_entity_t t = topic(kind, descriptor);
-  const dds_entity_t created = writer ? dds_create_writer(publisher_.get(), t, qos.get(), nullptr)
-                                      : dds_create_reader(subscriber_.get(), t, qos.get(), nullptr);
+  const dds_entity_t in = group(side, partition);
+  const dds_entity_t created = writer ? dds_create_writer(in, t, qos.get(), nullptr)
+                                      : dds_create_reader(in, t, qos.get(), nullptr);
   return Entity(check_entity(
       created, std::string(writer ? "creating a writer of " : "creating a reader of ") +
                    transport::topic_name(kind)));

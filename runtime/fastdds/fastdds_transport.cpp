@@ -68,10 +68,10 @@ struct TrackerHolder {
 template <class Msg, class Base>
 class LivelinessReader final : private TrackerHolder, public FastddsReader<Msg, Base> {
  public:
-  LivelinessReader(std::shared_ptr<Participant> participant, dds::Topic* topic,
-                   const dds::DataReaderQos& qos)
+  LivelinessReader(std::shared_ptr<Participant> participant, const std::string& partition,
+                   dds::Topic* topic, const dds::DataReaderQos& qos)
       : TrackerHolder(),
-        FastddsReader<Msg, Base>(std::move(participant), topic, qos, tracker.get(),
+        FastddsReader<Msg, Base>(std::move(participant), partition, topic, qos, tracker.get(),
                                  dds::StatusMask::liveliness_changed()
                                      << dds::StatusMask::subscription_matched()) {}
   std::vector<std::int32_t> take_lost() override { return tracker->take_lost(); }
@@ -91,19 +91,22 @@ class FastddsTransport final : public transport::TypedTransport<FastddsTransport
   const transport::TransportOptions& options() const override { return options_; }
 
   template <class Msg>
-  std::unique_ptr<transport::Writer<Msg>> writer() {
-    return std::make_unique<FastddsWriter<Msg>>(participant_, topic_of<Msg>(*participant_),
+  std::unique_ptr<transport::Writer<Msg>> writer(const std::string& partition) {
+    return std::make_unique<FastddsWriter<Msg>>(participant_, partition,
+                                                topic_of<Msg>(*participant_),
                                                 writer_qos(transport::kTopicOf<Msg>, options_));
   }
   template <class Msg>
-  std::unique_ptr<transport::Reader<Msg>> reader() {
-    return std::make_unique<FastddsReader<Msg>>(participant_, topic_of<Msg>(*participant_),
+  std::unique_ptr<transport::Reader<Msg>> reader(const std::string& partition) {
+    return std::make_unique<FastddsReader<Msg>>(participant_, partition,
+                                                topic_of<Msg>(*participant_),
                                                 reader_qos(transport::kTopicOf<Msg>, options_));
   }
   template <class Msg, class Base>
-  std::unique_ptr<Base> liveliness_reader() {
+  std::unique_ptr<Base> liveliness_reader(const std::string& partition) {
     return std::make_unique<LivelinessReader<Msg, Base>>(
-        participant_, topic_of<Msg>(*participant_), reader_qos(transport::kTopicOf<Msg>, options_));
+        participant_, partition, topic_of<Msg>(*participant_),
+        reader_qos(transport::kTopicOf<Msg>, options_));
   }
 
  private:

@@ -183,7 +183,8 @@ dds::DomainParticipantQos participant_qos(const transport::TransportOptions& opt
 }
 
 Participant::Participant(const transport::TransportOptions& options)
-    : security_identity_(options.security_dir.empty() ? std::string() : options.security_identity) {
+    : security_identity_(options.security_dir.empty() ? std::string() : options.security_identity),
+      run_partition_(options.partition) {
   auto* factory = dds::DomainParticipantFactory::get_instance();
   const dds::DomainParticipantQos qos = participant_qos(options);  // checks the identity first
   log_route_.emplace(log_sink(),
@@ -197,18 +198,46 @@ Participant::Participant(const transport::TransportOptions& options)
                               : " with DDS-Security identity '" + options.security_identity +
                                     "' of " + options.security_dir));
   }
-  dds::PublisherQos pub_qos = dds::PUBLISHER_QOS_DEFAULT;
-  pub_qos.partition().push_back(options.partition.c_str());
-  dds::SubscriberQos sub_qos = dds::SUBSCRIBER_QOS_DEFAULT;
-  sub_qos.partition().push_back(options.partition.c_str());
-  publisher_ = participant_->create_publisher(pub_qos);
-  subscriber_ = participant_->create_subscriber(sub_qos);
-  if (publisher_ == nullptr || subscriber_ == nullptr) {
+  try {
+    publisher(run_partition_);  // a bad partition fails here, not at the first endpoint
+    subscriber(run_partition_);
+  } catch (const TransportError&) {
     participant_->delete_contained_entities();
     factory->delete_participant(participant_);
-    throw TransportError("fastdds: cannot create publisher/subscriber for partition '" +
-                         options.partition + "'");
+    throw;
   }
+}
+
+// The publisher or subscriber of partition `name` in `groups`, created with
+// `qos` (the default of its kind) on first use.
+template <class Group, class Qos, class Create>
+Group* Participant::group(std::map<std::string, Group*>& groups, const std::string& partition,
+                          Qos qos, Create create, const char* kind) {
+  const std::string& name = partition.empty() ? run_partition_ : partition;
+  std::lock_guard lock(mutex_);
+  auto it = groups.find(name);
+  if (it != groups.end()) return it->second;
+  qos.partition().push_back(name.c_str());
+  Group* created = create(qos);
+  if (created == nullptr)
+    throw TransportError(std::string("fastdds: cannot create a ") + kind + " for partition '" +
+                         name + "'");
+  groups.emplace(name, created);
+  return created;
+}
+
+dds::Publisher* Participant::publisher(const std::string& partition) {
+  return group(
+      publishers_, partition, dds::PUBLISHER_QOS_DEFAULT,
+      [this](const dds::PublisherQos& q) { return participant_->create_publisher(q); },
+      "publisher");
+}
+
+dds::Subscriber* Participant::subscriber(const std::string& partition) {
+  return group(
+      subscribers_, partition, dds::SUBSCRIBER_QOS_DEFAULT,
+      [this](const dds::SubscriberQos& q) { return participant_->create_subscriber(q); },
+      "subscriber");
 }
 
 Participant::~Participant() {

@@ -6,6 +6,7 @@ add_library(swarmrl_process_core STATIC
   distributed_train.cpp
   fragment_codec.cpp
   learner_follower.cpp
+  weights_subscription.cpp
   mission_codec.cpp
   monitor_view.cpp
   random_id.cpp

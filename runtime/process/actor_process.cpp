@@ -17,6 +17,7 @@
 #include "runtime/process/learner_follower.h"
 #include "runtime/process/shutdown_watchdog.h"
 #include "runtime/process/stop_rule.h"
+#include "runtime/process/weights_subscription.h"
 
 namespace swarmrl::process {
 
@@ -60,7 +61,6 @@ int run_actor(const pb::Config& resolved, const ActorSettings& settings,
 
   ShutdownWatchdog watchdog;  // outlives the transport objects below
   auto transport = transport::make_transport(settings.transport);
-  auto weights = transport->make_weights_reader();
   auto control = transport->make_control_reader();
   auto status_writer = transport->make_actor_status_writer();
   auto fragments = transport->make_trajectory_writer();
@@ -76,13 +76,9 @@ int run_actor(const pb::Config& resolved, const ActorSettings& settings,
   auto last_status = Clock::now() - 10s;
   auto rate_start = Clock::now();
   std::uint64_t rate_steps = 0;
-  std::uint64_t latest_seen = 0;
-  // A learner is gone once its participant's lease (twice the liveliness lease) has run out.
-  LearnerFollower follower(
-      identity, num_params,
-      std::chrono::duration_cast<Clock::duration>(
-          std::chrono::duration<double>(2.0 * settings.transport.liveliness_lease_s)));
-  std::uint64_t logged_other_learner = 0;
+  WeightsSubscription weights(*transport, identity, num_params,
+                              "swarmrl actor " + std::to_string(settings.actor_id));
+  const LearnerFollower& follower = weights.follower();
 
   const auto publish_status = [&](bool force) {
     if (!force && Clock::now() - last_status < 1s) return;
@@ -94,6 +90,7 @@ int run_actor(const pb::Config& resolved, const ActorSettings& settings,
     }
     status.policy_version =
         static_cast<std::uint64_t>(std::max<std::int64_t>(0, worker.policy_version()));
+    const std::uint64_t latest_seen = weights.latest_seen();
     status.policy_lag =
         static_cast<std::int32_t>(latest_seen - std::min(latest_seen, status.policy_version));
     status.learner_id = follower.followed();
@@ -104,56 +101,6 @@ int run_actor(const pb::Config& resolved, const ActorSettings& settings,
   };
   StopRule should_stop(*control, identity.run_id, stop,
                        [&follower] { return follower.followed(); });
-  // The newest valid weights sample, if one arrived within `timeout`.
-  const auto poll_weights =
-      [&](std::chrono::milliseconds timeout) -> std::optional<transport::PolicyWeights> {
-    std::optional<transport::PolicyWeights> newest;
-    transport::PolicyWeights w;
-    auto wait = timeout;
-    while (weights->take(w, wait)) {
-      wait = 0ms;
-      const std::uint64_t sender = w.learner_id;
-      const std::uint64_t was_following = follower.followed();
-      const WeightsVerdict verdict = follower.offer(w, weights->matched(), Clock::now());
-      if (verdict == WeightsVerdict::use) {
-        if (was_following != 0 && was_following != sender) {
-          std::fprintf(stderr,
-                       "swarmrl actor %d: learner %016llx is gone; following learner %016llx\n",
-                       settings.actor_id, static_cast<unsigned long long>(was_following),
-                       static_cast<unsigned long long>(sender));
-        }
-        latest_seen = std::max(latest_seen, w.policy_version);
-        newest = std::move(w);
-      } else if (verdict == WeightsVerdict::other_learner) {
-        if (sender != logged_other_learner) {
-          std::fprintf(
-              stderr,
-              "swarmrl actor %d: a second learner of run '%s' (id %016llx) publishes weights; "
-              "following learner %016llx, which is still alive\n",
-              settings.actor_id, identity.run_id.c_str(), static_cast<unsigned long long>(sender),
-              static_cast<unsigned long long>(follower.followed()));
-          logged_other_learner = sender;
-        }
-      } else {
-        std::fprintf(stderr,
-                     "swarmrl actor %d: dropped weights (run '%s', %zu params, version %llu: %s)\n",
-                     settings.actor_id, w.run_id.c_str(), w.params.size(),
-                     static_cast<unsigned long long>(w.policy_version), verdict_name(verdict));
-      }
-    }
-    if (!newest) {
-      const std::uint64_t was_following = follower.followed();
-      newest = follower.take_over(weights->matched(), Clock::now());
-      if (newest) {
-        std::fprintf(stderr,
-                     "swarmrl actor %d: learner %016llx is gone; following learner %016llx\n",
-                     settings.actor_id, static_cast<unsigned long long>(was_following),
-                     static_cast<unsigned long long>(newest->learner_id));
-        latest_seen = std::max(latest_seen, newest->policy_version);
-      }
-    }
-    return newest;
-  };
 
   publish_status(true);
   learner::TrajectoryFragment fragment;
@@ -161,7 +108,7 @@ int run_actor(const pb::Config& resolved, const ActorSettings& settings,
   int remaining = 0;  // sync: fragments left in the current work order
   while (!should_stop()) {
     publish_status(false);
-    auto fresh = poll_weights(have_weights && (!sync || remaining > 0) ? 0ms : 100ms);
+    auto fresh = weights.poll(have_weights && (!sync || remaining > 0) ? 0ms : 100ms);
     if (fresh) {
       worker.set_weights(fresh->params, static_cast<std::int64_t>(fresh->policy_version));
       have_weights = true;
@@ -186,7 +133,7 @@ int run_actor(const pb::Config& resolved, const ActorSettings& settings,
       if (sent) break;
       publish_status(false);
       if (sync) {
-        auto newer = poll_weights(0ms);
+        auto newer = weights.poll(0ms);
         if (newer) {
           worker.set_weights(newer->params, static_cast<std::int64_t>(newer->policy_version));
           remaining = quota + 1;  // this fragment is abandoned below
@@ -199,13 +146,7 @@ int run_actor(const pb::Config& resolved, const ActorSettings& settings,
   watchdog.arm(10s, 0, "actor");  // never hang while leaving
   status.state = transport::ActorState::stopping;
   publish_status(true);
-  if (follower.dropped() || follower.other_learner()) {
-    std::fprintf(stderr,
-                 "swarmrl actor %d: dropped %llu invalid weights samples, ignored %llu of a second "
-                 "learner\n",
-                 settings.actor_id, static_cast<unsigned long long>(follower.dropped()),
-                 static_cast<unsigned long long>(follower.other_learner()));
-  }
+  weights.report_drops();
   return 0;
 }
 

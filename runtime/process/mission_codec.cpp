@@ -32,17 +32,19 @@ void get_field(const transport::MissionState& in, env::FieldState& out) {
 #undef SWARMRL_FIELD_ARRAYS
 
 const char* command_verdict_name(CommandVerdict verdict) {
-  constexpr std::array<const char*, 5> kNames{"accepted", "foreign", "stale", "unknown_uav",
-                                              "bad_action"};
+  constexpr std::array<const char*, 6> kNames{"accepted",    "foreign",    "stale",
+                                              "unknown_uav", "bad_action", "other_uav"};
   return transport::name_in(kNames, verdict, "bad_action");
 }
 
-CommandVerdict judge_command(const transport::UavCommand& c, const CommandContext& context) {
+CommandVerdict judge_command(const transport::UavCommand& c, const CommandContext& context,
+                             int from_uav) {
   if (c.run_id != context.run_id || c.config_hash != context.config_hash ||
       c.mission_id != context.mission_id) {
     return CommandVerdict::foreign;
   }
   if (c.uav_id < 0 || c.uav_id >= context.num_uavs) return CommandVerdict::unknown_uav;
+  if (c.uav_id != from_uav) return CommandVerdict::other_uav;
   if (c.episode != context.episode || c.step != context.step) return CommandVerdict::stale;
   if (c.action < 0 || c.action >= env::kNumActions) return CommandVerdict::bad_action;
   return CommandVerdict::accepted;

@@ -33,9 +33,12 @@ enum class CommandVerdict {
   stale,        // another episode or step (one that has passed, or not yet come)
   unknown_uav,  // uav_id outside 0..num_uavs-1
   bad_action,   // not 0..3
+  other_uav,    // names another UAV than the one whose partition it came in
 };
 const char* command_verdict_name(CommandVerdict verdict);
 
-CommandVerdict judge_command(const transport::UavCommand& command, const CommandContext& context);
+// `from_uav`: the UAV whose partition (transport::uav_partition) it came in.
+CommandVerdict judge_command(const transport::UavCommand& command, const CommandContext& context,
+                             int from_uav);
 
 }  // namespace swarmrl::process

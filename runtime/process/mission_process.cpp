@@ -4,6 +4,7 @@
 #include <chrono>
 #include <cstdio>
 #include <string>
+#include <thread>
 
 #include "env/coverage_env.h"
 #include "idl/config_io.h"
@@ -35,9 +36,14 @@ class Mission {
         lost_after_(config.mission().lost_after_missed()),
         join_timeout_(std::chrono::duration<double>(config.mission().join_timeout_s())),
         transport_(transport::make_transport(settings.transport)),
-        state_writer_(transport_->make_mission_state_writer()),
-        commands_(transport_->make_uav_command_reader()),
-        health_(transport_->make_uav_health_reader()) {
+        state_writer_(transport_->make_mission_state_writer()) {
+    // One reader per UAV, in that UAV's own partition: with DDS-Security only
+    // uav-I may write there, so what reader I takes comes from UAV I.
+    for (int i = 0; i < scenario_.num_uavs; ++i) {
+      const std::string partition = transport::uav_partition(settings.mission, i);
+      commands_.push_back(transport_->make_uav_command_reader(partition));
+      health_.push_back(transport_->make_uav_health_reader(partition));
+    }
     context_.run_id = settings.mission;
     context_.config_hash = config::config_hash(config);
     context_.mission_id = random_process_id();
@@ -72,7 +78,7 @@ class Mission {
     const auto deadline = Clock::now() + join_timeout_;
     std::vector<std::uint8_t> seen(n, 0);
     int joined = 0;
-    while (joined < n || state_writer_->matched() < n || commands_->matched() < n) {
+    while (joined < n || state_writer_->matched() < n || !every_command_reader_matched()) {
       if (stop_.load()) return false;
       if (Clock::now() >= deadline) {
         std::string missing;
@@ -87,19 +93,29 @@ class Mission {
         return false;
       }
       transport::UavHealth health;
-      while (health_->take(health, 20ms)) {
-        if (!valid_health(health)) continue;
-        if (!seen[health.uav_id]) ++joined;
-        seen[health.uav_id] = 1;
-        joined_pid_[health.uav_id] = health.pid;
+      for (int i = 0; i < n; ++i) {
+        while (health_[i]->take(health, 0ms)) {
+          if (!valid_health(i, health)) continue;
+          if (!seen[i]) ++joined;
+          seen[i] = 1;
+          joined_pid_[i] = health.pid;
+        }
       }
+      std::this_thread::sleep_for(20ms);
     }
     return true;
   }
 
-  bool valid_health(const transport::UavHealth& h) const {
-    return h.run_id == context_.run_id && h.config_hash == context_.config_hash && h.uav_id >= 0 &&
-           h.uav_id < scenario_.num_uavs;
+  bool every_command_reader_matched() const {
+    for (const auto& reader : commands_) {
+      if (reader->matched() < 1) return false;
+    }
+    return true;
+  }
+
+  // Health from UAV i's partition that speaks for UAV i of this mission.
+  bool valid_health(int i, const transport::UavHealth& h) const {
+    return h.run_id == context_.run_id && h.config_hash == context_.config_hash && h.uav_id == i;
   }
 
   void fly_episode(int k) {
@@ -153,17 +169,19 @@ class Mission {
         }
         break;
       }
-      if (commands_->take(command, 5ms)) accept(command);
-      while (health_->take(health, 0ms)) {
-        if (!valid_health(health)) continue;
-        if (lost_[health.uav_id]) {
-          refuse_returning(health);
-        } else if (health.state == transport::UavState::stopping) {
-          lose(health.uav_id, "stopped");
+      take_commands();
+      for (int i = 0; i < n; ++i) {
+        while (health_[i]->take(health, 0ms)) {
+          if (!valid_health(i, health)) continue;
+          if (lost_[i]) {
+            refuse_returning(health);
+          } else if (health.state == transport::UavState::stopping) {
+            lose(i, "stopped");
+          }
         }
-      }
-      for (const int id : health_->take_lost()) {
-        if (id >= 0 && id < n) lose(id, "its health lost liveliness (process or link gone)");
+        for (const int id : health_[i]->take_lost()) {
+          if (id == i) lose(i, "its health lost liveliness (process or link gone)");
+        }
       }
       if (Clock::now() < deadline) continue;
       in_time = false;
@@ -179,8 +197,27 @@ class Mission {
     }
   }
 
-  void accept(const transport::UavCommand& command) {
-    const CommandVerdict verdict = judge_command(command, context_);
+  // What has come from the UAVs still waited on; when nothing has, waits (a
+  // few ms) on the first of them: the step needs every one anyway.
+  void take_commands() {
+    transport::UavCommand command;
+    int first_waiting = -1;
+    bool took = false;
+    for (int i = 0; i < scenario_.num_uavs; ++i) {
+      if (!waiting_on(i)) continue;
+      if (first_waiting < 0) first_waiting = i;
+      while (waiting_on(i) && commands_[i]->take(command, 0ms)) {
+        accept(i, command);
+        took = true;
+      }
+    }
+    if (!took && first_waiting >= 0 && commands_[first_waiting]->take(command, 5ms))
+      accept(first_waiting, command);
+  }
+
+  // A command taken from UAV `from`'s partition.
+  void accept(int from, const transport::UavCommand& command) {
+    const CommandVerdict verdict = judge_command(command, context_, from);
     if (verdict != CommandVerdict::accepted) {
       // A repeated answer to a republished state is stale, not an error.
       if (!(verdict == CommandVerdict::stale && command.episode == context_.episode &&
@@ -243,13 +280,16 @@ class Mission {
     auto republish = Clock::now();
     publish(transport::MissionPhase::finished);
     while (Clock::now() < deadline) {
-      while (health_->take(health, 20ms)) {
-        if (valid_health(health) && health.state == transport::UavState::stopping)
-          stopped_[health.uav_id] = 1;
+      for (int i = 0; i < n; ++i) {
+        while (health_[i]->take(health, 0ms)) {
+          if (valid_health(i, health) && health.state == transport::UavState::stopping)
+            stopped_[i] = 1;
+        }
+        for (const int id : health_[i]->take_lost()) {
+          if (id == i) stopped_[i] = 1;
+        }
       }
-      for (const int id : health_->take_lost()) {
-        if (id >= 0 && id < n) stopped_[id] = 1;
-      }
+      std::this_thread::sleep_for(20ms);
       int open = 0;
       for (int i = 0; i < n; ++i) open += !stopped_[i] && !lost_[i];
       if (open == 0 || state_writer_->matched() == 0) break;
@@ -281,8 +321,8 @@ class Mission {
   // Entities after the transport: destroyed before it.
   std::unique_ptr<transport::Transport> transport_;
   std::unique_ptr<transport::Writer<transport::MissionState>> state_writer_;
-  std::unique_ptr<transport::Reader<transport::UavCommand>> commands_;
-  std::unique_ptr<transport::UavHealthReader> health_;
+  std::vector<std::unique_ptr<transport::Reader<transport::UavCommand>>> commands_;  // per UAV
+  std::vector<std::unique_ptr<transport::UavHealthReader>> health_;                  // per UAV
 };
 
 }  // namespace

@@ -12,7 +12,9 @@
 #include "actor/checkpoint_policy.h"
 #include "env/coverage_env.h"
 #include "idl/config_io.h"
+#include "learner/checkpoint.h"
 #include "runtime/process/mission_codec.h"
+#include "runtime/process/weights_subscription.h"
 
 namespace swarmrl::process {
 
@@ -36,21 +38,36 @@ std::chrono::milliseconds silence_limit(const pb::Config& config,
   return std::min(by_deadlines, by_lease);
 }
 
+// The UAV's copy of the policy: its checkpoint, or an untrained model of the
+// followed run's config until the run's weights arrive.
+actor::CheckpointPolicy make_policy(const pb::Config& config, const UavSettings& settings,
+                                    const env::Scenario& scenario) {
+  const std::uint64_t seed =
+      env::derive_seed(settings.seed, static_cast<std::uint64_t>(settings.uav_id));
+  if (settings.follow_run.empty())
+    return actor::CheckpointPolicy(settings.checkpoint, scenario, settings.deterministic, seed);
+  return actor::CheckpointPolicy(
+      learner::untrained_checkpoint(settings.run_config.value_or(config), 1), scenario,
+      settings.deterministic, seed);
+}
+
 class Uav {
  public:
   Uav(const pb::Config& config, const UavSettings& settings)
       : settings_(settings),
         scenario_(env::Scenario::from_config(config.env())),
         env_(scenario_),
-        policy_(settings.checkpoint, scenario_, settings.deterministic,
-                env::derive_seed(settings.seed, static_cast<std::uint64_t>(settings.uav_id))),
+        policy_(make_policy(config, settings, scenario_)),
         obs_(static_cast<std::size_t>(scenario_.num_uavs) * scenario_.obs_size(), 0.0f),
         config_hash_(config::config_hash(config)),
         silence_limit_(silence_limit(config, settings.transport)),
         transport_(transport::make_transport(settings.transport)),
         states_(transport_->make_mission_state_reader()),
-        commands_(transport_->make_uav_command_writer()),
-        health_writer_(transport_->make_uav_health_writer()) {
+        // Its own partition: the only one DDS-Security lets uav-I write to.
+        commands_(transport_->make_uav_command_writer(
+            transport::uav_partition(settings.mission, settings.uav_id))),
+        health_writer_(transport_->make_uav_health_writer(
+            transport::uav_partition(settings.mission, settings.uav_id))) {
     if (settings.uav_id < 0 || settings.uav_id >= scenario_.num_uavs) {
       throw std::invalid_argument("--id " + std::to_string(settings.uav_id) +
                                   ": this mission has UAVs 0.." +
@@ -62,14 +79,22 @@ class Uav {
     health_.policy_version = command_.policy_version =
         static_cast<std::uint64_t>(policy_.checkpoint().policy_version());
     health_.pid = static_cast<std::int32_t>(::getpid());
+    if (!settings.follow_run.empty()) {
+      const pb::Config run = settings.run_config.value_or(config);
+      weights_ = std::make_unique<WeightsSubscription>(
+          *transport_, RunIdentity{settings.follow_run, config::config_hash(run)},
+          policy_.num_params(), "swarmrl uav " + std::to_string(settings.uav_id));
+    }
   }
 
   int run(const std::atomic<bool>& stop) {
+    if (weights_ && !wait_for_weights(stop)) return 130;
     send_health(transport::UavState::starting, -1);
     transport::MissionState state;
     bool heard = false;  // armed by the first state: before it the mission may wait for joins
     auto last_state = Clock::now();
     while (!stop.load()) {
+      if (weights_) adopt_newer_weights(weights_->poll(0ms));
       if (!states_->take(state, 100ms)) {
         if (heard && Clock::now() - last_state > silence_limit_) {
           std::fprintf(stderr,
@@ -112,6 +137,37 @@ class Uav {
   }
 
  private:
+  // A following UAV joins the mission once it has a policy to fly.
+  bool wait_for_weights(const std::atomic<bool>& stop) {
+    const auto start = Clock::now();
+    bool said = false;
+    while (!stop.load()) {
+      if (auto w = weights_->poll(100ms)) {
+        adopt_newer_weights(std::move(w));
+        return true;
+      }
+      if (!said && Clock::now() - start > 3s) {
+        std::fprintf(stderr, "swarmrl uav %d: waiting for the weights of training run '%s'\n",
+                     settings_.uav_id, settings_.follow_run.c_str());
+        said = true;
+      }
+    }
+    return false;
+  }
+
+  void adopt_newer_weights(std::optional<transport::PolicyWeights> w) {
+    if (!w) return;
+    policy_.set_weights(w->params, static_cast<std::int64_t>(w->policy_version));
+    health_.policy_version = command_.policy_version = w->policy_version;
+    sent_health_ = false;  // the new version goes out with the next health
+    if (Clock::now() - last_weights_line_ > 5s) {
+      std::fprintf(stderr, "swarmrl uav %d: flying policy version %llu of training run '%s'\n",
+                   settings_.uav_id, static_cast<unsigned long long>(w->policy_version),
+                   settings_.follow_run.c_str());
+      last_weights_line_ = Clock::now();
+    }
+  }
+
   // The state can reach a new UAV before the mission's health reader has
   // matched it (health is VOLATILE): so that the mission hears who it
   // refused, the last health waits for that reader, and the process lingers
@@ -179,6 +235,8 @@ class Uav {
   std::unique_ptr<transport::Reader<transport::MissionState>> states_;
   std::unique_ptr<transport::Writer<transport::UavCommand>> commands_;
   std::unique_ptr<transport::Writer<transport::UavHealth>> health_writer_;
+  std::unique_ptr<WeightsSubscription> weights_;  // following a training run
+  Clock::time_point last_weights_line_{};
 };
 
 }  // namespace

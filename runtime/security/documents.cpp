@@ -32,43 +32,62 @@ struct TopicRule {
   const char* topic;
   const char* metadata_protection;
 };
+// The mission's state (where the vehicles are) is encrypted like the model;
+// a command or a health sample is small and only uav-K may write it.
 constexpr TopicRule kTopicRules[] = {
     {transport::kWeightsTopic, "ENCRYPT"},  {transport::kTrajectoriesTopic, "ENCRYPT"},
     {transport::kActorStatusTopic, "NONE"}, {transport::kProgressTopic, "NONE"},
-    {transport::kControlTopic, "NONE"},
+    {transport::kControlTopic, "NONE"},     {transport::kMissionStateTopic, "ENCRYPT"},
+    {transport::kUavCommandTopic, "NONE"},  {transport::kUavHealthTopic, "NONE"},
 };
 
-struct RoleTopics {
-  std::vector<const char*> publish;
-  std::vector<const char*> subscribe;
+// One allow rule's publish or subscribe element: its topics in the
+// partitions <runs><suffix> for each suffix ("": the swarm's runs themselves).
+struct TopicGrant {
+  const char* element;  // "publish" | "subscribe"
+  std::vector<const char*> topics;
+  std::vector<std::string> suffixes;
 };
 
-RoleTopics topics_of(Role role) {
+std::vector<TopicGrant> grants_of(const std::string& identity) {
   using namespace transport;
-  switch (role) {
+  switch (role_of(identity)) {
     case Role::learner:
       // progress: a learner watches for a second learner of its run.
-      return {{kWeightsTopic, kProgressTopic, kControlTopic},
-              {kTrajectoriesTopic, kActorStatusTopic, kControlTopic, kProgressTopic}};
+      return {{"publish", {kWeightsTopic, kProgressTopic, kControlTopic}, {""}},
+              {"subscribe",
+               {kTrajectoriesTopic, kActorStatusTopic, kControlTopic, kProgressTopic},
+               {""}}};
     case Role::actor:
-      return {{kTrajectoriesTopic, kActorStatusTopic}, {kWeightsTopic, kControlTopic}};
+      return {{"publish", {kTrajectoriesTopic, kActorStatusTopic}, {""}},
+              {"subscribe", {kWeightsTopic, kControlTopic}, {""}}};
     case Role::monitor:
-      return {{}, {kActorStatusTopic, kProgressTopic}};
-    case Role::bench:  // `swarmrl bench transport`'s two ends: every topic both ways
-      return {
-          {kWeightsTopic, kTrajectoriesTopic, kActorStatusTopic, kProgressTopic, kControlTopic},
-          {kWeightsTopic, kTrajectoriesTopic, kActorStatusTopic, kProgressTopic, kControlTopic}};
+      return {{"subscribe", {kActorStatusTopic, kProgressTopic, kMissionStateTopic}, {""}}};
+    case Role::mission:
+      return {{"publish", {kMissionStateTopic}, {""}},
+              {"subscribe", {kUavCommandTopic, kUavHealthTopic}, {"/uav-*"}}};
+    case Role::uav:
+      // Commands and health only in its own partition, RUN/uav-K
+      // (transport::uav_partition); the learner's weights, to fly the policy
+      // being trained.
+      return {{"publish", {kUavCommandTopic, kUavHealthTopic}, {"/" + identity}},
+              {"subscribe", {kMissionStateTopic, kWeightsTopic}, {""}}};
+    case Role::bench: {  // `swarmrl bench transport`'s two ends: every training topic both ways
+      const std::vector<const char*> all{kWeightsTopic, kTrajectoriesTopic, kActorStatusTopic,
+                                         kProgressTopic, kControlTopic};
+      return {{"publish", all, {""}}, {"subscribe", all, {""}}};
+    }
   }
   return {};
 }
 
-void topic_list(std::ostringstream& xml, const char* element,
-                const std::vector<const char*>& topics, const std::string& partition) {
-  if (topics.empty()) return;
-  xml << "        <" << element << "><topics>";
-  for (const char* t : topics) xml << "<topic>" << t << "</topic>";
-  xml << "</topics><partitions><partition>" << partition << "</partition></partitions></" << element
-      << ">\n";
+void topic_list(std::ostringstream& xml, const TopicGrant& grant, const std::string& runs) {
+  xml << "        <" << grant.element << "><topics>";
+  for (const char* t : grant.topics) xml << "<topic>" << t << "</topic>";
+  xml << "</topics><partitions>";
+  for (const auto& suffix : grant.suffixes)
+    xml << "<partition>" << runs << suffix << "</partition>";
+  xml << "</partitions></" << grant.element << ">\n";
 }
 
 }  // namespace
@@ -84,13 +103,17 @@ const char* protection_name(Protection p) { return p == Protection::full ? "full
 Role role_of(const std::string& identity) {
   if (identity == "learner") return Role::learner;
   if (identity == "monitor") return Role::monitor;
-  if (identity.starts_with("actor-") && identity.size() > 6 &&
-      identity.find_first_not_of("0123456789", 6) == std::string::npos) {
-    return Role::actor;
-  }
+  if (identity == "mission") return Role::mission;
+  const auto numbered = [&identity](const std::string& prefix) {
+    return identity.starts_with(prefix) && identity.size() > prefix.size() &&
+           identity.find_first_not_of("0123456789", prefix.size()) == std::string::npos;
+  };
+  if (numbered("actor-")) return Role::actor;
+  if (numbered("uav-")) return Role::uav;
   if (identity.starts_with("bench-")) return Role::bench;
-  throw std::invalid_argument("identity '" + identity +
-                              "': expected learner, monitor or actor-K (K = 0, 1, ...)");
+  throw std::invalid_argument(
+      "identity '" + identity +
+      "': expected learner, monitor, actor-K, mission or uav-K (K = 0, 1, ...)");
 }
 
 std::string governance_xml(Protection protection) {
@@ -120,7 +143,7 @@ std::string governance_xml(Protection protection) {
 }
 
 std::string permissions_xml(const std::string& identity, const std::vector<Grant>& grants) {
-  const RoleTopics topics = topics_of(role_of(identity));
+  const std::vector<TopicGrant> topic_grants = grants_of(identity);
   std::ostringstream xml;
   xml << kXmlHead
       << "http://www.omg.org/spec/DDS-SECURITY/20170901/omg_shared_ca_permissions.xsd\">\n"
@@ -131,8 +154,7 @@ std::string permissions_xml(const std::string& identity, const std::vector<Grant
         << "      <validity><not_before>" << grant.not_before << "</not_before><not_after>"
         << grant.not_after << "</not_after></validity>\n"
         << "      <allow_rule>\n        " << kDomains << "\n";
-    topic_list(xml, "publish", topics.publish, grant.partition);
-    topic_list(xml, "subscribe", topics.subscribe, grant.partition);
+    for (const auto& topics : topic_grants) topic_list(xml, topics, grant.partition);
     xml << "      </allow_rule>\n      <default>DENY</default>\n    </grant>\n";
   }
   xml << "  </permissions>\n</dds>\n";

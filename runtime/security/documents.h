@@ -6,7 +6,10 @@
 //   learner  publishes weights, progress, control; reads trajectories, actor_status, control,
 //            progress (a second learner of its run)
 //   actor    publishes trajectories, actor_status; reads weights, control
-//   monitor  reads actor_status, progress
+//   monitor  reads actor_status, progress, mission_state
+//   mission  publishes mission_state; reads uav_command, uav_health of every UAV's partition
+//   uav-K    publishes uav_command, uav_health only in its own partition (RUN/uav-K);
+//            reads mission_state, weights
 // Everything else is denied (<default>DENY</default>).
 #pragma once
 
@@ -28,8 +31,9 @@ Protection parse_protection(
     const std::string& text);  // "data" | "full", else std::invalid_argument
 const char* protection_name(Protection p);
 
-enum class Role { learner, actor, monitor, bench };
-// The role of an identity name: "learner", "actor-K", "monitor", "bench-*";
+enum class Role { learner, actor, monitor, mission, uav, bench };
+// The role of an identity name: "learner", "actor-K", "monitor", "mission",
+// "uav-K", "bench-*";
 // std::invalid_argument for any other.
 Role role_of(const std::string& identity);
 

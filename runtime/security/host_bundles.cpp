@@ -64,13 +64,15 @@ std::vector<std::string> parse_hosts(const std::string& list) {
   }
 }
 
-std::vector<Placement> place_identities(const std::vector<std::string>& hosts, int actors) {
+std::vector<Placement> place_identities(const std::vector<std::string>& hosts, int actors,
+                                        int uavs) {
   if (hosts.empty()) throw std::invalid_argument("--hosts: expected at least one host");
   std::vector<Placement> placement{{"learner", hosts[0]}, {"monitor", hosts[0]}};
+  if (uavs > 0) placement.push_back({"mission", hosts[0]});
   const std::size_t n = hosts.size();
-  for (int k = 0; k < actors; ++k) {
-    placement.push_back({actor_identity(k), hosts[(static_cast<std::size_t>(k) + 1) % n]});
-  }
+  const auto host_of = [&](int k) { return hosts[(static_cast<std::size_t>(k) + 1) % n]; };
+  for (int k = 0; k < actors; ++k) placement.push_back({actor_identity(k), host_of(k)});
+  for (int k = 0; k < uavs; ++k) placement.push_back({uav_identity(k), host_of(k)});
   return placement;
 }
 

@@ -12,7 +12,7 @@
 namespace swarmrl::security {
 
 struct Placement {
-  std::string identity;  // learner, monitor, actor-K
+  std::string identity;  // learner, monitor, actor-K, mission, uav-K
   std::string host;
 };
 
@@ -20,11 +20,13 @@ struct Placement {
 // one (RFC 1123 names or IPv4 addresses, no duplicates, at least one).
 std::vector<std::string> parse_hosts(const std::string& list);
 
-// The learner and the monitor on the first host; actor-K on the hosts after
-// it round-robin, hosts[(K + 1) % H], so with N actors and N + 1 hosts every
-// actor has a host of its own and the learner's host takes actors only when
-// they outnumber the others.
-std::vector<Placement> place_identities(const std::vector<std::string>& hosts, int actors);
+// The learner, the monitor and the mission on the first host; actor-K and
+// uav-K on the hosts after it round-robin, hosts[(K + 1) % H], so with N
+// actors and N + 1 hosts every actor has a host of its own and the learner's
+// host takes actors only when they outnumber the others (UAVs alike: a host
+// is a vehicle that trains as actor-K and flies as uav-K).
+std::vector<Placement> place_identities(const std::vector<std::string>& hosts, int actors,
+                                        int uavs);
 
 // Writes DIR/hosts/<host>/ for every host of `placement` from the identities
 // already in `dir`. Public files are replaced; a key already in a bundle is

@@ -68,7 +68,8 @@ IdentityFiles check_identity(const std::string& dir, const std::string& identity
     throw SecurityError("security: " + fs::path(files.identity_certificate).parent_path().string() +
                         ": no identity '" + identity +
                         "' in this swarm; expected one made by swarmrl " +
-                        "security init (actors: security add-actor)");
+                        "security init (actors: security add-actor; mission and uav-K: security "
+                        "init --uavs N)");
   }
   require_file(files.identity_certificate, "the " + vendor + " certificate of " + identity);
   require_file(files.private_key, "the private key of " + identity);

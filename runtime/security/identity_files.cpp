@@ -19,4 +19,6 @@ IdentityFiles identity_files(const std::string& dir, const std::string& identity
 
 std::string actor_identity(int actor_id) { return "actor-" + std::to_string(actor_id); }
 
+std::string uav_identity(int uav_id) { return "uav-" + std::to_string(uav_id); }
+
 }  // namespace swarmrl::security

@@ -42,5 +42,7 @@ inline constexpr const char* kCertificateVendors[] = {"fastdds", "cyclonedds"};
 
 // The identity of actor `actor_id`: "actor-K".
 std::string actor_identity(int actor_id);
+// The identity of UAV `uav_id` of a fielded mission: "uav-K".
+std::string uav_identity(int uav_id);
 
 }  // namespace swarmrl::security

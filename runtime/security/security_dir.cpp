@@ -5,6 +5,7 @@
 #include <openssl/rand.h>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <map>
 #include <sstream>
 
@@ -35,6 +36,9 @@ std::string random_hex(int bytes) {
   }
   return out;
 }
+
+// More than any mission flies (env::kMaxUavs), few enough to be a typo guard.
+constexpr int kMaxUavIdentities = 64;
 
 // The settings a later `add-actor` must reuse, in DIR/swarm.conf.
 struct Settings {
@@ -115,6 +119,29 @@ void write_signed(const fs::path& xml_path, const std::string& xml, const Ca& si
   replace_file(p7s, pki::smime_sign(xml, signer.cert.get(), signer.key.get()));
 }
 
+// The governance of a new directory, or of an existing one whose document
+// predates a topic this version protects (the protection it was made with is
+// kept): the signed document is replaced, its rules otherwise unchanged.
+void write_governance(const fs::path& dir, Protection asked, const Ca& signer, InitReport& report) {
+  const fs::path xml = dir / "governance.xml";
+  if (fs::exists(dir / "governance.p7s") && fs::exists(xml)) {
+    std::ifstream in(xml);
+    const std::string old((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    const Protection kept = old.find("<rtps_protection_kind>ENCRYPT") != std::string::npos
+                                ? Protection::full
+                                : Protection::data;
+    if (old == governance_xml(kept)) {
+      report.kept.push_back("governance");
+      return;
+    }
+    write_signed(xml, governance_xml(kept), signer);
+    report.created.push_back("governance (updated)");
+    return;
+  }
+  write_signed(xml, governance_xml(asked), signer);
+  report.created.push_back("governance");
+}
+
 // The subject of `identity`'s certificate for `vendor`: OU "<vendor> <n>",
 // n the first nonce whose SHA-256 puts the GUID in the vendor's band
 // (identity_files.h): Cyclone 0x80..0xBF, Fast DDS 0xC0..0xFF. Two tries on
@@ -175,14 +202,19 @@ InitReport init_security_dir(const InitOptions& options) {
     throw std::invalid_argument("--actors " + std::to_string(options.actors) +
                                 ": expected 0..100000");
   }
+  if (options.uavs < 0 || options.uavs > kMaxUavIdentities) {
+    throw std::invalid_argument("--uavs " + std::to_string(options.uavs) + ": expected 0.." +
+                                std::to_string(kMaxUavIdentities));
+  }
   if (options.valid_days < 1 || options.valid_days > 36500) {
     throw std::invalid_argument("--days " + std::to_string(options.valid_days) +
                                 ": expected 1..36500");
   }
   // Bad host names are refused before anything is written.
   const std::vector<Placement> placement =
-      options.hosts.empty() ? std::vector<Placement>{}
-                            : place_identities(parse_hosts(options.hosts), options.actors);
+      options.hosts.empty()
+          ? std::vector<Placement>{}
+          : place_identities(parse_hosts(options.hosts), options.actors, options.uavs);
   const fs::path dir = fs::absolute(options.dir);
   make_dir(dir, fs::perms::owner_all | fs::perms::group_read | fs::perms::group_exec |
                     fs::perms::others_read | fs::perms::others_exec);
@@ -191,14 +223,11 @@ InitReport init_security_dir(const InitOptions& options) {
   const Settings s = load_or_create_settings(dir, options);
   const Ca identity_ca = load_or_create_ca(dir, "identity_ca", s, report);
   const Ca permissions_ca = load_or_create_ca(dir, "permissions_ca", s, report);
-  if (fs::exists(dir / "governance.p7s")) {
-    report.kept.push_back("governance");
-  } else {
-    write_signed(dir / "governance.xml", governance_xml(options.protection), permissions_ca);
-    report.created.push_back("governance");
-  }
+  write_governance(dir, options.protection, permissions_ca, report);
   std::vector<std::string> identities{"learner", "monitor"};
   for (int k = 0; k < options.actors; ++k) identities.push_back(actor_identity(k));
+  if (options.uavs > 0) identities.push_back("mission");
+  for (int k = 0; k < options.uavs; ++k) identities.push_back(uav_identity(k));
   identities.insert(identities.end(), options.extra_identities.begin(),
                     options.extra_identities.end());
   for (const auto& id : identities)

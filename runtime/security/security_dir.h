@@ -14,6 +14,7 @@ namespace swarmrl::security {
 struct InitOptions {
   std::string dir;
   int actors = 2;               // identities actor-0 .. actor-(N-1)
+  int uavs = 0;                 // fielded missions: mission and uav-0 .. uav-(N-1); 0: none
   std::string partition = "*";  // runs the permissions allow (DDS partition pattern)
   Protection protection = Protection::data;
   long valid_days = 365;                      // certificates and permissions

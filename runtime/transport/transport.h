@@ -21,7 +21,10 @@
 //                         DEADLINE command_deadline
 //   swarmrl/uav_health    UavHealth          RELIABLE VOLATILE KEEP_LAST 1 keyed by uav_id,
 //                         liveliness AUTOMATIC, lease liveliness_lease_s
-// Every topic's publisher and subscriber carry options.partition (the run name).
+// Every endpoint carries options.partition (the run name) unless its make_*()
+// names another: a UAV's commands and health travel in its own partition,
+// uav_partition(mission, I), so that DDS-Security can let uav-I write there
+// and nowhere else (docs/security.md).
 #pragma once
 
 #include <chrono>
@@ -174,12 +177,19 @@ class Transport {
 
   // make_<stem>_writer() and make_<stem>_reader() of every topic of
   // SWARMRL_TOPICS: make_weights_writer(), make_trajectory_reader(), ...
+  // `partition` empty: options.partition.
 #define SWARMRL_DECLARE_ENDPOINT_MAKERS(Message, kind, stem, ReaderType) \
-  virtual std::unique_ptr<Writer<Message>> make_##stem##_writer() = 0;   \
-  virtual std::unique_ptr<ReaderType> make_##stem##_reader() = 0;
+  virtual std::unique_ptr<Writer<Message>> make_##stem##_writer(         \
+      const std::string& partition = {}) = 0;                            \
+  virtual std::unique_ptr<ReaderType> make_##stem##_reader(const std::string& partition = {}) = 0;
   SWARMRL_TOPICS(SWARMRL_DECLARE_ENDPOINT_MAKERS)
 #undef SWARMRL_DECLARE_ENDPOINT_MAKERS
 };
+
+// The partition of UAV `uav_id`'s commands and health in mission `mission`.
+inline std::string uav_partition(const std::string& mission, int uav_id) {
+  return mission + "/uav-" + std::to_string(uav_id);
+}
 
 // Vendors compiled into this binary, in registration order ("fastdds", ...).
 std::vector<std::string> available_vendors();

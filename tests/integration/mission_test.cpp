@@ -1,6 +1,7 @@
 // Fielded missions over real DDS on loopback (docs/missions.md): `swarmrl
 // mission --launch` starts one `swarmrl uav` process per UAV. Each vendor and
-// both mixed pairings ("MISSION+UAVS"); domains 192..195 (exactness),
+// both mixed pairings ("MISSION+UAVS"); domains 192..195 (exactness), 216..219
+// and 93..94 (DDS-Security), 73..74 (following a training),
 // 224..225 (a killed UAV) and 64..65 (a killed mission), each test its own
 // partition.
 #include <gtest/gtest.h>
@@ -16,6 +17,7 @@
 #include <thread>
 #include <vector>
 
+#include "runtime/transport/transport.h"
 #include "tests/common/files.h"
 #include "tests/common/swarmrl_binary.h"
 #include "tests/integration/dds_test_util.h"
@@ -29,6 +31,13 @@ using namespace std::chrono_literals;
 using testing::ChildProcess;
 
 const std::string& kTiny = testing::kTinyConfig;
+
+std::vector<nlohmann::json> read_lines(const std::string& path) {
+  std::vector<nlohmann::json> lines;
+  std::ifstream in(path);
+  for (std::string line; std::getline(in, line);) lines.push_back(nlohmann::json::parse(line));
+  return lines;
+}
 
 // One tiny checkpoint for every test of this binary (`train --local`).
 class MissionTest : public ::testing::TestWithParam<std::string> {
@@ -70,46 +79,50 @@ class MissionTest : public ::testing::TestWithParam<std::string> {
     return args;
   }
 
+  // Flies `episodes` greedy episodes of seed 5 with `extra` flags and expects
+  // the log of `swarmrl rollout --deterministic`, byte for byte, no UAV lost.
+  void expect_rollouts_log(int base, const std::string& name, int episodes,
+                           const std::vector<std::string>& extra) const {
+    testing::ScratchDir dir("mission_" + name, /*keep_on_failure=*/true);
+    const std::string rollout_log = dir.file("rollout.jsonl"),
+                      mission_log = dir.file("mission.jsonl");
+    const std::string n = std::to_string(episodes);
+    const auto r =
+        testing::run_swarmrl("rollout --config " + kTiny + " --policy checkpoint:" + checkpoint_ +
+                             " --deterministic --episodes " + n + " --seed 5 --log " + rollout_log);
+    ASSERT_EQ(r.exit_code, 0) << r.output;
+    // No UAV may be lost on a loaded machine: long lease, no miss limit that matters.
+    std::vector<std::string> flags{"--deterministic",
+                                   "--episodes",
+                                   n,
+                                   "--seed",
+                                   "5",
+                                   "--set",
+                                   "transport.liveliness_lease_s=10",
+                                   "--set",
+                                   "mission.lost_after_missed=1000"};
+    flags.insert(flags.end(), extra.begin(), extra.end());
+    ChildProcess mission(mission_args(base, name, mission_log, flags), dir.file("mission.out"));
+    ASSERT_TRUE(testing::exits_cleanly(mission, 120s)) << mission.log();
+
+    const std::string expected = testing::slurp(rollout_log);
+    ASSERT_FALSE(expected.empty());
+    EXPECT_EQ(expected, testing::slurp(mission_log)) << mission.log();
+    int ends = 0;
+    for (const auto& line : read_lines(mission_log)) ends += line["type"] == "end";
+    EXPECT_EQ(ends, episodes);
+    EXPECT_NE(mission.log().find("0 UAV(s) lost"), std::string::npos) << mission.log();
+  }
+
   static inline fs::path root_;
   static inline std::string checkpoint_;
 };
-
-std::vector<nlohmann::json> read_lines(const std::string& path) {
-  std::vector<nlohmann::json> lines;
-  std::ifstream in(path);
-  for (std::string line; std::getline(in, line);) lines.push_back(nlohmann::json::parse(line));
-  return lines;
-}
 
 // The strongest check that each UAV builds its observation exactly as the
 // env does: greedy moves from UAV processes give the rollout's log, byte for
 // byte, over several episodes.
 TEST_P(MissionTest, DeterministicMissionLogEqualsRollout) {
-  testing::ScratchDir dir("mission_exact", /*keep_on_failure=*/true);
-  const std::string rollout_log = dir.file("rollout.jsonl"),
-                    mission_log = dir.file("mission.jsonl");
-  const auto r =
-      testing::run_swarmrl("rollout --config " + kTiny + " --policy checkpoint:" + checkpoint_ +
-                           " --deterministic --episodes 3 --seed 5 --log " + rollout_log);
-  ASSERT_EQ(r.exit_code, 0) << r.output;
-
-  ChildProcess mission(
-      mission_args(192, "exact", mission_log,
-                   // No UAV may be lost on a loaded machine: long
-                   // lease, no miss limit that matters.
-                   {"--deterministic", "--episodes", "3", "--seed", "5", "--set",
-                    "transport.liveliness_lease_s=10", "--set", "mission.lost_after_missed=1000"}),
-      dir.file("mission.out"));
-  ASSERT_TRUE(testing::exits_cleanly(mission, 120s));
-
-  const std::string expected = testing::slurp(rollout_log);
-  const std::string actual = testing::slurp(mission_log);
-  ASSERT_FALSE(expected.empty());
-  EXPECT_EQ(expected, actual) << mission.log();
-  int ends = 0;
-  for (const auto& line : read_lines(mission_log)) ends += line["type"] == "end";
-  EXPECT_EQ(ends, 3);
-  EXPECT_NE(mission.log().find("0 UAV(s) lost"), std::string::npos) << mission.log();
+  expect_rollouts_log(192, "exact", 3, {});
 }
 
 // --kill-uav 1 --at-step T: UAV 1's process is SIGKILLed before step T; the
@@ -298,6 +311,122 @@ TEST(BenchMission, RefusesASwarmSizeTheEnvDoesNotHave) {
   EXPECT_NE(r.output.find("--uavs"), std::string::npos) << r.output;
 }
 
+// --follow RUN: the launched UAVs fly the weights the learner of a training
+// run publishes while it trains (domains 73..74): every UAV flies a trained
+// version (not the untrained model it starts from), says which, and the
+// mission flies its episodes to the end.
+class MissionFollowTest : public MissionTest {};
+
+TEST_P(MissionFollowTest, UavsFlyTheWeightsOfARunningTraining) {
+  testing::ScratchDir dir("mission_follow", /*keep_on_failure=*/true);
+  const std::string domain = std::to_string(testing::test_domain(73, GetParam()));
+  const std::string run = testing::test_partition("follow_run");
+  const std::vector<std::string> common{"--config",    kTiny,
+                                        "--run",       run,
+                                        "--transport", GetParam(),
+                                        "--domain",    domain,
+                                        "--set",       "trainer.iterations=100000",
+                                        "--set",       "actor.num_actors=1"};
+  auto learner = testing::spawn_role(
+      "learner", common, {"--runs-dir", dir.path().string(), "--quiet"}, dir.file("learner.log"));
+  auto actor = testing::spawn_role("actor", common, {"--actor-id", "0"}, dir.file("actor.log"));
+  ASSERT_TRUE(testing::wait_for_rows((dir.path() / run / "progress.csv").string(), 2, 60s))
+      << learner->log();
+  const std::string log = dir.file("mission.jsonl");
+  ChildProcess mission({"mission",      "--config",
+                        kTiny,          "--launch",
+                        "--follow",     run,
+                        "--run-config", (dir.path() / run / "config.pbtxt").string(),
+                        "--mission",    testing::test_partition("follow"),
+                        "--episodes",   "20",
+                        "--log",        log,
+                        "--transport",  GetParam(),
+                        "--domain",     domain,
+                        "--set",        "mission.join_timeout_s=30"},
+                       dir.file("mission.out"));
+  ASSERT_TRUE(testing::exits_cleanly(mission, 120s)) << mission.log();
+  for (const std::string uav : {"0", "1"}) {
+    const std::string line = "swarmrl uav " + uav + ": flying policy version ";
+    const auto at = mission.log().find(line);
+    ASSERT_NE(at, std::string::npos) << mission.log();
+    // Two iterations were trained before the mission began.
+    EXPECT_GE(std::stoll(mission.log().substr(at + line.size())), 1) << mission.log();
+  }
+  int ends = 0;
+  for (const auto& l : read_lines(log)) ends += l["type"] == "end";
+  EXPECT_EQ(ends, 20);
+}
+
+TEST(Mission, APolicyIsNeededForTheLaunchedUavsAndOnlyThem) {
+  auto r = testing::run_swarmrl("mission --config " + kTiny + " --launch 2>&1");
+  EXPECT_EQ(r.exit_code, 1) << r.output;
+  EXPECT_NE(r.output.find("--checkpoint PATH or --follow RUN"), std::string::npos) << r.output;
+  r = testing::run_swarmrl("mission --config " + kTiny + " --follow r1 2>&1");
+  EXPECT_EQ(r.exit_code, 1) << r.output;
+  EXPECT_NE(r.output.find("for the UAVs --launch starts"), std::string::npos) << r.output;
+  r = testing::run_swarmrl("uav --config " + kTiny + " --id 0 2>&1");
+  EXPECT_EQ(r.exit_code, 1) << r.output;
+  EXPECT_NE(r.output.find("expected --checkpoint PATH or --follow RUN"), std::string::npos)
+      << r.output;
+}
+
+// DDS-Security (`security init --uavs 2`): the mission flies under identity
+// `mission` and each UAV under uav-I, every vendor and both mixed pairings
+// (domains 216..219), and gives the rollout's log as the unsecured one does.
+class SecureMissionTest : public MissionTest {
+ protected:
+  void SetUp() override {
+    const auto r = testing::run_swarmrl("security init --dir " + keys_.path().string() +
+                                        " --actors 0 --uavs 2 2>&1");
+    ASSERT_EQ(r.exit_code, 0) << r.output;
+    ASSERT_NE(r.output.find("uav-1"), std::string::npos) << r.output;
+  }
+  testing::ScratchDir keys_{"mission_keys"};
+};
+
+TEST_P(SecureMissionTest, ASecuredMissionGivesTheRolloutsLog) {
+  expect_rollouts_log(216, "secure", 2, {"--security", keys_.path().string()});
+}
+
+// uav-1's identity may write commands and health only in UAV 1's partition:
+// a writer in UAV 0's partition, or of the mission state, is refused by
+// access control (domains 93..94).
+class SecureUavIdentityTest : public ::testing::TestWithParam<std::string> {};
+
+TEST_P(SecureUavIdentityTest, AUavMayWriteOnlyItsOwnCommandsAndHealth) {
+  testing::ScratchDir keys("uav_keys");
+  const auto r = testing::run_swarmrl("security init --dir " + keys.path().string() +
+                                      " --actors 0 --uavs 2 2>&1");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  auto options = testing::test_options(GetParam(), 93, "uav_identity");
+  options.security_dir = keys.path().string();
+  options.security_identity = "uav-1";
+  auto uav = transport::make_transport(options);
+  const std::string own = transport::uav_partition(options.partition, 1);
+  const std::string other = transport::uav_partition(options.partition, 0);
+  EXPECT_NO_THROW(uav->make_uav_command_writer(own));
+  EXPECT_NO_THROW(uav->make_uav_health_writer(own));
+  EXPECT_NO_THROW(uav->make_mission_state_reader());
+  EXPECT_NO_THROW(uav->make_weights_reader());
+  const auto refused = [](auto&& make, const char* topic) {
+    try {
+      make();
+      ADD_FAILURE() << "uav-1 created a writer of " << topic;
+    } catch (const transport::TransportError& e) {
+      EXPECT_NE(std::string(e.what()).find(topic), std::string::npos) << e.what();
+    }
+  };
+  refused([&] { return uav->make_uav_command_writer(other); }, "swarmrl/uav_command");
+  refused([&] { return uav->make_uav_health_writer(other); }, "swarmrl/uav_health");
+  refused([&] { return uav->make_mission_state_writer(); }, "swarmrl/mission_state");
+}
+
+INSTANTIATE_TEST_SUITE_P(Vendors, MissionFollowTest, ::testing::ValuesIn(testing::vendors()),
+                         [](const auto& info) { return info.param; });
+INSTANTIATE_TEST_SUITE_P(Pairings, SecureMissionTest, ::testing::ValuesIn(testing::pairings()),
+                         [](const auto& info) { return testing::pairing_name(info.param); });
+INSTANTIATE_TEST_SUITE_P(Vendors, SecureUavIdentityTest, ::testing::ValuesIn(testing::vendors()),
+                         [](const auto& info) { return info.param; });
 INSTANTIATE_TEST_SUITE_P(Pairings, MissionTest, ::testing::ValuesIn(testing::pairings()),
                          [](const auto& info) { return testing::pairing_name(info.param); });
 INSTANTIATE_TEST_SUITE_P(Vendors, MissionKillTest, ::testing::ValuesIn(testing::vendors()),

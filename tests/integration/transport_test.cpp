@@ -216,13 +216,14 @@ void expect_lost_once_after(const transport::TransportOptions& options,
 TEST_P(TransportTest, MissionTopicsCarryStateCommandsAndLostUavs) {
   auto options = test_options(GetParam(), 228, "mission");
   auto mission = make_transport(options);
+  const std::string own = transport::uav_partition(options.partition, 1);
   auto state_writer = mission->make_mission_state_writer();
-  auto commands = mission->make_uav_command_reader();
-  auto health = mission->make_uav_health_reader();
+  auto commands = mission->make_uav_command_reader(own);
+  auto health = mission->make_uav_health_reader(own);
   expect_lost_once_after(options, *health, 1, [&](transport::Transport& uav) {
     auto states = uav.make_mission_state_reader();
-    auto command_writer = uav.make_uav_command_writer();
-    auto health_writer = uav.make_uav_health_writer();
+    auto command_writer = uav.make_uav_command_writer(own);
+    auto health_writer = uav.make_uav_health_writer(own);
     ASSERT_TRUE(state_writer->wait_for_matched(1, 5s));
     ASSERT_TRUE(command_writer->wait_for_matched(1, 5s));
     ASSERT_TRUE(health_writer->wait_for_matched(1, 5s));
@@ -232,6 +233,26 @@ TEST_P(TransportTest, MissionTopicsCarryStateCommandsAndLostUavs) {
     testing::expect_delivered(*health_writer, *health, testing::sample_uav_health(1, run));
     EXPECT_TRUE(health->take_lost().empty());
   });
+}
+
+// An endpoint in another partition than the run's (domains 66..67): a UAV's
+// commands reach the mission's reader of that UAV's partition and no other,
+// and the run's partition does not see them.
+TEST_P(TransportTest, AUavsPartitionKeepsItsCommandsApart) {
+  auto options = test_options(GetParam(), 66, "partitions");
+  auto mission = make_transport(options);
+  auto of_uav0 = mission->make_uav_command_reader(transport::uav_partition(options.partition, 0));
+  auto of_uav1 = mission->make_uav_command_reader(transport::uav_partition(options.partition, 1));
+  auto of_run = mission->make_uav_command_reader();
+  auto uav = make_transport(options);
+  auto writer = uav->make_uav_command_writer(transport::uav_partition(options.partition, 1));
+  ASSERT_TRUE(writer->wait_for_matched(1, 5s));
+  testing::expect_delivered(*writer, *of_uav1, testing::sample_uav_command(1, options.partition));
+  EXPECT_EQ(writer->matched(), 1);  // only UAV 1's reader
+  transport::UavCommand got;
+  EXPECT_FALSE(of_uav0->take(got, 300ms));
+  EXPECT_FALSE(of_run->take(got, 0ms));
+  EXPECT_EQ(of_uav0->matched() + of_run->matched(), 0);
 }
 
 TEST_P(TransportTest, ActorStatusReportsLostLivelinessOnce) {

@@ -54,36 +54,43 @@ class JudgeCommand : public ::testing::Test {
 };
 
 TEST_F(JudgeCommand, AcceptsTheCommandOfTheStepWaitedOn) {
-  EXPECT_EQ(judge_command(command, context), CommandVerdict::accepted);
+  EXPECT_EQ(judge_command(command, context, command.uav_id), CommandVerdict::accepted);
 }
 
 TEST_F(JudgeCommand, DropsForeignStaleUnknownAndOutOfRange) {
   auto c = command;
   c.run_id = std::string("other");
-  EXPECT_EQ(judge_command(c, context), CommandVerdict::foreign);
+  EXPECT_EQ(judge_command(c, context, command.uav_id), CommandVerdict::foreign);
   c = command;
   c.config_hash = 8;
-  EXPECT_EQ(judge_command(c, context), CommandVerdict::foreign);
+  EXPECT_EQ(judge_command(c, context, command.uav_id), CommandVerdict::foreign);
   c = command;
   c.mission_id = 98;  // a restarted mission process
-  EXPECT_EQ(judge_command(c, context), CommandVerdict::foreign);
+  EXPECT_EQ(judge_command(c, context, command.uav_id), CommandVerdict::foreign);
   c = command;
   c.step = 4;  // a step that has passed
-  EXPECT_EQ(judge_command(c, context), CommandVerdict::stale);
+  EXPECT_EQ(judge_command(c, context, command.uav_id), CommandVerdict::stale);
   c = command;
   c.episode = 1;
-  EXPECT_EQ(judge_command(c, context), CommandVerdict::stale);
+  EXPECT_EQ(judge_command(c, context, command.uav_id), CommandVerdict::stale);
   c = command;
   c.uav_id = 2;
-  EXPECT_EQ(judge_command(c, context), CommandVerdict::unknown_uav);
+  EXPECT_EQ(judge_command(c, context, command.uav_id), CommandVerdict::unknown_uav);
   c.uav_id = -1;
-  EXPECT_EQ(judge_command(c, context), CommandVerdict::unknown_uav);
+  EXPECT_EQ(judge_command(c, context, command.uav_id), CommandVerdict::unknown_uav);
   c = command;
   c.action = 4;
-  EXPECT_EQ(judge_command(c, context), CommandVerdict::bad_action);
+  EXPECT_EQ(judge_command(c, context, command.uav_id), CommandVerdict::bad_action);
   c.action = -1;
-  EXPECT_EQ(judge_command(c, context), CommandVerdict::bad_action);
+  EXPECT_EQ(judge_command(c, context, command.uav_id), CommandVerdict::bad_action);
   EXPECT_STREQ(command_verdict_name(CommandVerdict::stale), "stale");
+}
+
+// With DDS-Security only uav-I may write in UAV I's partition; a command
+// there that names another UAV is not that UAV's.
+TEST_F(JudgeCommand, DropsACommandNamingAnotherUavThanItsPartitions) {
+  EXPECT_EQ(judge_command(command, context, 1 - command.uav_id), CommandVerdict::other_uav);
+  EXPECT_STREQ(command_verdict_name(CommandVerdict::other_uav), "other_uav");
 }
 
 }  // namespace

@@ -1,12 +1,14 @@
 // transport::Transport on Cyclone DDS 0.10's C API: one participant in a
-// domain configured in code (domain_config.h), the run's publisher and
-// subscriber (partition = run name), the topics with the QoS of qos.h.
+// domain configured in code (domain_config.h), a publisher and a subscriber
+// per partition (the run name, and e.g. a UAV's own, transport.h), the topics
+// with the QoS of qos.h.
 #pragma once
 
 #include <map>
 #include <memory>
 #include <mutex>
 #include <optional>
+#include <string>
 
 #include "runtime/cyclonedds/internal/domain.h"
 #include "runtime/cyclonedds/internal/endpoints.h"
@@ -25,28 +27,31 @@ class CycloneTransport final : public transport::TypedTransport<CycloneTransport
   const transport::TransportOptions& options() const override { return options_; }
 
   template <class Msg>
-  std::unique_ptr<transport::Writer<Msg>> writer() {
+  std::unique_ptr<transport::Writer<Msg>> writer(const std::string& partition) {
     return std::make_unique<CycloneWriter<Msg>>(make_endpoint(
-        transport::Endpoint::writer, transport::kTopicOf<Msg>, descriptor(Wire<Msg>{})));
+        transport::Endpoint::writer, transport::kTopicOf<Msg>, descriptor(Wire<Msg>{}), partition));
   }
   template <class Msg>
-  std::unique_ptr<transport::Reader<Msg>> reader() {
+  std::unique_ptr<transport::Reader<Msg>> reader(const std::string& partition) {
     return std::make_unique<CycloneReader<Msg>>(
         participant_.get(), make_endpoint(transport::Endpoint::reader, transport::kTopicOf<Msg>,
-                                          descriptor(Wire<Msg>{})));
+                                          descriptor(Wire<Msg>{}), partition));
   }
   template <class Msg, class Base>
-  std::unique_ptr<Base> liveliness_reader() {
+  std::unique_ptr<Base> liveliness_reader(const std::string& partition) {
     return std::make_unique<CycloneLivelinessReader<Msg, Base>>(
         participant_.get(), make_endpoint(transport::Endpoint::reader, transport::kTopicOf<Msg>,
-                                          descriptor(Wire<Msg>{})));
+                                          descriptor(Wire<Msg>{}), partition));
   }
 
  private:
   dds_entity_t topic(TopicKind kind, const dds_topic_descriptor_t* descriptor);
-  // A writer (in the run's publisher) or reader (subscriber) of the topic.
+  // A writer (in the publisher of `partition`, empty: the run's) or reader
+  // (subscriber) of the topic.
   Entity make_endpoint(transport::Endpoint side, TopicKind kind,
-                       const dds_topic_descriptor_t* descriptor);
+                       const dds_topic_descriptor_t* descriptor, const std::string& partition);
+  // The publisher or subscriber of `partition`, created on first use.
+  dds_entity_t group(transport::Endpoint side, const std::string& partition);
 
   transport::TransportOptions options_;
   std::optional<security::IdentityFiles> security_files_;  // checked; empty: security off
@@ -55,9 +60,9 @@ class CycloneTransport final : public transport::TypedTransport<CycloneTransport
   transport::LogRoute log_route_;
   std::shared_ptr<Domain> domain_;  // outlives the participant (declared first)
   Entity participant_;
-  Entity publisher_;
-  Entity subscriber_;
   std::mutex mutex_;
+  std::map<std::string, Entity> publishers_;
+  std::map<std::string, Entity> subscribers_;
   std::map<TopicKind, Entity> topics_;
 };
 

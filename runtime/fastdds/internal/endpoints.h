@@ -27,16 +27,16 @@ dds::Topic* topic_of(Participant& participant) {
 template <class Msg>
 class FastddsWriter final : public transport::Writer<Msg> {
  public:
-  FastddsWriter(std::shared_ptr<Participant> participant, dds::Topic* topic,
-                const dds::DataWriterQos& qos)
-      : participant_(std::move(participant)) {
-    writer_ = participant_->publisher()->create_datawriter(topic, qos);
+  FastddsWriter(std::shared_ptr<Participant> participant, const std::string& partition,
+                dds::Topic* topic, const dds::DataWriterQos& qos)
+      : participant_(std::move(participant)), publisher_(participant_->publisher(partition)) {
+    writer_ = publisher_->create_datawriter(topic, qos);
     if (writer_ == nullptr) {
       throw transport::TransportError("fastdds: cannot create a writer on " + topic->get_name() +
                                       participant_->refusal_hint("write"));
     }
   }
-  ~FastddsWriter() override { participant_->publisher()->delete_datawriter(writer_); }
+  ~FastddsWriter() override { publisher_->delete_datawriter(writer_); }
 
   bool write(const Msg& sample) override {
     to_wire(sample, scratch_);
@@ -50,6 +50,7 @@ class FastddsWriter final : public transport::Writer<Msg> {
 
  private:
   std::shared_ptr<Participant> participant_;
+  dds::Publisher* publisher_;  // owned by the participant
   dds::DataWriter* writer_ = nullptr;
   Wire<Msg> scratch_;
 };
@@ -57,17 +58,18 @@ class FastddsWriter final : public transport::Writer<Msg> {
 template <class Msg, class Base = transport::Reader<Msg>>
 class FastddsReader : public Base {
  public:
-  FastddsReader(std::shared_ptr<Participant> participant, dds::Topic* topic,
-                const dds::DataReaderQos& qos, dds::DataReaderListener* listener = nullptr,
+  FastddsReader(std::shared_ptr<Participant> participant, const std::string& partition,
+                dds::Topic* topic, const dds::DataReaderQos& qos,
+                dds::DataReaderListener* listener = nullptr,
                 dds::StatusMask mask = dds::StatusMask::none())
-      : participant_(std::move(participant)) {
-    reader_ = participant_->subscriber()->create_datareader(topic, qos, listener, mask);
+      : participant_(std::move(participant)), subscriber_(participant_->subscriber(partition)) {
+    reader_ = subscriber_->create_datareader(topic, qos, listener, mask);
     if (reader_ == nullptr) {
       throw transport::TransportError("fastdds: cannot create a reader on " + topic->get_name() +
                                       participant_->refusal_hint("read"));
     }
   }
-  ~FastddsReader() override { participant_->subscriber()->delete_datareader(reader_); }
+  ~FastddsReader() override { subscriber_->delete_datareader(reader_); }
 
   bool take(Msg& out, std::chrono::milliseconds timeout) override {
     const auto deadline = std::chrono::steady_clock::now() + timeout;
@@ -100,6 +102,7 @@ class FastddsReader : public Base {
 
  private:
   std::shared_ptr<Participant> participant_;
+  dds::Subscriber* subscriber_;  // owned by the participant
   dds::DataReader* reader_ = nullptr;
   Wire<Msg> scratch_;
 };

@@ -1,7 +1,7 @@
-// One Fast DDS DomainParticipant with the run's publisher and subscriber
-// (partition = run name) and the registered topics: the RAII owner every
-// writer and reader of a FastddsTransport shares (they hold a shared_ptr, so
-// nothing is deleted while an endpoint still lives).
+// One Fast DDS DomainParticipant with one publisher and one subscriber per
+// partition (the run name, and e.g. a UAV's own, transport.h) and the registered topics: the RAII
+// owner every writer and reader of a FastddsTransport shares (they hold a shared_ptr, so nothing is
+// deleted while an endpoint still lives).
 #pragma once
 
 #include <map>
@@ -36,8 +36,9 @@ class Participant {
   Participant(const Participant&) = delete;
   Participant& operator=(const Participant&) = delete;
 
-  dds::Publisher* publisher() const { return publisher_; }
-  dds::Subscriber* subscriber() const { return subscriber_; }
+  // The publisher / subscriber of `partition` (empty: the run's), created on first use.
+  dds::Publisher* publisher(const std::string& partition);
+  dds::Subscriber* subscriber(const std::string& partition);
   // The topic `name` of `type` (registering the type on first use).
   dds::Topic* topic(const std::string& name, dds::TypeSupport type);
   // Why an endpoint may have been refused: "" without DDS-Security, else
@@ -50,9 +51,14 @@ class Participant {
   // outlives the participant (whose last handshake errors it still sees).
   std::optional<transport::LogRoute> log_route_;
   dds::DomainParticipant* participant_ = nullptr;
-  dds::Publisher* publisher_ = nullptr;
-  dds::Subscriber* subscriber_ = nullptr;
+  template <class Group, class Qos, class Create>
+  Group* group(std::map<std::string, Group*>& groups, const std::string& partition, Qos qos,
+               Create create, const char* kind);
+
+  std::string run_partition_;
   std::mutex mutex_;
+  std::map<std::string, dds::Publisher*> publishers_;
+  std::map<std::string, dds::Subscriber*> subscribers_;
   std::map<std::string, dds::Topic*> topics_;
 };
 

@@ -58,11 +58,46 @@ TEST(Documents, EachRoleGetsOnlyItsTopics) {
   }
 }
 
+// uav-K may write commands and health only in its own partition (RUN/uav-K)
+// and reads the state and the weights; the mission writes the state and reads
+// every UAV's partition.
+TEST(Documents, AUavWritesOnlyInItsOwnPartitionAndTheMissionReadsThemAll) {
+  const auto uav = permissions_of("uav-1");
+  EXPECT_EQ(section(uav, "publish"),
+            "<publish><topics><topic>swarmrl/uav_command</topic><topic>swarmrl/uav_health</topic>"
+            "</topics><partitions><partition>run1/uav-1</partition></partitions>");
+  EXPECT_EQ(section(uav, "subscribe"),
+            "<subscribe><topics><topic>swarmrl/mission_state</topic><topic>swarmrl/weights</topic>"
+            "</topics><partitions><partition>run1</partition></partitions>");
+  const auto mission = permissions_of("mission");
+  EXPECT_EQ(section(mission, "publish"),
+            "<publish><topics><topic>swarmrl/mission_state</topic></topics><partitions>"
+            "<partition>run1</partition></partitions>");
+  EXPECT_EQ(section(mission, "subscribe"),
+            "<subscribe><topics><topic>swarmrl/uav_command</topic><topic>swarmrl/uav_health</topic>"
+            "</topics><partitions><partition>run1/uav-*</partition></partitions>");
+  EXPECT_NE(section(permissions_of("monitor"), "subscribe").find("swarmrl/mission_state"),
+            std::string::npos);
+  EXPECT_EQ(section(permissions_of("actor-0"), "subscribe").find("swarmrl/mission_state"),
+            std::string::npos);
+  // Every mission topic has a rule of its own; the state is encrypted.
+  const auto governance = governance_xml(Protection::data);
+  for (const char* topic : {"swarmrl/mission_state", "swarmrl/uav_command", "swarmrl/uav_health"})
+    EXPECT_NE(governance.find(std::string("<topic_expression>") + topic), std::string::npos);
+  const auto state = governance.find("<topic_expression>swarmrl/mission_state");
+  EXPECT_EQ(governance.substr(governance.find("<metadata_protection_kind>", state), 33),
+            "<metadata_protection_kind>ENCRYPT");
+}
+
 TEST(Documents, UnknownIdentitiesAreRefused) {
   EXPECT_THROW(role_of("actor-"), std::invalid_argument);
   EXPECT_THROW(role_of("actor-x"), std::invalid_argument);
   EXPECT_THROW(role_of("root"), std::invalid_argument);
   EXPECT_EQ(role_of("actor-12"), Role::actor);
+  EXPECT_THROW(role_of("uav-"), std::invalid_argument);
+  EXPECT_THROW(role_of("uav-1x"), std::invalid_argument);
+  EXPECT_EQ(role_of("uav-3"), Role::uav);
+  EXPECT_EQ(role_of("mission"), Role::mission);
 }
 
 TEST(Documents, GovernanceEncryptsWeightsAndTrajectoriesAndFullEncryptsEveryMessage) {

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 #include <sys/stat.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 
@@ -167,9 +168,59 @@ TEST(SecurityDir, HostBundlesHoldOnlyTheKeysOfTheIdentitiesPlacedThere) {
 }
 
 TEST(SecurityDir, OneHostTakesEveryIdentity) {
-  const auto placement = place_identities({"solo"}, 2);
-  ASSERT_EQ(placement.size(), 4u);
+  const auto placement = place_identities({"solo"}, 2, 2);
+  ASSERT_EQ(placement.size(), 7u);  // learner, monitor, mission, 2 actors, 2 UAVs
   for (const auto& p : placement) EXPECT_EQ(p.host, "solo") << p.identity;
+}
+
+// --uavs N: a fielded mission's identities, the mission beside the learner
+// and uav-K on actor-K's host (a vehicle trains as actor-K, flies as uav-K).
+TEST(SecurityDir, UavsGetTheMissionAndOneIdentityEachPlacedLikeTheActors) {
+  testing::ScratchDir scratch("secdir");
+  const fs::path dir = scratch.path() / "swarm";
+  InitOptions o = test_swarm(dir.string(), 2, 2);
+  o.hosts = "base,v1,v2";
+  const auto report = init_security_dir(o);
+  for (const std::string id : {"mission", "uav-0", "uav-1"}) {
+    EXPECT_NE(std::find(report.created.begin(), report.created.end(), id), report.created.end())
+        << id;
+    for (const char* vendor : kCertificateVendors)
+      EXPECT_NO_THROW(check_identity(dir.string(), id, vendor)) << id << " " << vendor;
+  }
+  EXPECT_FALSE(fs::exists(dir / "uav-2"));
+  EXPECT_TRUE(fs::exists(dir / "hosts" / "base" / "mission" / "key.pem"));
+  EXPECT_TRUE(fs::exists(dir / "hosts" / "v1" / "uav-0" / "key.pem"));
+  EXPECT_TRUE(fs::exists(dir / "hosts" / "v2" / "uav-1" / "key.pem"));
+  EXPECT_FALSE(fs::exists(dir / "hosts" / "v1" / "uav-1"));
+  o.uavs = 65;
+  EXPECT_THROW(init_security_dir(o), std::invalid_argument);
+}
+
+// A directory whose governance predates the mission topics gets the current
+// one on the next init, with the protection it was made with; a current one
+// is kept as it is.
+TEST(SecurityDir, AnOldGovernanceIsBroughtUpToDateKeepingItsProtection) {
+  testing::ScratchDir scratch("secdir");
+  const fs::path dir = scratch.path() / "swarm";
+  InitOptions o = test_swarm(dir.string(), 1);
+  o.protection = Protection::full;
+  init_security_dir(o);
+  const std::string current = testing::slurp(dir / "governance.xml");
+  EXPECT_EQ(current, governance_xml(Protection::full));
+  o.protection = Protection::data;
+  auto report = init_security_dir(o);
+  EXPECT_NE(std::find(report.kept.begin(), report.kept.end(), "governance"), report.kept.end());
+  // An older swarmrl's: the same rules without the mission topics.
+  std::string older = current;
+  older.erase(older.find("        <topic_rule><topic_expression>swarmrl/mission_state"),
+              older.find("      </topic_access_rules>") -
+                  older.find("        <topic_rule><topic_expression>swarmrl/mission_state"));
+  ASSERT_EQ(older.find("swarmrl/uav_command"), std::string::npos);
+  { std::ofstream(dir / "governance.xml") << older; }
+  report = init_security_dir(o);
+  EXPECT_NE(std::find(report.created.begin(), report.created.end(), "governance (updated)"),
+            report.created.end());
+  EXPECT_EQ(testing::slurp(dir / "governance.xml"), current);  // still full
 }
 
 TEST(SecurityDir, BadHostNamesAreRefusedBeforeWritingAnything) {

@@ -7,10 +7,11 @@
 
 namespace swarmrl::security {
 
-inline InitOptions test_swarm(const std::string& dir, int actors) {
+inline InitOptions test_swarm(const std::string& dir, int actors, int uavs = 0) {
   InitOptions o;
   o.dir = dir;
   o.actors = actors;
+  o.uavs = uavs;
   return o;
 }
 
