@@ -1,12 +1,13 @@
 # The runtime's processes over the vendor-free transport: the learner and
 # actor loops, fragment validation, batch assembly, the supervisor of
-# `swarmrl train`, the monitor's view.
+# `swarmrl train`, the monitor's views (a run, a fielded mission).
 add_library(swarmrl_process_core STATIC
   batch_assembler.cpp
   distributed_train.cpp
   fragment_codec.cpp
   learner_follower.cpp
   mission_codec.cpp
+  mission_view.cpp
   monitor_view.cpp
   random_id.cpp
   shutdown_watchdog.cpp

@@ -11,6 +11,7 @@ swarmrl_add_test(fastdds_profile_test SOURCES fastdds_profile_test.cpp
 swarmrl_add_test(discovery_server_test SOURCES discovery_server_test.cpp
   LIBS swarmrl_transport LABELS integration TIMEOUT 90)
 add_dependencies(discovery_server_test swarmrl)
+# swarmrl monitor beside a run (domains 152..153) and a fielded mission (90..91).
 swarmrl_add_test(monitor_test SOURCES monitor_test.cpp
   LIBS swarmrl_transport LABELS integration TIMEOUT 90)
 add_dependencies(monitor_test swarmrl)

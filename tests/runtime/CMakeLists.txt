@@ -13,7 +13,7 @@ if(SWARMRL_WITH_CYCLONEDDS)
 endif()
 # runtime/process: pure pieces (no DDS traffic).
 swarmrl_add_test(process_test SOURCES batch_assembler_test.cpp fragment_codec_test.cpp
-  transport_config_test.cpp monitor_view_test.cpp
+  transport_config_test.cpp monitor_view_test.cpp mission_view_test.cpp
   LIBS swarmrl_process_core LABELS unit)
 # runtime/process pieces that start or signal processes.
 swarmrl_add_test(process_control_test SOURCES supervisor_test.cpp
