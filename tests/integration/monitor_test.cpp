@@ -1,11 +1,13 @@
 // `swarmrl monitor --once` as a separate process sees a live run: its alive
 // actors and the learner's progress, and nothing of another run (domains
-// 152..153); with --mission, the grid of a live fielded mission (90..91).
+// 152..153); with --mission, the grid of a live fielded mission (90..91),
+// secured (214..215).
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cctype>
 #include <filesystem>
-#include <regex>
+#include <memory>
 #include <sstream>
 #include <thread>
 
@@ -61,54 +63,129 @@ INSTANTIATE_TEST_SUITE_P(Vendors, MonitorTest, ::testing::ValuesIn(testing::vend
 
 // `swarmrl monitor --mission NAME --once` beside `swarmrl mission --launch`
 // (a one-iteration checkpoint, episodes enough to outlast the monitor).
+// No <regex>: g++ 12 warns inside it under the sanitizers (-Werror in CI).
+bool one_of(char c, const std::string& set) { return set.find(c) != std::string::npos; }
+
+// "   R  c c c c c": grid row R (0..4) of tiny.pbtxt's 5 x 5 field; its cells
+// appended to `cells`.
+bool grid_row(const std::string& line, int& row, std::string& cells) {
+  if (line.size() != 15 || line.compare(0, 3, "   ") != 0 || !one_of(line[3], "01234") ||
+      line.compare(4, 2, "  ") != 0)
+    return false;
+  for (std::size_t c = 6; c < 15; c += 2) {
+    if (!one_of(line[c], ".:#01x") || (c + 1 < 15 && line[c + 1] != ' ')) return false;
+  }
+  row = line[3] - '0';
+  for (std::size_t c = 6; c < 15; c += 2) cells += line[c];
+  return true;
+}
+
+// "  uav I  at (X,Y)  condition D.DD  active|inactive|lost" for UAV `id`.
+bool has_uav_line(const std::string& out, char id) {
+  std::istringstream lines(out);
+  for (std::string l; std::getline(lines, l);) {
+    const std::string head = std::string("  uav ") + id + "  at (";
+    if (l.size() < head.size() + 26 || l.compare(0, head.size(), head) != 0) continue;
+    const std::string rest = l.substr(head.size());  // "X,Y)  condition D.DD  STATE"
+    if (!one_of(rest[0], "01234") || rest[1] != ',' || !one_of(rest[2], "01234") ||
+        rest.compare(3, 13, ")  condition ") != 0)
+      continue;
+    const std::string c = rest.substr(16, 4);
+    if (!one_of(c[0], "01") || c[1] != '.' || !std::isdigit(c[2]) || !std::isdigit(c[3])) continue;
+    const std::string state = rest.substr(20);
+    if (state == "  active" || state == "  inactive" || state == "  lost") return true;
+  }
+  return false;
+}
+
+// A fielded mission of tiny.pbtxt flying (`mission --launch`, a
+// one-iteration checkpoint, episodes enough to outlast any monitor).
+class LiveMission {
+ public:
+  LiveMission(const testing::ScratchDir& dir, const std::string& name, const std::string& vendor,
+              const std::string& domain, const std::vector<std::string>& extra = {}) {
+    const auto trained = testing::run_swarmrl(
+        "train --local --config " + testing::kTinyConfig + " --runs-dir " + dir.path().string() +
+        " --run tiny --set trainer.iterations=1 --set trainer.eval_episodes=0");
+    EXPECT_EQ(trained.exit_code, 0) << trained.output;
+    const std::string log = dir.file("mission.jsonl");
+    std::vector<std::string> args{"mission",
+                                  "--config",
+                                  testing::kTinyConfig,
+                                  "--checkpoint",
+                                  dir.file("tiny/checkpoints/latest.ckpt"),
+                                  "--launch",
+                                  "--mission",
+                                  name,
+                                  "--transport",
+                                  vendor,
+                                  "--domain",
+                                  domain,
+                                  "--episodes",
+                                  "100000",
+                                  "--log",
+                                  log,
+                                  "--set",
+                                  "mission.join_timeout_s=30"};
+    args.insert(args.end(), extra.begin(), extra.end());
+    process_ = std::make_unique<testing::ChildProcess>(args, dir.file("mission.out"));
+    // Flying: the (buffered) episode log has reached the disk.
+    const auto flying_by = std::chrono::steady_clock::now() + 60s;
+    while (!std::filesystem::exists(log) || std::filesystem::file_size(log) == 0) {
+      if (!process_->running() || std::chrono::steady_clock::now() > flying_by) {
+        ADD_FAILURE() << "the mission never flew\n" << process_->log();
+        return;
+      }
+      std::this_thread::sleep_for(20ms);
+    }
+    flying_ = true;
+  }
+  ~LiveMission() {
+    process_->kill(SIGINT);
+    EXPECT_TRUE(process_->wait(20s).has_value()) << process_->log();
+  }
+  bool flying() const { return flying_; }
+  testing::ChildProcess& process() { return *process_; }
+
+ private:
+  std::unique_ptr<testing::ChildProcess> process_;
+  bool flying_ = false;
+};
+
+std::string watch(const testing::ScratchDir& dir, const std::string& out_name,
+                  std::vector<std::string> args) {
+  args.insert(args.end(), {"--once", "--duration", "3"});
+  testing::ChildProcess monitor(args, dir.file(out_name));
+  EXPECT_EQ(monitor.wait(30s), 0) << monitor.log();
+  return monitor.log();
+}
+
 class MissionMonitorTest : public ::testing::TestWithParam<std::string> {};
 
 TEST_P(MissionMonitorTest, DrawsTheGridOfALiveMission) {
   testing::ScratchDir dir("monitor_mission", /*keep_on_failure=*/true);
-  const std::string& config = testing::kTinyConfig;
-  const auto trained = testing::run_swarmrl(
-      "train --local --config " + config + " --runs-dir " + dir.path().string() +
-      " --run tiny --set trainer.iterations=1 --set trainer.eval_episodes=0");
-  ASSERT_EQ(trained.exit_code, 0) << trained.output;
-  const std::string checkpoint = dir.file("tiny/checkpoints/latest.ckpt");
   const std::string name = testing::test_partition("watched_mission");
   const std::string domain = std::to_string(testing::test_domain(90, GetParam()));
-  const std::string log = dir.file("mission.jsonl");
-  testing::ChildProcess mission(
-      {"mission", "--config", config, "--checkpoint", checkpoint, "--launch", "--mission", name,
-       "--transport", GetParam(), "--domain", domain, "--episodes", "100000", "--log", log, "--set",
-       "mission.join_timeout_s=30"},
-      dir.file("mission.out"));
-  // Flying: the (buffered) episode log has reached the disk.
-  const auto flying_by = std::chrono::steady_clock::now() + 60s;
-  while (!std::filesystem::exists(log) || std::filesystem::file_size(log) == 0) {
-    ASSERT_TRUE(mission.running()) << mission.log();
-    ASSERT_LT(std::chrono::steady_clock::now(), flying_by) << "the mission never flew\n"
-                                                           << mission.log();
-    std::this_thread::sleep_for(20ms);
-  }
-  testing::ChildProcess monitor({"monitor", "--mission", name, "--transport", GetParam(),
-                                 "--domain", domain, "--once", "--duration", "3"},
-                                dir.file("monitor.out"));
-  ASSERT_EQ(monitor.wait(30s), 0) << monitor.log();
-  const std::string out = monitor.log();
+  LiveMission mission(dir, name, GetParam(), domain);
+  ASSERT_TRUE(mission.flying());
+  const std::string out =
+      watch(dir, "monitor.out",
+            {"monitor", "--mission", name, "--transport", GetParam(), "--domain", domain});
   EXPECT_NE(out.find("mission " + name + ": episode "), std::string::npos) << out;
   EXPECT_NE(out.find("free cells"), std::string::npos) << out;
   EXPECT_EQ(out.find("waiting for mission"), std::string::npos) << out;
   EXPECT_EQ(out.find("\033[2J"), std::string::npos) << "a file is no terminal: no clearing\n"
                                                     << out;
-  // tiny.pbtxt's 5 x 5 field, north on top: rows y = 4 .. 0 of five cells,
-  // one obstacle among them, and the two UAVs (a digit, or x if down).
-  const std::regex row(R"(^   ([0-4])  ([.:#01x]) ([.:#01x]) ([.:#01x]) ([.:#01x]) ([.:#01x])$)");
+  // North on top: rows y = 4 .. 0 of five cells, one obstacle among them, and
+  // the two UAVs (a digit, or x if down).
   std::istringstream lines(out);
   std::string grid;
   int next_row = 4;
   for (std::string line; std::getline(lines, line);) {
-    std::smatch m;
-    if (!std::regex_match(line, m, row)) continue;
-    EXPECT_EQ(m[1].str(), std::to_string(next_row)) << out;
+    int row = -1;
+    if (!grid_row(line, row, grid)) continue;
+    EXPECT_EQ(row, next_row) << out;
     --next_row;
-    for (std::size_t c = 2; c < m.size(); ++c) grid += m[c].str();
   }
   EXPECT_EQ(next_row, -1) << "five grid rows\n" << out;
   EXPECT_EQ(std::count(grid.begin(), grid.end(), '#'), 1) << out;
@@ -116,15 +193,33 @@ TEST_P(MissionMonitorTest, DrawsTheGridOfALiveMission) {
                                   [](char c) { return c == '0' || c == '1' || c == 'x'; });
   EXPECT_GE(uavs, 1) << out;
   EXPECT_LE(uavs, 2) << out;
-  for (const std::string id : {"0", "1"}) {
-    const std::regex uav_line(
-        "\n  uav " + id +
-        R"(  at \([0-4],[0-4]\)  condition [01]\.[0-9]{2}  (active|inactive|lost)\n)");
-    EXPECT_TRUE(std::regex_search(out, uav_line)) << "uav " << id << "\n" << out;
-  }
-  EXPECT_TRUE(mission.running()) << mission.log();
-  mission.kill(SIGINT);
-  EXPECT_TRUE(mission.wait(20s).has_value()) << mission.log();
+  for (const char id : {'0', '1'})
+    EXPECT_TRUE(has_uav_line(out, id)) << "uav " << id << "\n" << out;
+  EXPECT_TRUE(mission.process().running()) << mission.process().log();
+}
+
+// A secured mission (`security init --uavs 2`, domains 214..215): the
+// `monitor` identity draws it; a monitor without credentials sees nothing.
+TEST_P(MissionMonitorTest, ASecuredMissionIsDrawnForTheMonitorIdentityOnly) {
+  testing::ScratchDir dir("monitor_secure", /*keep_on_failure=*/true);
+  const std::string keys = dir.file("keys");
+  const auto init =
+      testing::run_swarmrl("security init --dir " + keys + " --actors 0 --uavs 2 2>&1");
+  ASSERT_EQ(init.exit_code, 0) << init.output;
+  const std::string name = testing::test_partition("secure_watch");
+  const std::string domain = std::to_string(testing::test_domain(214, GetParam()));
+  LiveMission mission(dir, name, GetParam(), domain, {"--security", keys});
+  ASSERT_TRUE(mission.flying());
+  const std::vector<std::string> monitor{"monitor",  "--mission", name,  "--transport",
+                                         GetParam(), "--domain",  domain};
+  auto secured = monitor;
+  secured.insert(secured.end(), {"--security", keys});
+  const std::string seen = watch(dir, "secured.out", secured);
+  EXPECT_NE(seen.find("mission " + name + ": episode "), std::string::npos) << seen;
+  EXPECT_TRUE(has_uav_line(seen, '1')) << seen;
+  const std::string outsider = watch(dir, "outsider.out", monitor);
+  EXPECT_NE(outsider.find("waiting for mission"), std::string::npos) << outsider;
+  EXPECT_EQ(outsider.find("free cells"), std::string::npos) << outsider;
 }
 
 INSTANTIATE_TEST_SUITE_P(Vendors, MissionMonitorTest, ::testing::ValuesIn(testing::vendors()),
