@@ -4,7 +4,7 @@
 # host-network override (all DDS traffic on this host's loopback), trains
 # tests/system/tiny.pbtxt for 3 iterations, copies the run's progress.csv
 # out of the `runs` volume into OUT, and tears everything down (always).
-# Usage: compose.sh OUT [SWARMRL [secure|mission]]. As root (podman). Bounded: every wait has a limit.
+# Usage: compose.sh OUT [SWARMRL [secure|mission|mission-bridge]]. As root (podman). Bounded: every wait has a limit.
 #   SWARMRL given: the image's binary is this one (a build of this tree on
 #     this Debian 12 machine, e.g. CI's) through `--build-context
 #     swarmrl-binary=DIR`; the Dockerfile's build stage is skipped, all else
@@ -18,6 +18,9 @@
 #     UAV flying a checkpoint of `SWARMRL train --local` (one iteration), 3
 #     episodes, greedy; OUT/mission.jsonl (from the `runs` volume) and
 #     OUT/rollout.jsonl, `SWARMRL rollout` of the same mission on this host.
+#   mission-bridge: the same without the host-network override, as a user
+#     runs the compose file: every container on the project's bridge network
+#     (OUT/networks.txt), DDS discovery by multicast on it.
 # After the tear-down OUT/leftovers.txt counts what of the project is left.
 set -uo pipefail
 here="$(cd "$(dirname "$0")" && pwd)"
@@ -40,8 +43,12 @@ case "$variant" in
       { cat "$out/security-init.log" >&2; exit 1; }
     export SWARMRL_KEYS="$out/keys"
     ;;
-  mission)
+  mission | mission-bridge)
     files=(-f "$root/deploy/docker-compose.mission.yml" -f "$root/deploy/docker-compose.mission-test.yml")
+    # mission-bridge: the compose file alone, as a user runs it: the
+    # project's own bridge network, one address per container, discovery by
+    # multicast on that bridge.
+    [ "$variant" = mission-bridge ] && files=(-f "$root/deploy/docker-compose.mission.yml")
     services=(mission uav-0 uav-1)
     [ -n "$binary" ] || { echo "compose: mission needs the SWARMRL binary (the checkpoint)" >&2; exit 2; }
     rm -rf "$out/train"
@@ -53,7 +60,7 @@ case "$variant" in
       { cat "$out/rollout.log" >&2; exit 1; }
     ;;
   *)
-    echo "compose: unknown variant '$variant'; expected plain, secure or mission" >&2
+    echo "compose: unknown variant '$variant'; expected plain, secure, mission or mission-bridge" >&2
     exit 2
     ;;
 esac
@@ -129,7 +136,7 @@ if ! compose up -d "${services[@]}" >"$out/up.log" 2>&1; then
 fi
 # The learner stops by itself after trainer.iterations, the mission after its episodes.
 main=learner
-[ "$variant" = mission ] && main=mission
+[[ "$variant" = mission* ]] && main=mission
 status=$(timeout 120 "$podman_sh" wait "${project}_${main}_1" 2>/dev/null)
 t3=$(date +%s)
 echo "compose: $([ $main = mission ] && echo mission || echo training) $((t3 - t2)) s, $main exit status '${status:-timeout}'"
@@ -148,6 +155,10 @@ cat "$out/containers.txt"
 for c in $("$podman_sh" ps -a --format '{{.Names}}' --filter "label=io.podman.compose.project=$project"); do
   echo "$c $("$podman_sh" inspect "$c" --format '{{range .Mounts}}{{.Source}}:{{.Destination}} {{end}}')"
 done >"$out/mounts.txt"
+# "NAME MODE NETWORK...": host, or bridge on the project's own network.
+for c in $("$podman_sh" ps -a --format '{{.Names}}' --filter "label=io.podman.compose.project=$project"); do
+  echo "$c $("$podman_sh" inspect "$c" --format '{{.HostConfig.NetworkMode}} {{range $k, $v := .NetworkSettings.Networks}}{{$k}} {{end}}')"
+done >"$out/networks.txt"
 if [ "${status:-}" != 0 ]; then
   echo "compose: FAIL: $main did not finish with status 0" >&2
   logs 15 >&2

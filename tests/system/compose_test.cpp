@@ -89,8 +89,10 @@ TEST_F(Compose, SecureLearnerAndTwoActorsEachMountOnlyTheirOwnKey) {
 // deploy/docker-compose.mission.yml: the mission container and one container
 // per UAV (each its own `swarmrl uav`, one DDS participant) fly 3 episodes of
 // a checkpoint; greedy moves, so the log is the rollout's of the same mission.
-TEST_F(Compose, MissionAndOneContainerPerUavFlyTheCheckpoint) {
-  const auto [out, r] = run_compose("compose-mission", "mission");
+// The mission log of a compose mission run: the rollout's, both UAV
+// containers acting at step 1 of each of the 3 episodes, every container
+// ended by itself, nothing left behind.
+void expect_the_rollouts_mission(const std::string& out, const ScriptResult& r) {
   const std::string log = read_text(out + "/mission.jsonl");
   ASSERT_FALSE(log.empty()) << r.output << read_text(out + "/compose.log");
   EXPECT_EQ(log, read_text(out + "/rollout.jsonl"));
@@ -110,6 +112,29 @@ TEST_F(Compose, MissionAndOneContainerPerUavFlyTheCheckpoint) {
   EXPECT_NE(read_text(out + "/compose.log").find("0 UAV(s) lost"), std::string::npos);
   // The tear-down left no container, volume or image of the test's project.
   EXPECT_EQ(read_text(out + "/leftovers.txt"), "containers 0 volumes 0 images 0\n");
+}
+
+TEST_F(Compose, MissionAndOneContainerPerUavFlyTheCheckpoint) {
+  const auto [out, r] = run_compose("compose-mission", "mission");
+  expect_the_rollouts_mission(out, r);
+  EXPECT_NE(read_text(out + "/networks.txt").find("_uav-0_1 host"), std::string::npos)
+      << read_text(out + "/networks.txt");
+}
+
+// The compose file alone, as a user runs it with docker compose: each
+// container on the project's own bridge network (its own address), the DDS
+// participants finding each other by multicast on that bridge.
+TEST_F(Compose, MissionOverTheProjectsBridgeNetwork) {
+  const auto [out, r] = run_compose("compose-mission-bridge", "mission-bridge");
+  expect_the_rollouts_mission(out, r);
+  const std::string networks = read_text(out + "/networks.txt");
+  for (const std::string c : {"mission_1", "uav-0_1", "uav-1_1"}) {
+    const auto at = networks.find("_" + c + " ");
+    ASSERT_NE(at, std::string::npos) << networks;
+    const std::string line = networks.substr(at, networks.find('\n', at) - at);
+    EXPECT_NE(line.find(" bridge "), std::string::npos) << line;
+    EXPECT_NE(line.find("_default"), std::string::npos) << line;  // the project's network
+  }
 }
 
 }  // namespace
