@@ -101,9 +101,11 @@ int run_mission_command(const MissionOptions& o) {
   if (log) log->finish();
   std::fprintf(
       stderr,
-      "swarmrl mission '%s': %zu UAV(s) lost, %llu deadline(s) missed, %llu command(s) dropped\n",
+      "swarmrl mission '%s': %zu UAV(s) lost, %llu deadline(s) missed, %llu command(s) dropped, "
+      "%llu late\n",
       o.mission.c_str(), report.lost.size(), static_cast<unsigned long long>(report.missed),
-      static_cast<unsigned long long>(report.dropped));
+      static_cast<unsigned long long>(report.dropped),
+      static_cast<unsigned long long>(report.late));
   return report.exit_code;
 }
 

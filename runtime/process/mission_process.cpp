@@ -197,16 +197,16 @@ class Mission {
     }
   }
 
-  // What has come from the UAVs still waited on; when nothing has, waits (a
-  // few ms) on the first of them: the step needs every one anyway.
+  // What has come from every UAV (judged and counted even from one not
+  // waited on); when nothing has, waits (a few ms) on the first UAV still
+  // waited on: the step needs every one anyway.
   void take_commands() {
     transport::UavCommand command;
     int first_waiting = -1;
     bool took = false;
     for (int i = 0; i < scenario_.num_uavs; ++i) {
-      if (!waiting_on(i)) continue;
-      if (first_waiting < 0) first_waiting = i;
-      while (waiting_on(i) && commands_[i]->take(command, 0ms)) {
+      if (first_waiting < 0 && waiting_on(i)) first_waiting = i;
+      while (commands_[i]->take(command, 0ms)) {
         accept(i, command);
         took = true;
       }
@@ -219,11 +219,11 @@ class Mission {
   void accept(int from, const transport::UavCommand& command) {
     const CommandVerdict verdict = judge_command(command, context_, from);
     if (verdict != CommandVerdict::accepted) {
-      // A repeated answer to a republished state is stale, not an error.
-      if (!(verdict == CommandVerdict::stale && command.episode == context_.episode &&
-            command.step < context_.step)) {
-        ++report_.dropped;
-      }
+      // A step of this episode that has passed: a repeated answer to a
+      // republished state, or one too late; counted apart from the faults.
+      const bool late = verdict == CommandVerdict::stale && command.episode == context_.episode &&
+                        command.step < context_.step;
+      ++(late ? report_.late : report_.dropped);
       return;
     }
     const int i = command.uav_id;

@@ -38,7 +38,9 @@ struct MissionSettings {
 struct MissionReport {
   int exit_code = 0;          // 0, 130 when stopped, 1 when the UAVs never joined
   std::vector<int> lost;      // UAV ids lost, in the order they were lost
-  std::uint64_t dropped = 0;  // commands dropped (foreign, stale, unknown id, bad action)
+  std::uint64_t dropped =
+      0;                   // commands dropped (foreign, stale, unknown id, bad action, other UAV)
+  std::uint64_t late = 0;  // commands for a step of this episode that has passed (also dropped)
   std::uint64_t missed = 0;   // deadlines missed, over all UAVs
   int refused = 0;            // UAV processes refused for an id already lost
   // With settings.record_step_latency: seconds from publishing a step's

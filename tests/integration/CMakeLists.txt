@@ -25,7 +25,7 @@ add_dependencies(config_path_test swarmrl)
 # (domains 192..195, 224..227), a killed mission (64..65), a returning UAV
 # (76..77), bench mission (88..89).
 swarmrl_add_test(mission_test SOURCES mission_test.cpp
-  LIBS swarmrl_transport nlohmann_json::nlohmann_json LABELS integration TIMEOUT 240)
+  LIBS swarmrl_transport swarmrl_config nlohmann_json::nlohmann_json LABELS integration TIMEOUT 240)
 add_dependencies(mission_test swarmrl)
 # DDS-Security: secure runs per vendor and mixed, isolation, refused files (domains 40..63).
 swarmrl_add_test(secure_swarm_test SOURCES secure_swarm_test.cpp

@@ -1,7 +1,8 @@
 // Fielded missions over real DDS on loopback (docs/missions.md): `swarmrl
 // mission --launch` starts one `swarmrl uav` process per UAV. Each vendor and
 // both mixed pairings ("MISSION+UAVS"); domains 192..195 (exactness), 216..219
-// and 93..94 (DDS-Security), 73..74 (following a training),
+// and 93..94 (DDS-Security), 73..74 (following a training), 78..79 (bad
+// commands),
 // 224..225 (a killed UAV) and 64..65 (a killed mission), each test its own
 // partition.
 #include <gtest/gtest.h>
@@ -17,6 +18,7 @@
 #include <thread>
 #include <vector>
 
+#include "idl/config_io.h"
 #include "runtime/transport/transport.h"
 #include "tests/common/files.h"
 #include "tests/common/swarmrl_binary.h"
@@ -370,6 +372,96 @@ TEST(Mission, APolicyIsNeededForTheLaunchedUavsAndOnlyThem) {
       << r.output;
 }
 
+// The test plays both UAVs of a mission started without --launch (domains
+// 78..79), so it decides what arrives when: in UAV 0's partition a command
+// from an unknown id, one naming UAV 1, one with an out-of-range action, one
+// for another episode and one of another mission process are each dropped
+// and counted; one for a step that has passed is counted as late; the good
+// commands are applied.
+class MissionCommandsTest : public ::testing::TestWithParam<std::string> {};
+
+TEST_P(MissionCommandsTest, BadCommandsAreDroppedAndCounted) {
+  testing::ScratchDir dir("mission_commands", /*keep_on_failure=*/true);
+  auto options = testing::test_options(GetParam(), 78, "commands");
+  const std::string mission_name = options.partition;
+  ChildProcess mission(
+      {"mission", "--config", kTiny, "--mission", mission_name, "--transport", GetParam(),
+       "--domain", std::to_string(options.domain), "--episodes", "1000", "--set",
+       "mission.join_timeout_s=30", "--set", "mission.command_deadline_s=5", "--set",
+       "mission.lost_after_missed=100", "--set", "transport.liveliness_lease_s=10"},
+      dir.file("mission.out"));
+  auto uavs = transport::make_transport(options);
+  auto states = uavs->make_mission_state_reader();
+  auto uav1_states = uavs->make_mission_state_reader();  // the mission waits for one per UAV
+  std::vector<std::unique_ptr<transport::Writer<transport::UavCommand>>> commands;
+  std::vector<std::unique_ptr<transport::Writer<transport::UavHealth>>> health;
+  for (int i = 0; i < 2; ++i) {
+    commands.push_back(uavs->make_uav_command_writer(transport::uav_partition(mission_name, i)));
+    health.push_back(uavs->make_uav_health_writer(transport::uav_partition(mission_name, i)));
+  }
+  const std::uint64_t hash = config::config_hash(config::load_config_file(kTiny));
+  transport::MissionState state;
+  const auto flying_by = std::chrono::steady_clock::now() + 30s;
+  bool flying = false;
+  while (!flying) {  // health is VOLATILE: say it until the mission starts
+    ASSERT_LT(std::chrono::steady_clock::now(), flying_by) << mission.log();
+    for (int i = 0; i < 2; ++i) {
+      transport::UavHealth h;
+      h.uav_id = i;
+      h.run_id = mission_name;
+      h.config_hash = hash;
+      h.pid = static_cast<std::int32_t>(::getpid());
+      h.state = transport::UavState::starting;
+      health[i]->write(h);
+    }
+    flying = states->take(state, 100ms) && state.phase == transport::MissionPhase::flying;
+  }
+  transport::UavCommand good;
+  good.run_id = mission_name;
+  good.config_hash = hash;
+  good.mission_id = state.mission_id;
+  good.episode = state.episode;
+  good.step = state.step + 1;
+  good.action = 0;
+  const auto send = [&](int partition, transport::UavCommand c) {
+    ASSERT_TRUE(commands[partition]->write(c));
+    std::this_thread::sleep_for(100ms);  // taken before the next (KEEP_LAST 1 per UAV)
+  };
+  auto bad = good;
+  bad.uav_id = 7;  // unknown id
+  send(0, bad);
+  bad.uav_id = 1;  // UAV 1's, in UAV 0's partition
+  send(0, bad);
+  bad = good;
+  bad.action = 9;  // out of range
+  send(0, bad);
+  bad = good;
+  bad.episode = good.episode + 5;  // another episode
+  send(0, bad);
+  bad = good;
+  bad.mission_id = good.mission_id + 1;  // another mission process
+  send(0, bad);
+  for (int i = 0; i < 2; ++i) {
+    good.uav_id = i;
+    send(i, good);
+  }
+  // The step was applied: the next state is of the next step (or episode).
+  transport::MissionState next;
+  ASSERT_TRUE(states->take(next, 5s)) << mission.log();
+  EXPECT_TRUE(next.step == state.step + 1 || next.episode == state.episode + 1) << mission.log();
+  good.uav_id = 0;  // the step that has just passed
+  send(0, good);
+  mission.kill(SIGINT);
+  ASSERT_EQ(mission.wait(20s), 130) << mission.log();
+  // Late if the episode goes on; if both UAVs crashed at that step, a
+  // command of the episode before is dropped as stale.
+  const bool same_episode = next.episode == state.episode;
+  EXPECT_NE(mission.log().find(same_episode ? "0 deadline(s) missed, 5 command(s) dropped, 1 late"
+                                            : "0 deadline(s) missed, 6 command(s) dropped, 0 late"),
+            std::string::npos)
+      << mission.log();
+}
+
 // DDS-Security (`security init --uavs 2`): the mission flies under identity
 // `mission` and each UAV under uav-I, every vendor and both mixed pairings
 // (domains 216..219), and gives the rollout's log as the unsecured one does.
@@ -421,6 +513,8 @@ TEST_P(SecureUavIdentityTest, AUavMayWriteOnlyItsOwnCommandsAndHealth) {
   refused([&] { return uav->make_mission_state_writer(); }, "swarmrl/mission_state");
 }
 
+INSTANTIATE_TEST_SUITE_P(Vendors, MissionCommandsTest, ::testing::ValuesIn(testing::vendors()),
+                         [](const auto& info) { return info.param; });
 INSTANTIATE_TEST_SUITE_P(Vendors, MissionFollowTest, ::testing::ValuesIn(testing::vendors()),
                          [](const auto& info) { return info.param; });
 INSTANTIATE_TEST_SUITE_P(Pairings, SecureMissionTest, ::testing::ValuesIn(testing::pairings()),
