@@ -1,6 +1,8 @@
 // The governance and permissions documents: least privilege per role.
 #include <gtest/gtest.h>
 
+#include <array>
+#include <sstream>
 #include <string>
 
 #include "runtime/security/documents.h"
@@ -62,20 +64,19 @@ TEST(Documents, EachRoleGetsOnlyItsTopics) {
 // and reads the state and the weights; the mission writes the state and reads
 // every UAV's partition.
 TEST(Documents, AUavWritesOnlyInItsOwnPartitionAndTheMissionReadsThemAll) {
-  const auto uav = permissions_of("uav-1");
-  EXPECT_EQ(section(uav, "publish"),
-            "<publish><topics><topic>swarmrl/uav_command</topic><topic>swarmrl/uav_health</topic>"
-            "</topics><partitions><partition>run1/uav-1</partition></partitions>");
-  EXPECT_EQ(section(uav, "subscribe"),
-            "<subscribe><topics><topic>swarmrl/mission_state</topic><topic>swarmrl/weights</topic>"
-            "</topics><partitions><partition>run1</partition></partitions>");
-  const auto mission = permissions_of("mission");
-  EXPECT_EQ(section(mission, "publish"),
-            "<publish><topics><topic>swarmrl/mission_state</topic></topics><partitions>"
-            "<partition>run1</partition></partitions>");
-  EXPECT_EQ(section(mission, "subscribe"),
-            "<subscribe><topics><topic>swarmrl/uav_command</topic><topic>swarmrl/uav_health</topic>"
-            "</topics><partitions><partition>run1/uav-*</partition></partitions>");
+  // identity, element, its topics, its partitions
+  const std::vector<std::array<std::string, 4>> expected{
+      {"uav-1", "publish", "swarmrl/uav_command swarmrl/uav_health", "run1/uav-1"},
+      {"uav-1", "subscribe", "swarmrl/mission_state swarmrl/weights", "run1"},
+      {"mission", "publish", "swarmrl/mission_state", "run1"},
+      {"mission", "subscribe", "swarmrl/uav_command swarmrl/uav_health", "run1/uav-*"}};
+  for (const auto& [identity, element, topics, partition] : expected) {
+    std::string want = "<" + element + "><topics>";
+    std::istringstream names(topics);
+    for (std::string t; names >> t;) want += "<topic>" + t + "</topic>";
+    want += "</topics><partitions><partition>" + partition + "</partition></partitions>";
+    EXPECT_EQ(section(permissions_of(identity), element), want) << identity << " " << element;
+  }
   EXPECT_NE(section(permissions_of("monitor"), "subscribe").find("swarmrl/mission_state"),
             std::string::npos);
   EXPECT_EQ(section(permissions_of("actor-0"), "subscribe").find("swarmrl/mission_state"),
