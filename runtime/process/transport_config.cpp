@@ -54,6 +54,13 @@ std::string vendor_name(pb::Vendor vendor) {
 transport::TransportOptions transport_options(const pb::Config& config, const std::string& run,
                                               const TransportFlags& flags) {
   const auto& t = config.transport();
+  // The name is the DDS partition, and DDS reads these characters in a
+  // partition as a pattern: "a*" would match every run and mission "a...".
+  if (const auto at = run.find_first_of("*?[]\\"); at != std::string::npos) {
+    throw std::invalid_argument("run or mission name '" + run + "' has '" + run[at] +
+                                "': the name is the DDS partition, where * ? [ ] \\ make a "
+                                "pattern that matches other runs; expected a name without them");
+  }
   transport::TransportOptions options;
   options.partition = run;
   options.vendor = vendor_name(t.vendor());

@@ -23,7 +23,8 @@ struct TransportFlags {
 };
 
 // Throws std::invalid_argument naming the variable or flag for a bad value
-// (domain not an integer in 0..232, unknown vendor name), and for a
+// (domain not an integer in 0..232, unknown vendor name), for a run name with
+// a DDS partition wildcard (* ? [ ] \), and for a
 // discovery server together with a security directory, whichever sources
 // they come from (runtime/security/discovery_server.h).
 transport::TransportOptions transport_options(const pb::Config& config, const std::string& run,

@@ -55,6 +55,20 @@ TEST_F(TransportConfigTest, FlagBeatsEnvironmentBeatsConfig) {
   EXPECT_EQ(o.discovery_server, "127.0.0.1:11888");
 }
 
+// A run or mission name is the DDS partition: a wildcard in it would make it
+// a pattern that reaches other runs (and, for a mission, other missions' UAVs).
+TEST_F(TransportConfigTest, ARunNameWithAPartitionWildcardIsRefused) {
+  for (const std::string bad : {"a*", "r?", "m[12]", "x\\y"}) {
+    try {
+      transport_options(config_, bad, {});
+      ADD_FAILURE() << bad << " accepted";
+    } catch (const std::invalid_argument& e) {
+      EXPECT_NE(std::string(e.what()).find("'" + bad + "'"), std::string::npos) << e.what();
+    }
+  }
+  EXPECT_EQ(transport_options(config_, "field-1.m_2", {}).partition, "field-1.m_2");
+}
+
 TEST_F(TransportConfigTest, BadEnvironmentValuesAreNamed) {
   ::setenv("SWARMRL_DOMAIN_ID", "seven", 1);
   try {
