@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <string>
 #include <thread>
+#include <type_traits>
 
 #include "env/coverage_env.h"
 #include "idl/config_io.h"
@@ -92,15 +93,12 @@ class Mission {
                      settings_.mission.c_str(), join_timeout_.count(), settings_.mission.c_str());
         return false;
       }
-      transport::UavHealth health;
-      for (int i = 0; i < n; ++i) {
-        while (health_[i]->take(health, 0ms)) {
-          if (!valid_health(i, health)) continue;
-          if (!seen[i]) ++joined;
-          seen[i] = 1;
-          joined_pid_[i] = health.pid;
-        }
-      }
+      // Losses wait for the flight: a UAV gone before step 1 is lost there.
+      drain_health([&](int i, const transport::UavHealth& health) {
+        if (!seen[i]) ++joined;
+        seen[i] = 1;
+        joined_pid_[i] = health.pid;
+      });
       std::this_thread::sleep_for(20ms);
     }
     return true;
@@ -116,6 +114,22 @@ class Mission {
   // Health from UAV i's partition that speaks for UAV i of this mission.
   bool valid_health(int i, const transport::UavHealth& h) const {
     return h.run_id == context_.run_id && h.config_hash == context_.config_hash && h.uav_id == i;
+  }
+
+  // Every valid health sample that arrived, as on_health(i, health); with
+  // on_lost, then every UAV i whose health lost liveliness, as on_lost(i).
+  template <class OnHealth, class OnLost = std::nullptr_t>
+  void drain_health(OnHealth&& on_health, OnLost&& on_lost = nullptr) {
+    for (int i = 0; i < scenario_.num_uavs; ++i) {
+      while (health_[i]->take(health_sample_, 0ms)) {
+        if (valid_health(i, health_sample_)) on_health(i, health_sample_);
+      }
+      if constexpr (!std::is_same_v<std::decay_t<OnLost>, std::nullptr_t>) {
+        for (const int id : health_[i]->take_lost()) {
+          if (id == i) on_lost(i);
+        }
+      }
+    }
   }
 
   void fly_episode(int k) {
@@ -157,8 +171,6 @@ class Mission {
     publish(transport::MissionPhase::flying);
     auto deadline = published + settings_.transport.command_deadline;
     bool in_time = true;  // no deadline passed for this step
-    transport::UavCommand command;
-    transport::UavHealth health;
     while (!stop_.load()) {
       int waiting = 0;
       for (int i = 0; i < n; ++i) waiting += waiting_on(i);
@@ -170,19 +182,15 @@ class Mission {
         break;
       }
       take_commands();
-      for (int i = 0; i < n; ++i) {
-        while (health_[i]->take(health, 0ms)) {
-          if (!valid_health(i, health)) continue;
-          if (lost_[i]) {
-            refuse_returning(health);
-          } else if (health.state == transport::UavState::stopping) {
-            lose(i, "stopped");
-          }
-        }
-        for (const int id : health_[i]->take_lost()) {
-          if (id == i) lose(i, "its health lost liveliness (process or link gone)");
-        }
-      }
+      drain_health(
+          [this](int i, const transport::UavHealth& health) {
+            if (lost_[i]) {
+              refuse_returning(health);
+            } else if (health.state == transport::UavState::stopping) {
+              lose(i, "stopped");
+            }
+          },
+          [this](int i) { lose(i, "its health lost liveliness (process or link gone)"); });
       if (Clock::now() < deadline) continue;
       in_time = false;
       for (int i = 0; i < n; ++i) {
@@ -201,18 +209,17 @@ class Mission {
   // waited on); when nothing has, waits (a few ms) on the first UAV still
   // waited on: the step needs every one anyway.
   void take_commands() {
-    transport::UavCommand command;
     int first_waiting = -1;
     bool took = false;
     for (int i = 0; i < scenario_.num_uavs; ++i) {
       if (first_waiting < 0 && waiting_on(i)) first_waiting = i;
-      while (commands_[i]->take(command, 0ms)) {
-        accept(i, command);
+      while (commands_[i]->take(command_sample_, 0ms)) {
+        accept(i, command_sample_);
         took = true;
       }
     }
-    if (!took && first_waiting >= 0 && commands_[first_waiting]->take(command, 5ms))
-      accept(first_waiting, command);
+    if (!took && first_waiting >= 0 && commands_[first_waiting]->take(command_sample_, 5ms))
+      accept(first_waiting, command_sample_);
   }
 
   // A command taken from UAV `from`'s partition.
@@ -226,7 +233,7 @@ class Mission {
       ++(late ? report_.late : report_.dropped);
       return;
     }
-    const int i = command.uav_id;
+    const int i = from;  // == command.uav_id (other_uav otherwise)
     if (!env_.active(i) || env_.external_failure_pending(i) || answered_[i]) return;
     actions_[i] = command.action;
     answered_[i] = 1;
@@ -276,19 +283,14 @@ class Mission {
   void finish() {
     const int n = scenario_.num_uavs;
     const auto deadline = Clock::now() + 3s;
-    transport::UavHealth health;
     auto republish = Clock::now();
     publish(transport::MissionPhase::finished);
     while (Clock::now() < deadline) {
-      for (int i = 0; i < n; ++i) {
-        while (health_[i]->take(health, 0ms)) {
-          if (valid_health(i, health) && health.state == transport::UavState::stopping)
-            stopped_[i] = 1;
-        }
-        for (const int id : health_[i]->take_lost()) {
-          if (id == i) stopped_[i] = 1;
-        }
-      }
+      drain_health(
+          [this](int i, const transport::UavHealth& health) {
+            if (health.state == transport::UavState::stopping) stopped_[i] = 1;
+          },
+          [this](int i) { stopped_[i] = 1; });
       std::this_thread::sleep_for(20ms);
       int open = 0;
       for (int i = 0; i < n; ++i) open += !stopped_[i] && !lost_[i];
@@ -316,6 +318,9 @@ class Mission {
   CommandContext context_;
   env::FieldState field_;
   transport::MissionState state_;
+  // Reused for every sample taken: no allocation per step.
+  transport::UavCommand command_sample_;
+  transport::UavHealth health_sample_;
   std::uint64_t seq_ = 0;
   MissionReport report_;
   // Entities after the transport: destroyed before it.
