@@ -5,7 +5,6 @@
 #include <openssl/rand.h>
 #include <filesystem>
 #include <fstream>
-#include <iterator>
 #include <map>
 #include <sstream>
 
@@ -125,8 +124,7 @@ void write_signed(const fs::path& xml_path, const std::string& xml, const Ca& si
 void write_governance(const fs::path& dir, Protection asked, const Ca& signer, InitReport& report) {
   const fs::path xml = dir / "governance.xml";
   if (fs::exists(dir / "governance.p7s") && fs::exists(xml)) {
-    std::ifstream in(xml);
-    const std::string old((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    const std::string old = pki::read_text(xml.string());
     const Protection kept = old.find("<rtps_protection_kind>ENCRYPT") != std::string::npos
                                 ? Protection::full
                                 : Protection::data;
