@@ -366,6 +366,11 @@ TEST(Mission, APolicyIsNeededForTheLaunchedUavsAndOnlyThem) {
   r = testing::run_swarmrl("mission --config " + kTiny + " --follow r1 2>&1");
   EXPECT_EQ(r.exit_code, 1) << r.output;
   EXPECT_NE(r.output.find("for the UAVs --launch starts"), std::string::npos) << r.output;
+  // Following a run whose observations do not fit this mission.
+  r = testing::run_swarmrl("uav --config " + kTiny + " --id 0 --follow r1 --run-config " +
+                           std::string(SWARMRL_SOURCE_DIR) + "/configs/quickstart.pbtxt 2>&1");
+  EXPECT_EQ(r.exit_code, 1) << r.output;
+  EXPECT_NE(r.output.find("--follow r1: the run's config"), std::string::npos) << r.output;
   r = testing::run_swarmrl("uav --config " + kTiny + " --id 0 2>&1");
   EXPECT_EQ(r.exit_code, 1) << r.output;
   EXPECT_NE(r.output.find("expected --checkpoint PATH or --follow RUN"), std::string::npos)
