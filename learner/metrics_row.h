@@ -61,6 +61,7 @@ struct TrainingMetrics {
     column("policy_lag_max", policy_lag_max);
     column("sample_time_share", sample_time_share);
     column("learn_time_share", learn_time_share);
+    column("cur_lr", update.lr);
   }
 };
 

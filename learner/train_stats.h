@@ -18,6 +18,7 @@ struct TrainStats {
   double clip_fraction = 0.0;
   double grad_norm = 0.0;
   double kl_coeff = 0.0;          // after this iteration's adaptation
+  double lr = 0.0;                // Adam's learning rate of this iteration's updates
   double vf_explained_var = 0.0;  // of the behaviour values, before the update
   double advantage_mean = 0.0;    // before standardisation
 };

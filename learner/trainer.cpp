@@ -41,6 +41,29 @@ PpoParams PpoParams::from_config(const pb::PpoConfig& ppo) {
   p.logits_init_std = ppo.logits_init_std();
   p.value_init_std = ppo.value_init_std();
   p.reward_scale = ppo.reward_scale();
+  const int points = ppo.lr_schedule_size();
+  require(points % 2 == 0,
+          "ppo.lr_schedule: expected pairs timestep, lr (RLlib's [[timestep, lr], ...] flattened), "
+          "got " +
+              std::to_string(points) + " numbers");
+  for (int i = 0; i < points; i += 2) {
+    const double t = ppo.lr_schedule(i), lr = ppo.lr_schedule(i + 1);
+    const std::string at = "ppo.lr_schedule point " + std::to_string(i / 2 + 1) + ": ";
+    require(
+        std::isfinite(t) && t >= 0 && t <= 9e18 && t == std::floor(t),
+        at + "expected a timestep, a whole number of agent-steps >= 0, got " + std::to_string(t));
+    const std::string steps = std::to_string(static_cast<std::int64_t>(t));
+    require(i > 0 || t == 0, at + "expected the first timestep to be 0, got " + steps);
+    if (i > 0) {
+      const std::int64_t previous = p.lr_schedule.back().first;
+      require(t > static_cast<double>(previous),
+              at + "expected timesteps in increasing order, got " + steps + " after " +
+                  std::to_string(previous));
+    }
+    require(std::isfinite(lr) && lr >= 0,
+            at + "expected a learning rate >= 0, got " + std::to_string(lr));
+    p.lr_schedule.emplace_back(static_cast<std::int64_t>(t), lr);
+  }
   require(p.lr > 0 && std::isfinite(p.lr), "ppo.lr: expected a positive number, got " + std::to_string(p.lr));
   require(p.gamma >= 0 && p.gamma <= 1, "ppo.gamma: expected 0 to 1, got " + std::to_string(p.gamma));
   require(p.lambda >= 0 && p.lambda <= 1, "ppo.lambda: expected 0 to 1, got " + std::to_string(p.lambda));
@@ -71,6 +94,19 @@ PpoParams PpoParams::from_config(const pb::PpoConfig& ppo) {
   return p;
 }
 
+double PpoParams::lr_at(std::int64_t timesteps) const {
+  if (lr_schedule.empty()) return lr;
+  for (std::size_t i = 1; i < lr_schedule.size(); ++i) {
+    const auto [t0, lr0] = lr_schedule[i - 1];
+    const auto [t1, lr1] = lr_schedule[i];
+    if (timesteps < t1) {
+      const double alpha = static_cast<double>(timesteps - t0) / static_cast<double>(t1 - t0);
+      return lr0 + alpha * (lr1 - lr0);
+    }
+  }
+  return lr_schedule.back().second;
+}
+
 std::int64_t PpoParams::counted_steps(const TrajectoryFragment& fragment) const {
   return count_steps_by == StepCount::kEnvSteps ? fragment.env_steps : static_cast<std::int64_t>(fragment.size());
 }
@@ -81,7 +117,7 @@ Trainer::Trainer(const ModelSpec& spec, const PpoParams& params, std::uint64_t s
       weights_(model_.initial_params(seed, static_cast<float>(params.logits_init_std),
                                      static_cast<float>(params.value_init_std))),
       grad_(weights_.size(), 0.0f),
-      adam_(weights_.size(), params.lr),
+      adam_(weights_.size(), params.lr_at(0)),
       rng_(env::derive_seed(seed, 0x7EA1)),
       kl_coeff_(params.kl_coeff),
       policy_ws_(model_.policy(), params.minibatch_size),
@@ -174,6 +210,7 @@ TrainStats Trainer::train(const std::vector<TrajectoryFragment>& fragments) {
 
   TrainStats stats;
   stats.num_samples = static_cast<std::int64_t>(n);
+  stats.lr = adam_.lr();
   {
     // Explained variance of the behaviour values, and the advantage statistics.
     double mean_t = 0, mean_r = 0, mean_a = 0;

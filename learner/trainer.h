@@ -6,6 +6,7 @@
 #pragma once
 
 #include <cstdint>
+#include <utility>
 #include <vector>
 
 #include "env/rng.h"
@@ -49,6 +50,13 @@ struct PpoParams {
   double logits_init_std = 0.01;
   double value_init_std = 1.0;
   double reward_scale = 1.0;
+  // (timestep, lr) points of PpoConfig.lr_schedule; empty: lr throughout.
+  std::vector<std::pair<std::int64_t, double>> lr_schedule = {};
+
+  // The learning rate after `timesteps` agent-steps trained: lr_schedule
+  // interpolated linearly, its last lr past its end (RLlib's
+  // PiecewiseSchedule with outside_value = the last lr), or lr.
+  double lr_at(std::int64_t timesteps) const;
 
   // The steps of `fragment` that count towards train_batch_size.
   std::int64_t counted_steps(const TrajectoryFragment& fragment) const;
@@ -77,6 +85,8 @@ class Trainer {
   std::int64_t policy_version() const { return policy_version_; }
   double kl_coeff() const { return kl_coeff_; }
   const Adam& adam() const { return adam_; }
+  // The learning rate of the next updates (the session follows ppo.lr_schedule).
+  void set_lr(double lr) { adam_.set_lr(lr); }
   const env::Rng& rng() const { return rng_; }
 
   // Restores the state a checkpoint holds; throws if sizes do not match.

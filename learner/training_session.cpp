@@ -79,6 +79,8 @@ MetricsRow TrainingSession::train_iteration(const std::vector<TrajectoryFragment
                                             const std::vector<env::Rng::State>& worker_rngs) {
   const auto t0 = std::chrono::steady_clock::now();
   const std::int64_t trained_version = trainer_->policy_version();
+  // RLlib sets the lr from the steps sampled before this batch (lr_schedule).
+  trainer_->set_lr(trainer_->params().lr_at(timesteps_total_));
   const TrainStats stats = trainer_->train(fragments);
   const double learn_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   ++iteration_;

@@ -42,7 +42,7 @@ constexpr const char* kTrainingHeader =
     "time_s,"
     "env_steps_total,episodes_total,vf_explained_var,clip_fraction,grad_norm,policy_version,policy_"
     "lag_mean,"
-    "policy_lag_max,sample_time_share,learn_time_share";
+    "policy_lag_max,sample_time_share,learn_time_share,cur_lr";
 
 TEST_F(RunDirTest, WritesCsvAndJsonlRowsWithAFixedHeader) {
   RunDirectory run((root_ / "r").string(), false);
@@ -57,7 +57,7 @@ TEST_F(RunDirTest, WritesCsvAndJsonlRowsWithAFixedHeader) {
   b.transport->num_fragments = 3;  // late columns go to result.jsonl, not the CSV header
   run.append_metrics(b);
   std::string tail;
-  for (int i = 0; i < 21; ++i) tail += ",0";
+  for (int i = 0; i < 22; ++i) tail += ",0";
   EXPECT_EQ(slurp(root_ / "r/progress.csv"),
             std::string(kTrainingHeader) + "\n1,0,-12.5" + tail + "\n2,0,NaN" + tail + "\n");
   const std::string jsonl = slurp(root_ / "r/result.jsonl");

@@ -4,6 +4,7 @@
 
 #include "tests/common/swarmrl_binary.h"
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -134,6 +135,49 @@ TEST_F(TrainCommand, RunDirectoryHoldsTheMemoryEstimate) {
   // tiny.pbtxt: 200 agent-steps, rounds of 2 actors x 2 envs x 2 UAVs x 20 steps.
   EXPECT_NE(json.find("\"learner_batch_transitions\": 359"), std::string::npos) << json;
   EXPECT_NE(json.find("\"limit_bytes\": "), std::string::npos) << json;
+}
+
+// ppo.lr_schedule from the command line: each iteration's cur_lr is the
+// schedule at the agent-steps trained before it, also after a resume.
+TEST_F(TrainCommand, TheLearningRateFollowsItsSchedule) {
+  const std::string common =
+      "--run r --set trainer.eval_episodes=0 --set ppo.lr_schedule=0,0.01,600,0.001";
+  Result r = run(train(common + " --iterations 2"));
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  r = run(train(common + " --iterations 4 --resume"));
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  std::istringstream rows(slurp(root_ / "r" / "progress.csv"));
+  std::string line;
+  std::getline(rows, line);
+  std::vector<std::string> names;
+  std::istringstream header(line);
+  for (std::string name; std::getline(header, name, ',');) names.push_back(name);
+  const auto column = [&names](const std::string& name) {
+    return static_cast<std::size_t>(std::find(names.begin(), names.end(), name) - names.begin());
+  };
+  const std::size_t steps_at = column("timesteps_total"), lr_at = column("cur_lr");
+  ASSERT_LT(lr_at, names.size()) << "no cur_lr column: " << line;
+  double steps_before = 0;
+  int iterations = 0;
+  while (std::getline(rows, line)) {
+    std::vector<double> values;
+    std::istringstream cells(line);
+    for (std::string cell; std::getline(cells, cell, ',');) values.push_back(std::stod(cell));
+    ASSERT_EQ(values.size(), names.size()) << line;
+    const double expected =
+        steps_before >= 600 ? 0.001 : 0.01 + (0.001 - 0.01) * steps_before / 600;
+    EXPECT_NEAR(values[lr_at], expected, 1e-9)
+        << "iteration " << iterations + 1 << " after " << steps_before << " agent-steps";
+    steps_before = values[steps_at];
+    ++iterations;
+  }
+  EXPECT_EQ(iterations, 4);
+  EXPECT_GT(steps_before, 600) << "the run should pass the schedule's last point";
+
+  r = run(train("--run bad --set ppo.lr_schedule=0,0.01,100"));
+  EXPECT_EQ(r.exit_code, 1) << r.output;
+  EXPECT_NE(r.output.find("ppo.lr_schedule: expected pairs timestep, lr"), std::string::npos)
+      << r.output;
 }
 
 TEST_F(TrainCommand, ReportDrawsTheFigures) {

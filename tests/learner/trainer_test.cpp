@@ -242,6 +242,62 @@ TEST(PpoParams, CountedStepsOfAFragment) {
   EXPECT_EQ(p.steps_per_env_step(2), 1);
 }
 
+// lr_schedule by hand: points (0, 1e-3), (1000, 1e-4), (3000, 0).
+TEST(PpoParams, LrScheduleIsPiecewiseLinearThenItsLastValue) {
+  pb::PpoConfig ppo;
+  ppo.set_lr(0.5);
+  EXPECT_EQ(PpoParams::from_config(ppo).lr_at(123456), 0.5) << "no schedule: lr throughout";
+  for (double v : {0.0, 1e-3, 1000.0, 1e-4, 3000.0, 0.0}) ppo.add_lr_schedule(v);
+  const PpoParams p = PpoParams::from_config(ppo);
+  ASSERT_EQ(p.lr_schedule.size(), 3u);
+  EXPECT_DOUBLE_EQ(p.lr_at(0), 1e-3);
+  EXPECT_DOUBLE_EQ(p.lr_at(250), 1e-3 - 0.25 * 9e-4);  // 7.75e-4
+  EXPECT_DOUBLE_EQ(p.lr_at(1000), 1e-4);
+  EXPECT_DOUBLE_EQ(p.lr_at(2000), 5e-5);
+  EXPECT_DOUBLE_EQ(p.lr_at(3000), 0.0);
+  EXPECT_DOUBLE_EQ(p.lr_at(1000000), 0.0) << "past the last point: its lr";
+  EXPECT_DOUBLE_EQ(Trainer(ModelSpec{1, 2, {}, Activation::kTanh, {}}, p, 0).adam().lr(), 1e-3)
+      << "the first update uses the schedule at 0, not ppo.lr";
+}
+
+TEST(PpoParams, LrScheduleRefusesWhatIsNoSchedule) {
+  const auto message = [](std::vector<double> points) {
+    pb::PpoConfig ppo;
+    for (double v : points) ppo.add_lr_schedule(v);
+    try {
+      PpoParams::from_config(ppo);
+    } catch (const std::invalid_argument& e) {
+      return std::string(e.what());
+    }
+    return std::string("accepted");
+  };
+  EXPECT_NE(message({0, 1e-3, 100}).find("expected pairs timestep, lr"), std::string::npos);
+  EXPECT_NE(message({10, 1e-3}).find("point 1: expected the first timestep to be 0"),
+            std::string::npos);
+  EXPECT_NE(message({0, 1e-3, 100, 1e-4, 100, 1e-5})
+                .find("point 3: expected timesteps in increasing order"),
+            std::string::npos);
+  EXPECT_NE(message({0, 1e-3, 0.5, 1e-4}).find("point 2: expected a timestep, a whole number"),
+            std::string::npos);
+  EXPECT_NE(message({0, -1e-3}).find("point 1: expected a learning rate >= 0"), std::string::npos);
+  EXPECT_EQ(message({0, 1e-3, 100, 0}), "accepted");
+}
+
+// The learning rate the session sets is the one the update uses: lr 0
+// leaves every weight where it was.
+TEST(Trainer, ALearningRateOfZeroLeavesTheWeights) {
+  const ModelSpec spec{1, 2, {}, Activation::kTanh, {}};
+  Trainer trainer(spec, small_params(), 0);
+  const std::vector<float> before = trainer.weights();
+  trainer.set_lr(0.0);
+  const TrainStats s = trainer.train({two_bandit_pulls()});
+  EXPECT_EQ(s.lr, 0.0);
+  EXPECT_EQ(trainer.weights(), before);
+  trainer.set_lr(0.01);
+  EXPECT_EQ(trainer.train({two_bandit_pulls()}).lr, 0.01);
+  EXPECT_NE(trainer.weights(), before);
+}
+
 // logits_init_std / value_init_std: normc sets each output unit's weight row
 // to that norm; the defaults give today's weights bit for bit.
 TEST(Trainer, OutputLayerInitialisationStds) {
