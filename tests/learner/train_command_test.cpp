@@ -2,9 +2,9 @@
 // checkpoint:` through the real binary on a tiny mission.
 #include <gtest/gtest.h>
 
+#include "tests/common/progress_csv.h"
 #include "tests/common/swarmrl_binary.h"
 
-#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -146,32 +146,17 @@ TEST_F(TrainCommand, TheLearningRateFollowsItsSchedule) {
   ASSERT_EQ(r.exit_code, 0) << r.output;
   r = run(train(common + " --iterations 4 --resume"));
   ASSERT_EQ(r.exit_code, 0) << r.output;
-  std::istringstream rows(slurp(root_ / "r" / "progress.csv"));
-  std::string line;
-  std::getline(rows, line);
-  std::vector<std::string> names;
-  std::istringstream header(line);
-  for (std::string name; std::getline(header, name, ',');) names.push_back(name);
-  const auto column = [&names](const std::string& name) {
-    return static_cast<std::size_t>(std::find(names.begin(), names.end(), name) - names.begin());
-  };
-  const std::size_t steps_at = column("timesteps_total"), lr_at = column("cur_lr");
-  ASSERT_LT(lr_at, names.size()) << "no cur_lr column: " << line;
+  const auto csv = swarmrl::testing::read_progress((root_ / "r" / "progress.csv").string());
+  ASSERT_GE(csv.column("cur_lr"), 0) << "no cur_lr column";
+  ASSERT_EQ(csv.rows.size(), 4u);
   double steps_before = 0;
-  int iterations = 0;
-  while (std::getline(rows, line)) {
-    std::vector<double> values;
-    std::istringstream cells(line);
-    for (std::string cell; std::getline(cells, cell, ',');) values.push_back(std::stod(cell));
-    ASSERT_EQ(values.size(), names.size()) << line;
+  for (std::size_t i = 0; i < csv.rows.size(); ++i) {
     const double expected =
         steps_before >= 600 ? 0.001 : 0.01 + (0.001 - 0.01) * steps_before / 600;
-    EXPECT_NEAR(values[lr_at], expected, 1e-9)
-        << "iteration " << iterations + 1 << " after " << steps_before << " agent-steps";
-    steps_before = values[steps_at];
-    ++iterations;
+    EXPECT_NEAR(csv.at(i, "cur_lr"), expected, 1e-9)
+        << "iteration " << i + 1 << " after " << steps_before << " agent-steps";
+    steps_before = csv.at(i, "timesteps_total");
   }
-  EXPECT_EQ(iterations, 4);
   EXPECT_GT(steps_before, 600) << "the run should pass the schedule's last point";
 
   r = run(train("--run bad --set ppo.lr_schedule=0,0.01,100"));
