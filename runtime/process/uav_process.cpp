@@ -49,12 +49,12 @@ actor::CheckpointPolicy make_policy(const pb::Config& config, const UavSettings&
   const pb::Config run = settings.run_config.value_or(config);
   const int run_obs = env::Scenario::from_config(run.env()).obs_size();
   if (run_obs != scenario.obs_size()) {
-    throw std::invalid_argument(
-        "--follow " + settings.follow_run +
-        ": the run's config (--run-config, else --config) "
-        "has observations of size " +
-        std::to_string(run_obs) + ", this mission's are " + std::to_string(scenario.obs_size()) +
-        " (width*height + 31 + 4*(num_uavs-1)); expected a run of this mission's field and swarm");
+    throw std::invalid_argument("--follow " + settings.follow_run +
+                                ": the run's config (--run-config, else --config) "
+                                "has observations of size " +
+                                std::to_string(run_obs) + ", this mission's are " +
+                                std::to_string(scenario.obs_size()) +
+                                "; expected a run of this mission's field and swarm");
   }
   return actor::CheckpointPolicy(learner::untrained_checkpoint(run, 1), scenario,
                                  settings.deterministic, seed);
