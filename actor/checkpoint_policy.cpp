@@ -41,7 +41,7 @@ CheckpointPolicy::CheckpointPolicy(pb::Checkpoint checkpoint, const env::Scenari
   model_.set_weights(checkpoint_.weights().data(), checkpoint_.weights_size(), checkpoint_.policy_version());
 }
 
-void CheckpointPolicy::set_weights(const std::vector<float>& weights, std::int64_t version) {
+void CheckpointPolicy::set_weights(std::span<const float> weights, std::int64_t version) {
   model_.set_weights(weights, version);
 }
 

@@ -4,6 +4,7 @@
 #pragma once
 
 #include <cstdint>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -37,7 +38,7 @@ class CheckpointPolicy final : public env::Policy {
 
   const pb::Checkpoint& checkpoint() const { return checkpoint_; }
   // Replaces the weights (as many as the model has) and their policy version.
-  void set_weights(const std::vector<float>& weights, std::int64_t version);
+  void set_weights(std::span<const float> weights, std::int64_t version);
   std::int64_t policy_version() const { return model_.version(); }
   std::int64_t num_params() const { return model_.model().num_params(); }
 

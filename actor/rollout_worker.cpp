@@ -32,7 +32,7 @@ RolloutWorker::RolloutWorker(const env::Scenario& scenario, const learner::Model
   gather_index_.reserve(batch_->num_agents());
 }
 
-void RolloutWorker::set_weights(const std::vector<float>& weights, std::int64_t version) {
+void RolloutWorker::set_weights(std::span<const float> weights, std::int64_t version) {
   model_.set_weights(weights, version);
 }
 

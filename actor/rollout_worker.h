@@ -10,6 +10,7 @@
 
 #include <cstdint>
 #include <memory>
+#include <span>
 #include <vector>
 
 #include "env/env_batch.h"
@@ -36,7 +37,7 @@ class RolloutWorker {
                 const RolloutConfig& config);
 
   // Weights of the learner's policy `version` (flat, ActorCritic layout).
-  void set_weights(const std::vector<float>& weights, std::int64_t version);
+  void set_weights(std::span<const float> weights, std::int64_t version);
   void set_weights(const float* weights, std::int64_t count, std::int64_t version);
   std::int64_t policy_version() const { return model_.version(); }
 

@@ -48,7 +48,7 @@ InferenceModel::InferenceModel(const ModelSpec& spec, int max_batch)
       policy_ws_(model_.policy(), max_batch),
       value_ws_(model_.value(), max_batch) {}
 
-void InferenceModel::set_weights(const std::vector<float>& weights, std::int64_t version) {
+void InferenceModel::set_weights(std::span<const float> weights, std::int64_t version) {
   set_weights(weights.data(), static_cast<std::int64_t>(weights.size()), version);
 }
 

@@ -4,9 +4,11 @@
 #pragma once
 
 #include <cstdint>
+#include <span>
 #include <vector>
 
 #include "learner/action_mask.h"
+#include "learner/aligned_floats.h"
 #include "learner/mlp.h"
 
 namespace swarmrl::pb {
@@ -58,9 +60,9 @@ class InferenceModel {
   InferenceModel(const ModelSpec& spec, int max_batch);
 
   const ActorCritic& model() const { return model_; }
-  void set_weights(const std::vector<float>& weights, std::int64_t version);
+  void set_weights(std::span<const float> weights, std::int64_t version);
   void set_weights(const float* weights, std::int64_t count, std::int64_t version);
-  const std::vector<float>& weights() const { return weights_; }
+  const AlignedFloats& weights() const { return weights_; }
   std::int64_t version() const { return version_; }
 
   // Forward pass of `n` observations (n x obs_size, row per sample); results
@@ -73,7 +75,7 @@ class InferenceModel {
 
  private:
   ActorCritic model_;
-  std::vector<float> weights_;
+  AlignedFloats weights_;
   std::int64_t version_ = 0;
   MlpWorkspace<float> policy_ws_;
   MlpWorkspace<float> value_ws_;

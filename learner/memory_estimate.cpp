@@ -75,8 +75,9 @@ MemoryEstimate estimate_memory(const pb::Config& resolved, const ModelSpec& spec
   // Weights, m and v in the Checkpoint message, its payload and the envelope's bytes.
   l.checkpoint = 3 * (3 * params * kFloat);
   const std::int64_t m = ppo.minibatch_size;
-  // obs, old logits, d_logits; actions, old logp, advantages, targets, old values, d_values.
-  l.minibatch = m * (kFloat * (d + 2 * k) + 6 * 4) + workspace_bytes(model.policy(), m) +
+  // obs (one copy per net), old logits, d_logits; actions, old logp, advantages,
+  // targets, old values, d_values.
+  l.minibatch = m * (kFloat * (2 * d + 2 * k) + 6 * 4) + workspace_bytes(model.policy(), m) +
                 workspace_bytes(model.value(), m);
 
   ActorMemory& a = e.actor;

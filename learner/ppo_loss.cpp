@@ -10,25 +10,19 @@
 namespace swarmrl::learner {
 
 template <typename Scalar>
-PpoLossStats ppo_loss(const PpoMinibatch<Scalar>& batch, const Scalar* logits,
-                      const Scalar* values, const PpoLossParams& params, Scalar* d_logits,
-                      Scalar* d_values) {
+PpoLossStats ppo_policy_terms(const PpoMinibatch<Scalar>& batch, const Scalar* logits,
+                              const PpoLossParams& params, Scalar* d_logits) {
   constexpr int kMaxActions = 64;
   const int n = batch.num_actions;
   if (n <= 0 || n > kMaxActions) throw std::invalid_argument("ppo_loss: bad num_actions");
   const Scalar eps = static_cast<Scalar>(params.clip_param);
   const Scalar inv_m = Scalar(1) / static_cast<Scalar>(batch.size);
   const Scalar beta = static_cast<Scalar>(params.kl_coeff);
-  const Scalar c_vf = static_cast<Scalar>(params.vf_loss_coeff);
   const Scalar c_ent = static_cast<Scalar>(params.entropy_coeff);
-  const Scalar vf_clip = static_cast<Scalar>(params.vf_clip_param);
-  if (params.vf_clip == VfClipMode::kValueChange && batch.old_values == nullptr) {
-    throw std::invalid_argument("ppo_loss: VALUE_CHANGE clipping needs the behaviour values");
-  }
 
   Scalar log_p[kMaxActions];
   Scalar old_log_p[kMaxActions];
-  double sum_surrogate = 0, sum_vf = 0, sum_kl = 0, sum_entropy = 0;
+  double sum_surrogate = 0, sum_kl = 0, sum_entropy = 0;
   int clipped = 0;
   for (int t = 0; t < batch.size; ++t) {
     const Scalar* z = logits + static_cast<std::ptrdiff_t>(t) * n;
@@ -59,7 +53,30 @@ PpoLossStats ppo_loss(const PpoMinibatch<Scalar>& batch, const Scalar* logits,
       dz[j] = inv_m * (-d_surrogate_d_logp * d_logp_a + beta * (p - p_old) +
                        c_ent * p * (log_p[j] + h));
     }
+    sum_surrogate += surrogate;
+    sum_kl += kl;
+    sum_entropy += h;
+  }
+  PpoLossStats stats;
+  const double m = batch.size;
+  stats.policy_loss = -sum_surrogate / m;
+  stats.kl = sum_kl / m;
+  stats.entropy = sum_entropy / m;
+  stats.clip_fraction = clipped / m;
+  return stats;
+}
 
+template <typename Scalar>
+PpoLossStats ppo_value_term(const PpoMinibatch<Scalar>& batch, const Scalar* values,
+                            const PpoLossParams& params, Scalar* d_values) {
+  const Scalar inv_m = Scalar(1) / static_cast<Scalar>(batch.size);
+  const Scalar c_vf = static_cast<Scalar>(params.vf_loss_coeff);
+  const Scalar vf_clip = static_cast<Scalar>(params.vf_clip_param);
+  if (params.vf_clip == VfClipMode::kValueChange && batch.old_values == nullptr) {
+    throw std::invalid_argument("ppo_loss: VALUE_CHANGE clipping needs the behaviour values");
+  }
+  double sum_vf = 0;
+  for (int t = 0; t < batch.size; ++t) {
     const Scalar err = values[t] - batch.value_targets[t];
     const Scalar sq = err * err;
     Scalar vf;
@@ -85,22 +102,27 @@ PpoLossStats ppo_loss(const PpoMinibatch<Scalar>& batch, const Scalar* logits,
         d_values[t] = active ? Scalar(0) : inv_m * c_vf * Scalar(2) * err_clipped;
       }
     }
-
-    sum_surrogate += surrogate;
     sum_vf += vf;
-    sum_kl += kl;
-    sum_entropy += h;
   }
   PpoLossStats stats;
-  const double m = batch.size;
-  stats.policy_loss = -sum_surrogate / m;
-  stats.vf_loss = sum_vf / m;
-  stats.kl = sum_kl / m;
-  stats.entropy = sum_entropy / m;
-  stats.clip_fraction = clipped / m;
+  stats.vf_loss = sum_vf / batch.size;
+  return stats;
+}
+
+PpoLossStats combine_loss_terms(const PpoLossStats& policy, const PpoLossStats& value,
+                                const PpoLossParams& params) {
+  PpoLossStats stats = policy;
+  stats.vf_loss = value.vf_loss;
   stats.total_loss = stats.policy_loss + params.vf_loss_coeff * stats.vf_loss +
                      params.kl_coeff * stats.kl - params.entropy_coeff * stats.entropy;
   return stats;
+}
+
+template <typename Scalar>
+PpoLossStats ppo_loss(const PpoMinibatch<Scalar>& batch, const Scalar* logits, const Scalar* values,
+                      const PpoLossParams& params, Scalar* d_logits, Scalar* d_values) {
+  const PpoLossStats value = ppo_value_term(batch, values, params, d_values);
+  return combine_loss_terms(ppo_policy_terms(batch, logits, params, d_logits), value, params);
 }
 
 double adapt_kl_coeff(double kl_coeff, double kl, double kl_target) {
@@ -109,6 +131,10 @@ double adapt_kl_coeff(double kl_coeff, double kl, double kl_target) {
   return kl_coeff;
 }
 
+template PpoLossStats ppo_policy_terms<float>(const PpoMinibatch<float>&, const float*,
+                                              const PpoLossParams&, float*);
+template PpoLossStats ppo_value_term<float>(const PpoMinibatch<float>&, const float*,
+                                            const PpoLossParams&, float*);
 template PpoLossStats ppo_loss<float>(const PpoMinibatch<float>&, const float*, const float*,
                                       const PpoLossParams&, float*, float*);
 template PpoLossStats ppo_loss<double>(const PpoMinibatch<double>&, const double*, const double*,

@@ -57,6 +57,20 @@ PpoLossStats ppo_loss(const PpoMinibatch<Scalar>& batch, const Scalar* logits,
                       const Scalar* values, const PpoLossParams& params, Scalar* d_logits,
                       Scalar* d_values);
 
+// The loss in its two halves, which share nothing: the policy's terms (L_clip,
+// L_kl, H and dLoss/dlogits) read only the logits, the value's term (L_vf and
+// dLoss/dvalues) only the values, so the trainer runs each beside its own net
+// (trainer.learner_threads). ppo_loss is both, combined.
+template <typename Scalar>
+PpoLossStats ppo_policy_terms(const PpoMinibatch<Scalar>& batch, const Scalar* logits,
+                              const PpoLossParams& params, Scalar* d_logits);
+template <typename Scalar>
+PpoLossStats ppo_value_term(const PpoMinibatch<Scalar>& batch, const Scalar* values,
+                            const PpoLossParams& params, Scalar* d_values);
+// The policy half's statistics, the value half's vf_loss, and their total.
+PpoLossStats combine_loss_terms(const PpoLossStats& policy, const PpoLossStats& value,
+                                const PpoLossParams& params);
+
 // RLlib's adaptive KL coefficient: x1.5 when the iteration's KL exceeds
 // twice the target, x0.5 when it is below half of it.
 double adapt_kl_coeff(double kl_coeff, double kl, double kl_target);

@@ -114,8 +114,12 @@ std::int64_t PpoParams::counted_steps(const TrajectoryFragment& fragment) const 
 Trainer::Trainer(const ModelSpec& spec, const PpoParams& params, std::uint64_t seed, int threads)
     : model_(spec),
       params_(params),
-      weights_(model_.initial_params(seed, static_cast<float>(params.logits_init_std),
-                                     static_cast<float>(params.value_init_std))),
+      weights_([&] {
+        const std::vector<float> w =
+            model_.initial_params(seed, static_cast<float>(params.logits_init_std),
+                                  static_cast<float>(params.value_init_std));
+        return AlignedFloats(w.begin(), w.end());
+      }()),
       grad_(weights_.size(), 0.0f),
       adam_(weights_.size(), params.lr_at(0)),
       rng_(env::derive_seed(seed, 0x7EA1)),
@@ -125,6 +129,7 @@ Trainer::Trainer(const ModelSpec& spec, const PpoParams& params, std::uint64_t s
       nets_(threads > 1) {
   const int m = params.minibatch_size;
   mb_obs_.resize(static_cast<std::size_t>(m) * spec.obs_size);
+  mb_value_obs_.resize(mb_obs_.size());
   mb_logp_.resize(m);
   mb_logits_.resize(static_cast<std::size_t>(m) * spec.num_actions);
   mb_adv_.resize(m);
@@ -143,7 +148,7 @@ void Trainer::restore(std::vector<float> weights, std::vector<float> adam_m,
                                 " parameters, the model has " + std::to_string(model_.num_params()));
   }
   adam_.restore(std::move(adam_m), std::move(adam_v), adam_steps);
-  weights_ = std::move(weights);
+  weights_.assign(weights.begin(), weights.end());
   kl_coeff_ = kl_coeff;
   rng_.set_state(rng_state);
   policy_version_ = policy_version;
@@ -245,8 +250,7 @@ TrainStats Trainer::train(const std::vector<TrajectoryFragment>& fragments) {
   for (int epoch = 0; epoch < params_.num_epochs; ++epoch) {
     rng_.shuffle(order_.data(), order_.size());
     for (std::size_t b = 0; b < num_minibatches; ++b) {
-      gather_minibatch(order_.data() + b * m, m);
-      const PpoLossStats s = update_minibatch(m);
+      const PpoLossStats s = update_minibatch(order_.data() + b * m, m);
       stats.policy_loss += s.policy_loss;
       stats.vf_loss += s.vf_loss;
       stats.kl += s.kl;
@@ -272,7 +276,7 @@ TrainStats Trainer::train(const std::vector<TrajectoryFragment>& fragments) {
   return stats;
 }
 
-void Trainer::gather_minibatch(const std::uint32_t* indices, int m) {
+void Trainer::gather_policy_inputs(const std::uint32_t* indices, int m) {
   const int d = model_.spec().obs_size;
   const int k = model_.spec().num_actions;
   for (int i = 0; i < m; ++i) {
@@ -282,23 +286,26 @@ void Trainer::gather_minibatch(const std::uint32_t* indices, int m) {
     mb_actions_[i] = actions_[j];
     mb_logp_[i] = logp_[j];
     mb_adv_[i] = advantages_[j];
+  }
+}
+
+void Trainer::gather_value_inputs(const std::uint32_t* indices, int m) {
+  const int d = model_.spec().obs_size;
+  for (int i = 0; i < m; ++i) {
+    const std::size_t j = indices[i];
+    std::memcpy(mb_value_obs_.data() + static_cast<std::size_t>(i) * d, obs_.data() + j * d,
+                sizeof(float) * d);
     mb_targets_[i] = targets_[j];
     mb_values_[i] = values_[j];
   }
 }
 
-PpoLossStats Trainer::update_minibatch(int m) {
-  const float* policy_params = weights_.data();
-  const float* value_params = weights_.data() + model_.value_offset();
-  // The two nets share only the (read-only) minibatch: side by side.
-  auto policy_forward = [&] {
-    mlp_forward(model_.policy(), policy_params, mb_obs_.data(), m, policy_ws_);
-    model_.spec().mask.apply(mb_obs_.data(), m, policy_ws_.output());  // as the actors sampled
-  };
-  auto value_forward = [&] {
-    mlp_forward(model_.value(), value_params, mb_obs_.data(), m, value_ws_);
-  };
-  nets_.run(policy_forward, value_forward);
+PpoLossStats Trainer::update_minibatch(const std::uint32_t* indices, int m) {
+  float* const policy_params = weights_.data();
+  float* const value_params = weights_.data() + model_.value_offset();
+  float* const policy_grad = grad_.data();
+  float* const value_grad = grad_.data() + model_.value_offset();
+  const std::size_t value_begin = model_.value_offset(), end = weights_.size();
 
   PpoMinibatch<float> batch;
   batch.size = m;
@@ -316,25 +323,53 @@ PpoLossStats Trainer::update_minibatch(int m) {
   loss_params.vf_loss_coeff = params_.vf_loss_coeff;
   loss_params.entropy_coeff = params_.entropy_coeff;
   loss_params.kl_coeff = kl_coeff_;
-  const PpoLossStats s = ppo_loss(batch, policy_ws_.output(), value_ws_.output(), loss_params,
-                                  d_logits_.data(), d_values_.data());
 
-  float* const policy_grad = grad_.data();
-  float* const value_grad = grad_.data() + model_.value_offset();
-  auto policy_backward = [&] {
+  // The policy and the value net share nothing but the (read-only) train
+  // batch, and the loss splits into a policy and a value half, so each net's
+  // whole update (gather, forward, its loss terms, backward, and Adam when no
+  // global norm is clipped) is one task: one hand-over per minibatch. With one
+  // thread the same tasks run one after the other: the same result bit for bit.
+  const bool clip = params_.grad_clip > 0.0;
+  adam_.begin_step();
+  PpoLossStats policy_stats, value_stats;
+  double policy_squares = 0.0, value_squares = 0.0;
+  auto policy_update = [&] {
+    gather_policy_inputs(indices, m);
+    mlp_forward(model_.policy(), policy_params, mb_obs_.data(), m, policy_ws_);
+    model_.spec().mask.apply(mb_obs_.data(), m, policy_ws_.output());  // as the actors sampled
+    policy_stats = ppo_policy_terms(batch, policy_ws_.output(), loss_params, d_logits_.data());
     std::fill(policy_grad, value_grad, 0.0f);
     mlp_backward(model_.policy(), policy_params, mb_obs_.data(), m, d_logits_.data(), policy_ws_,
                  policy_grad);
+    policy_squares = sum_of_squares(policy_grad, value_begin);
+    if (!clip) adam_.update(weights_.data(), grad_.data(), 0, value_begin);
   };
-  auto value_backward = [&] {
-    std::fill(value_grad, grad_.data() + grad_.size(), 0.0f);
-    mlp_backward(model_.value(), value_params, mb_obs_.data(), m, d_values_.data(), value_ws_,
+  auto value_update = [&] {
+    gather_value_inputs(indices, m);
+    mlp_forward(model_.value(), value_params, mb_value_obs_.data(), m, value_ws_);
+    value_stats = ppo_value_term(batch, value_ws_.output(), loss_params, d_values_.data());
+    std::fill(value_grad, grad_.data() + end, 0.0f);
+    mlp_backward(model_.value(), value_params, mb_value_obs_.data(), m, d_values_.data(), value_ws_,
                  value_grad);
+    value_squares = sum_of_squares(value_grad, end - value_begin);
+    if (!clip) adam_.update(weights_.data(), grad_.data(), value_begin, end);
   };
-  nets_.run(policy_backward, value_backward);
-  last_grad_norm_ = clip_grad_norm(grad_.data(), grad_.size(), params_.grad_clip);
-  adam_.step(weights_.data(), grad_.data());
-  return s;
+  nets_.run(policy_update, value_update);
+  last_grad_norm_ = std::sqrt(policy_squares + value_squares);
+  if (clip) {
+    // The global norm needs both gradients: scale and step in a second round.
+    const float scale = clip_factor(last_grad_norm_, params_.grad_clip);
+    auto policy_step = [&] {
+      for (std::size_t i = 0; i < value_begin; ++i) grad_[i] *= scale;
+      adam_.update(weights_.data(), grad_.data(), 0, value_begin);
+    };
+    auto value_step = [&] {
+      for (std::size_t i = value_begin; i < end; ++i) grad_[i] *= scale;
+      adam_.update(weights_.data(), grad_.data(), value_begin, end);
+    };
+    nets_.run(policy_step, value_step);
+  }
+  return combine_loss_terms(policy_stats, value_stats, loss_params);
 }
 
 }  // namespace swarmrl::learner

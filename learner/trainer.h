@@ -12,6 +12,7 @@
 #include "env/rng.h"
 #include "learner/actor_critic.h"
 #include "learner/adam.h"
+#include "learner/aligned_floats.h"
 #include "learner/fragment.h"
 #include "learner/mlp.h"
 #include "learner/parallel_pair.h"
@@ -70,8 +71,8 @@ struct PpoParams {
 
 class Trainer {
  public:
-  // threads: 1, or 2 to run the policy and the value net of each minibatch
-  // update side by side (trainer.learner_threads; the same result bit for bit).
+  // threads: 1, or 2 to run the policy and the value net's updates of each
+  // minibatch side by side (trainer.learner_threads; the same result bit for bit).
   Trainer(const ModelSpec& spec, const PpoParams& params, std::uint64_t seed, int threads = 1);
 
   // One PPO iteration on `fragments` (all of them: the caller decides which
@@ -81,7 +82,7 @@ class Trainer {
 
   const ActorCritic& model() const { return model_; }
   const PpoParams& params() const { return params_; }
-  const std::vector<float>& weights() const { return weights_; }
+  const AlignedFloats& weights() const { return weights_; }
   std::int64_t policy_version() const { return policy_version_; }
   double kl_coeff() const { return kl_coeff_; }
   const Adam& adam() const { return adam_; }
@@ -99,13 +100,15 @@ class Trainer {
   double flops_per_update() const;
 
  private:
-  void gather_minibatch(const std::uint32_t* indices, int m);
-  PpoLossStats update_minibatch(int m);
+  // Each net's inputs of the minibatch `indices`, gathered contiguous.
+  void gather_policy_inputs(const std::uint32_t* indices, int m);
+  void gather_value_inputs(const std::uint32_t* indices, int m);
+  PpoLossStats update_minibatch(const std::uint32_t* indices, int m);
 
   ActorCritic model_;
   PpoParams params_;
-  std::vector<float> weights_;
-  std::vector<float> grad_;
+  AlignedFloats weights_;
+  AlignedFloats grad_;
   Adam adam_;
   env::Rng rng_;
   double kl_coeff_;
@@ -113,13 +116,14 @@ class Trainer {
   double last_grad_norm_ = 0.0;
 
   // The assembled train batch.
-  std::vector<float> obs_, logp_, logits_, values_, advantages_, targets_;
+  AlignedFloats obs_, logp_, logits_, values_, advantages_, targets_;
   std::vector<std::int32_t> actions_;
   std::vector<std::uint32_t> order_;
-  // One minibatch, gathered contiguous.
-  std::vector<float> mb_obs_, mb_logp_, mb_logits_, mb_adv_, mb_targets_, mb_values_;
+  // One minibatch, gathered contiguous; each net reads its own copy of the
+  // observations, so neither waits for the other's gather.
+  AlignedFloats mb_obs_, mb_value_obs_, mb_logp_, mb_logits_, mb_adv_, mb_targets_, mb_values_;
   std::vector<std::int32_t> mb_actions_;
-  std::vector<float> d_logits_, d_values_;
+  AlignedFloats d_logits_, d_values_;
   MlpWorkspace<float> policy_ws_, value_ws_;
   ParallelPair nets_;  // last: its worker touches the members above only inside run()
 };

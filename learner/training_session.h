@@ -16,6 +16,7 @@
 
 #include "env/rng.h"
 #include "idl/swarmrl.pb.h"
+#include "learner/aligned_floats.h"
 #include "learner/fragment.h"
 #include "learner/memory_estimate.h"
 #include "learner/metrics_row.h"
@@ -40,7 +41,7 @@ class TrainingSession {
   TrainingSession(const pb::Config& resolved, const ModelSpec& spec, const SessionOptions& options);
 
   Trainer& trainer() { return *trainer_; }
-  const std::vector<float>& weights() const { return trainer_->weights(); }
+  const AlignedFloats& weights() const { return trainer_->weights(); }
   std::int64_t policy_version() const { return trainer_->policy_version(); }
   int iteration() const { return iteration_; }
   std::int64_t timesteps_total() const { return timesteps_total_; }

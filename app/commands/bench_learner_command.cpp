@@ -133,7 +133,8 @@ Command add_bench_learner_command(CLI::App& bench) {
     // Inference as a rollout worker runs it: one forward pass of both nets per env step.
     const int agents = config.actor().num_envs() * scenario.num_uavs;
     learner::InferenceModel inference(spec, agents);
-    inference.set_weights(trainer.weights(), 1);
+    inference.set_weights(trainer.weights().data(),
+                          static_cast<std::int64_t>(trainer.weights().size()), 1);
     std::vector<float> obs(static_cast<std::size_t>(agents) * spec.obs_size, 0.5f);
     long long samples = 0;
     t0 = CpuClock::now();
@@ -143,7 +144,8 @@ Command add_bench_learner_command(CLI::App& bench) {
     }
     const double inference_per_s = samples / seconds_since(t0);
     learner::InferenceModel single(spec, 1);
-    single.set_weights(trainer.weights(), 1);
+    single.set_weights(trainer.weights().data(),
+                       static_cast<std::int64_t>(trainer.weights().size()), 1);
     long long singles = 0;
     t0 = CpuClock::now();
     while (seconds_since(t0) < options->inference_seconds / 2) {

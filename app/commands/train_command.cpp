@@ -108,7 +108,10 @@ int run_local(const TrainOptions& o) {
   std::vector<learner::TrajectoryFragment> fragments;
   std::vector<learner::TrajectoryFragment> round(workers.size());
   while (!session.done()) {
-    for (auto& w : workers) w->set_weights(session.weights(), session.policy_version());
+    for (auto& w : workers) {
+      w->set_weights(session.weights().data(), static_cast<std::int64_t>(session.weights().size()),
+                     session.policy_version());
+    }
     fragments.clear();
     std::int64_t counted = 0;  // agent- or env steps, as ppo.count_steps_by says
     while (counted < session.train_batch_size()) {

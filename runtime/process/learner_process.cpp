@@ -177,7 +177,7 @@ class LearnerLoop {
     transport::PolicyWeights w;
     stamp(w);
     w.iteration = static_cast<std::uint64_t>(session_.iteration());
-    w.params = session_.weights();
+    w.params.assign(session_.weights().begin(), session_.weights().end());
     w.checksum = weights_checksum(w.params);
     return weights_writer_->write(w);
   }

@@ -115,7 +115,7 @@ TEST_F(RunDirTest, SessionResumesWhereItStopped) {
   SessionOptions opts;
   opts.run_dir = (root_ / "s").string();
   opts.progress = false;
-  std::vector<float> weights;
+  AlignedFloats weights;
   {
     TrainingSession s(config, toy_spec(), opts);
     s.train_iteration({f}, std::nullopt, {env::Rng(9).state()});

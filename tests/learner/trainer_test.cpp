@@ -53,7 +53,7 @@ TEST(Trainer, OneUpdateMatchesHandComputation) {
   EXPECT_NEAR(s.vf_loss, 1.0, 1e-7);
   EXPECT_NEAR(s.entropy, std::log(2.0), 1e-6);
   EXPECT_NEAR(s.kl, 0.0, 1e-7);
-  const std::vector<float>& w = trainer.weights();
+  const AlignedFloats& w = trainer.weights();
   // layout: policy W (2x1), policy b (2), value w (1x1), value c (1)
   EXPECT_NEAR(w[0], 0.01f, 1e-6);
   EXPECT_NEAR(w[1], -0.01f, 1e-6);
@@ -288,7 +288,7 @@ TEST(PpoParams, LrScheduleRefusesWhatIsNoSchedule) {
 TEST(Trainer, ALearningRateOfZeroLeavesTheWeights) {
   const ModelSpec spec{1, 2, {}, Activation::kTanh, {}};
   Trainer trainer(spec, small_params(), 0);
-  const std::vector<float> before = trainer.weights();
+  const AlignedFloats before = trainer.weights();
   trainer.set_lr(0.0);
   const TrainStats s = trainer.train({two_bandit_pulls()});
   EXPECT_EQ(s.lr, 0.0);
@@ -307,7 +307,10 @@ TEST(Trainer, OutputLayerInitialisationStds) {
   spec.hidden_sizes = {6};
   PpoParams p = small_params();
   const ActorCritic model(spec);
-  EXPECT_EQ(Trainer(spec, p, 9).weights(), model.initial_params(9));
+  {
+    const AlignedFloats w = Trainer(spec, p, 9).weights();
+    EXPECT_EQ(std::vector<float>(w.begin(), w.end()), model.initial_params(9));
+  }
   p.logits_init_std = 0.5;
   p.value_init_std = 0.01;
   const Trainer t(spec, p, 9);
@@ -326,38 +329,85 @@ TEST(Trainer, OutputLayerInitialisationStds) {
   EXPECT_EQ(t.weights()[0], model.initial_params(9)[0]);
 }
 
-// trainer.learner_threads 2: the policy and the value net of each update run
-// on two threads; the weights, Adam moments and statistics after several
-// iterations equal one thread's bit for bit.
-TEST(Trainer, TwoThreadsGiveTheSameResultBitForBit) {
-  const ModelSpec spec{3, 4, {32, 32}, Activation::kTanh, {}};
+// A fragment of 200 transitions sampled from `sampler`'s policy.
+TrajectoryFragment sampled_fragment(Sampler& sampler) {
+  TrajectoryFragment f;
+  f.obs_size = 3;
+  f.num_actions = 4;
+  float logits[4], logp, value;
+  for (int i = 0; i < 200; ++i) {
+    const float obs[3] = {std::sin(0.1f * i), std::cos(0.3f * i), 0.01f * (i % 17)};
+    const int a = sampler.act(obs, logits, &logp, &value);
+    f.push(obs, a, a == 2 ? 1.0f : -0.1f, logp, logits, value, i % 20 == 19, false, 0.0f);
+  }
+  return f;
+}
+
+PpoParams three_epochs() {
   PpoParams p;
   p.lr = 1e-3;
   p.minibatch_size = 50;
   p.num_epochs = 3;
   p.entropy_coeff = 0.01;
-  Trainer one(spec, p, 4, 1), two(spec, p, 4, 2);
-  Sampler sampler(spec, 3);
-  for (int it = 0; it < 4; ++it) {
-    sampler.model.set_weights(one.weights(), one.policy_version());
-    TrajectoryFragment f;
-    f.obs_size = 3;
-    f.num_actions = 4;
-    float logits[4], logp, value;
-    for (int i = 0; i < 200; ++i) {
-      const float obs[3] = {std::sin(0.1f * i), std::cos(0.3f * i), 0.01f * (i % 17)};
-      const int a = sampler.act(obs, logits, &logp, &value);
-      f.push(obs, a, a == 2 ? 1.0f : -0.1f, logp, logits, value, i % 20 == 19, false, 0.0f);
+  return p;
+}
+
+// trainer.learner_threads 2: the policy and the value net's updates of each
+// minibatch run on two threads; the weights, Adam moments and statistics
+// after several iterations equal one thread's bit for bit, with and without
+// the global-norm clip (which steps Adam in a second round).
+TEST(Trainer, TwoThreadsGiveTheSameResultBitForBit) {
+  const ModelSpec spec{3, 4, {32, 32}, Activation::kTanh, {}};
+  for (const double grad_clip : {0.0, 0.05}) {
+    PpoParams p = three_epochs();
+    p.grad_clip = grad_clip;
+    Trainer one(spec, p, 4, 1), two(spec, p, 4, 2);
+    Sampler sampler(spec, 3);
+    double clipped_norm = 0.0;
+    for (int it = 0; it < 4; ++it) {
+      sampler.model.set_weights(one.weights(), one.policy_version());
+      const TrajectoryFragment f = sampled_fragment(sampler);
+      const TrainStats s1 = one.train({f});
+      const TrainStats s2 = two.train({f});
+      ASSERT_EQ(one.weights(), two.weights()) << "iteration " << it << ", grad_clip " << grad_clip;
+      EXPECT_EQ(s1.policy_loss, s2.policy_loss);
+      EXPECT_EQ(s1.vf_loss, s2.vf_loss);
+      EXPECT_EQ(s1.kl, s2.kl);
+      EXPECT_EQ(s1.grad_norm, s2.grad_norm);
+      clipped_norm = std::max(clipped_norm, s1.grad_norm);
     }
-    const TrainStats s1 = one.train({f});
-    const TrainStats s2 = two.train({f});
-    ASSERT_EQ(one.weights(), two.weights()) << "iteration " << it;
-    EXPECT_EQ(s1.policy_loss, s2.policy_loss);
-    EXPECT_EQ(s1.vf_loss, s2.vf_loss);
-    EXPECT_EQ(s1.kl, s2.kl);
+    EXPECT_EQ(one.adam().m(), two.adam().m());
+    EXPECT_NE(one.weights(), Trainer(spec, p, 4, 2).weights());  // it did train
+    if (grad_clip > 0) {
+      EXPECT_GT(clipped_norm, grad_clip);  // the clip was active
+    }
   }
-  EXPECT_EQ(one.adam().m(), two.adam().m());
-  EXPECT_NE(one.weights(), Trainer(spec, p, 4, 2).weights());  // it did train
+}
+
+// The same training on buffers the heap placed differently (other
+// allocations before each trainer) gives the same weights bit for bit. Eigen
+// treats an operand's first and last elements by its address, so before the
+// buffers were aligned (learner/aligned_floats.h) two such trainers differed
+// within one update in most placements.
+TEST(Trainer, TheResultDoesNotDependOnWhereTheHeapPutItsBuffers) {
+  const ModelSpec spec{3, 4, {32, 32}, Activation::kTanh, {}};
+  const PpoParams p = three_epochs();
+  Sampler sampler(spec, 3);
+  sampler.model.set_weights(Trainer(spec, p, 4).weights(), 0);
+  const TrajectoryFragment f = sampled_fragment(sampler);
+  AlignedFloats first;
+  std::vector<std::vector<char>> shifts;
+  for (int placement = 0; placement < 8; ++placement) {
+    shifts.emplace_back(static_cast<std::size_t>(4 * placement + 4), 'x');
+    Trainer trainer(spec, p, 4, 1 + placement % 2);
+    trainer.train({f});
+    trainer.train({f});
+    if (placement == 0) {
+      first = trainer.weights();
+    } else {
+      ASSERT_EQ(trainer.weights(), first) << "placement " << placement;
+    }
+  }
 }
 
 }  // namespace
