@@ -9,7 +9,9 @@
 # policy lag, and full coverage / steps per COMPLETE mission of its best.ckpt
 # on 100 missions of seed 1000 (never trained on). Prints one markdown table
 # and each variant's agent-steps/s over the first's (target >= 1.6).
-#   bench/sync_vs_async.sh [BUILD_DIR] [SECONDS] [CONFIG]
+#   [VARIANTS="SYNC:1 SYNC:2"] bench/sync_vs_async.sh [BUILD_DIR] [SECONDS] [CONFIG]
+# VARIANTS (MODE:THREADS, the first is "before"; default all three) picks
+# which run.
 set -euo pipefail
 build=${1:-build/release}
 seconds=${2:-600}
@@ -24,7 +26,7 @@ eval_field() { awk -v k="$2" '$1 == k { print $2 }' "$1"; }
 
 rows=()
 first_sps=""
-for variant in SYNC:1 SYNC:2 ASYNC:2; do
+for variant in ${VARIANTS:-SYNC:1 SYNC:2 ASYNC:2}; do
   mode=${variant%%:*}
   threads=${variant#*:}
   name="${mode}_$threads"
