@@ -50,15 +50,6 @@ void Adam::restore(std::vector<float> m, std::vector<float> v, std::int64_t step
   t_ = steps;
 }
 
-double clip_grad_norm(float* grad, std::size_t n, double max_norm) {
-  const double norm = std::sqrt(sum_of_squares(grad, n));
-  const float scale = clip_factor(norm, max_norm);
-  if (scale != 1.0f) {
-    for (std::size_t i = 0; i < n; ++i) grad[i] *= scale;
-  }
-  return norm;
-}
-
 double sum_of_squares(const float* grad, std::size_t n) {
   double sum = 0.0;
   for (std::size_t i = 0; i < n; ++i) sum += double{grad[i]} * grad[i];

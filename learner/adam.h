@@ -37,11 +37,10 @@ class Adam {
   AlignedFloats m_, v_;
 };
 
-// Scales grad so its L2 norm is at most max_norm (max_norm <= 0: no clip).
-// Returns the norm before clipping.
-double clip_grad_norm(float* grad, std::size_t n, double max_norm);
-// clip_grad_norm in parts: the sum of squares of each part (in double), and
-// the factor a gradient of L2 norm `norm` is scaled by (1: no clip).
+// Global-norm gradient clipping in parts, for a gradient updated on two
+// threads: the sum of squares of each part (in double), then the factor a
+// gradient of L2 norm `norm` is scaled by so its norm is at most max_norm
+// (1: within it, or max_norm <= 0, no clip).
 double sum_of_squares(const float* grad, std::size_t n);
 float clip_factor(double norm, double max_norm);
 

@@ -276,13 +276,21 @@ TrainStats Trainer::train(const std::vector<TrajectoryFragment>& fragments) {
   return stats;
 }
 
+namespace {
+
+// Rows `indices` of a row-per-sample array of `width` floats, contiguous in `out`.
+void gather_rows(const float* rows, int width, const std::uint32_t* indices, int m, float* out) {
+  const std::size_t w = static_cast<std::size_t>(width);
+  for (int i = 0; i < m; ++i) std::memcpy(out + i * w, rows + indices[i] * w, sizeof(float) * w);
+}
+
+}  // namespace
+
 void Trainer::gather_policy_inputs(const std::uint32_t* indices, int m) {
-  const int d = model_.spec().obs_size;
-  const int k = model_.spec().num_actions;
+  gather_rows(obs_.data(), model_.spec().obs_size, indices, m, mb_obs_.data());
+  gather_rows(logits_.data(), model_.spec().num_actions, indices, m, mb_logits_.data());
   for (int i = 0; i < m; ++i) {
     const std::size_t j = indices[i];
-    std::memcpy(mb_obs_.data() + static_cast<std::size_t>(i) * d, obs_.data() + j * d, sizeof(float) * d);
-    std::memcpy(mb_logits_.data() + static_cast<std::size_t>(i) * k, logits_.data() + j * k, sizeof(float) * k);
     mb_actions_[i] = actions_[j];
     mb_logp_[i] = logp_[j];
     mb_adv_[i] = advantages_[j];
@@ -290,11 +298,9 @@ void Trainer::gather_policy_inputs(const std::uint32_t* indices, int m) {
 }
 
 void Trainer::gather_value_inputs(const std::uint32_t* indices, int m) {
-  const int d = model_.spec().obs_size;
+  gather_rows(obs_.data(), model_.spec().obs_size, indices, m, mb_value_obs_.data());
   for (int i = 0; i < m; ++i) {
     const std::size_t j = indices[i];
-    std::memcpy(mb_value_obs_.data() + static_cast<std::size_t>(i) * d, obs_.data() + j * d,
-                sizeof(float) * d);
     mb_targets_[i] = targets_[j];
     mb_values_[i] = values_[j];
   }
@@ -359,14 +365,12 @@ PpoLossStats Trainer::update_minibatch(const std::uint32_t* indices, int m) {
   if (clip) {
     // The global norm needs both gradients: scale and step in a second round.
     const float scale = clip_factor(last_grad_norm_, params_.grad_clip);
-    auto policy_step = [&] {
-      for (std::size_t i = 0; i < value_begin; ++i) grad_[i] *= scale;
-      adam_.update(weights_.data(), grad_.data(), 0, value_begin);
+    auto clipped_step = [&](std::size_t begin, std::size_t stop) {
+      for (std::size_t i = begin; i < stop; ++i) grad_[i] *= scale;
+      adam_.update(weights_.data(), grad_.data(), begin, stop);
     };
-    auto value_step = [&] {
-      for (std::size_t i = value_begin; i < end; ++i) grad_[i] *= scale;
-      adam_.update(weights_.data(), grad_.data(), value_begin, end);
-    };
+    auto policy_step = [&] { clipped_step(0, value_begin); };
+    auto value_step = [&] { clipped_step(value_begin, end); };
     nets_.run(policy_step, value_step);
   }
   return combine_loss_terms(policy_stats, value_stats, loss_params);

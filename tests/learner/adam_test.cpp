@@ -37,12 +37,29 @@ TEST(Adam, RestoreRejectsWrongSizes) {
 }
 
 TEST(Adam, GradNormClip) {
-  std::vector<float> g{3.0f, 4.0f};
-  EXPECT_NEAR(clip_grad_norm(g.data(), 2, 1.0), 5.0, 1e-9);
-  EXPECT_NEAR(std::hypot(g[0], g[1]), 1.0, 1e-5);
-  std::vector<float> h{3.0f, 4.0f};
-  clip_grad_norm(h.data(), 2, 0.0);  // off
-  EXPECT_FLOAT_EQ(h[0], 3.0f);
+  const std::vector<float> g{3.0f, 4.0f};
+  const double norm = std::sqrt(sum_of_squares(g.data(), 2));
+  EXPECT_NEAR(norm, 5.0, 1e-9);
+  const float scale = clip_factor(norm, 1.0);
+  EXPECT_NEAR(std::hypot(g[0] * scale, g[1] * scale), 1.0, 1e-5);
+  EXPECT_EQ(clip_factor(norm, 0.0), 1.0f);   // off
+  EXPECT_EQ(clip_factor(norm, 10.0), 1.0f);  // within the limit
+}
+
+// Adam in parts (begin_step, then update over disjoint ranges) is step().
+TEST(Adam, StepInTwoRangesEqualsOneStep) {
+  Adam whole(5, 0.01), parts(5, 0.01);
+  std::vector<float> p{1, 2, 3, 4, 5}, q = p;
+  const std::vector<float> g{0.5f, -1.0f, 2.0f, -0.25f, 3.0f};
+  for (int s = 0; s < 3; ++s) {
+    whole.step(p.data(), g.data());
+    parts.begin_step();
+    parts.update(q.data(), g.data(), 3, 5);
+    parts.update(q.data(), g.data(), 0, 3);
+  }
+  EXPECT_EQ(p, q);
+  EXPECT_NE(p[0], 1.0f);
+  EXPECT_EQ(parts.steps(), 3);
 }
 
 }  // namespace
