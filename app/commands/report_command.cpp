@@ -1,11 +1,12 @@
-// `swarmrl report --run runs/NAME`: evaluates the run's best checkpoint and
-// the three baselines on the same missions and draws the paper's figures with
-// gnuplot into runs/NAME/figures/ (learning curve: Fig. 3; cell-visit
-// histogram with error bars: Fig. 4; wind load by condition: Fig. 5; one
-// rendered mission each: Fig. 2), plus runs/NAME/report.md with every
-// evaluation metric of the four policies side by side. A run with dynamics on
-// also gets condition over the mission, availability and failure rates, and
-// one rendered mission with a failure per policy (report_figures.h).
+// `swarmrl report --run runs/NAME`: evaluates the run's best checkpoint,
+// sampling its actions and greedy, and the three baselines on the same
+// missions, and draws the paper's figures with gnuplot into runs/NAME/figures/
+// (learning curve: Fig. 3; cell-visit histogram with error bars: Fig. 4; wind
+// load by condition: Fig. 5; one rendered mission each: Fig. 2), plus
+// runs/NAME/report.md with every evaluation metric of the five side by side.
+// A run with dynamics on also gets condition over the mission, availability
+// and failure rates, and one rendered mission with a failure per policy
+// (report_figures.h).
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -98,7 +99,6 @@ Command add_report_command(CLI::App& parent) {
     std::string checkpoint = "best";
     int episodes = 100;
     std::uint64_t seed = 1000;
-    bool deterministic = false;
   };
   auto options = std::make_shared<Options>();
   Command command =
@@ -116,8 +116,6 @@ Command add_report_command(CLI::App& parent) {
   app.add_option("--seed", options->seed,
                  "Seed of the evaluation missions (the same for every policy)")
       ->capture_default_str();
-  app.add_flag("--deterministic", options->deterministic,
-               "The policy acts greedily (default: samples)");
   command.run = [options] {
     const fs::path run(options->run);
     const pb::Config config = config::load_config_file((run / "config.pbtxt").string());
@@ -131,15 +129,18 @@ Command add_report_command(CLI::App& parent) {
     fs::create_directories(figures);
     fs::create_directories(eval_dir);
 
+    // The checkpoint twice: sampling its actions, as in training, and greedy
+    // (RLlib's explore=False), which is how a fielded swarm would fly it.
     std::vector<Evaluated> evals = {{"policy", "checkpoint:" + ckpt, {}, {}},
+                                    {"policy-greedy", "checkpoint:" + ckpt, {}, {}},
                                     {"baseline", "baseline", {}, {}},
                                     {"baseline-wind", "baseline-wind", {}, {}},
                                     {"baseline-replan", "baseline-replan", {}, {}}};
     for (auto& e : evals) {
       std::unique_ptr<env::Policy> policy;
-      if (e.name == "policy") {
-        policy = std::make_unique<actor::CheckpointPolicy>(ckpt, scenario, options->deterministic,
-                                                           options->seed);
+      if (e.name == "policy" || e.name == "policy-greedy") {
+        policy = std::make_unique<actor::CheckpointPolicy>(
+            ckpt, scenario, e.name == "policy-greedy", options->seed);
       } else {
         policy = make_policy(e.spec, config, options->seed);
       }
@@ -200,8 +201,8 @@ Command add_report_command(CLI::App& parent) {
        << meta.timesteps_total() << " agent-steps, " << fmt(meta.elapsed_s(), 0)
        << " s of training; best training mean return " << fmt(meta.best_reward(), 1) << ".\n\n"
        << "Evaluation: " << options->episodes << " missions, seed " << options->seed
-       << " (the same missions for every policy); the policy "
-       << (options->deterministic ? "acts greedily" : "samples its actions") << ".\n\n"
+       << " (the same missions for every policy); `policy` samples its actions, "
+          "`policy-greedy` takes the most probable one.\n\n"
        << metrics_table(evals) << "\n"
        << "Wind load counts the moves of steps in which a good and a bad UAV are both active and "
           "their "

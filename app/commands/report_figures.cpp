@@ -57,7 +57,8 @@ std::string quote(const fs::path& p) {
   return q;
 }
 
-constexpr const char* kPolicyColours[] = {"#2060a0", "#c03030", "#30a030", "#a060c0"};
+constexpr const char* kPolicyColours[] = {"#2060a0", "#60a0e0", "#c03030", "#30a030", "#a060c0"};
+constexpr std::size_t kColours = std::size(kPolicyColours);
 
 }  // namespace
 
@@ -78,14 +79,14 @@ void figure_learning_curve(const fs::path& run, const fs::path& figures,
     << " using 1:2 with lines lw 2 lc rgb '#2060a0' title 'PPO policy (training)'";
   for (std::size_t i = 0; i < evals.size(); ++i) {
     g << ", " << evals[i].report.mean_return << " with lines dt 2 lw 2 lc rgb '"
-      << kPolicyColours[i % 4] << "' title '" << evals[i].name << " (eval)'";
+      << kPolicyColours[i % kColours] << "' title '" << evals[i].name << " (eval)'";
   }
   g << "\nset ylabel 'full-coverage rate'\nset yrange [0:1.05]\n";
   g << "plot " << quote(data)
     << " using 1:3 with lines lw 2 lc rgb '#2060a0' title 'PPO policy (training)'";
   for (std::size_t i = 0; i < evals.size(); ++i) {
     g << ", " << evals[i].report.full_coverage_rate << " with lines dt 2 lw 2 lc rgb '"
-      << kPolicyColours[i % 4] << "' title '" << evals[i].name << " (eval)'";
+      << kPolicyColours[i % kColours] << "' title '" << evals[i].name << " (eval)'";
   }
   g << "\nunset multiplot\n";
   run_gnuplot(g.str());
@@ -227,14 +228,14 @@ void figure_condition_over_mission(const fs::path& figures, const std::vector<Ev
       }
       // Band first, then the others' means over it, then this policy's mean on top.
       g << "plot " << quote(data) << " using 1:" << col + 1 << ":" << col + 2
-        << " with filledcurves lc rgb '" << kPolicyColours[p % 4] << "' title '10-90 %'";
+        << " with filledcurves lc rgb '" << kPolicyColours[p % kColours] << "' title '10-90 %'";
       for (std::size_t o = 0; o < evals.size(); ++o) {
         if (o == p || bands[2 * o + group].uavs == 0) continue;
         g << ", '' using 1:" << 2 + 6 * o + 3 * group
           << " with lines lw 1 lc rgb '#909090' notitle";
       }
       g << ", NaN with lines lw 1 lc rgb '#909090' title 'other policies', '' using 1:" << col
-        << " with lines lw 2 lc rgb '" << kPolicyColours[p % 4] << "' title 'mean'\n";
+        << " with lines lw 2 lc rgb '" << kPolicyColours[p % kColours] << "' title 'mean'\n";
     }
   }
   g << "unset multiplot\n";
@@ -276,7 +277,7 @@ void figure_failure_rates(const fs::path& figures, const std::vector<Evaluated>&
     const double offset = (static_cast<double>(p) - (n - 1) / 2) / (n + 1);
     const std::size_t col = 2 + p;
     g << (p ? ", " : "") << quote(data) << " using " << col << (p ? "" : ":xtic(1)") << " lc rgb '"
-      << kPolicyColours[p % 4] << "', '' using ($0+" << offset << "):(valid(" << col
+      << kPolicyColours[p % kColours] << "', '' using ($0+" << offset << "):(valid(" << col
       << ") ? column(" << col << ") : 0):(valid(" << col << ") ? sprintf('%.2f', column(" << col
       << ")) : 'n/a') with labels offset 0,0.7 font ',9' notitle";
   }

@@ -15,7 +15,7 @@
 namespace swarmrl::cli {
 
 struct Evaluated {
-  std::string name;  // policy, baseline, baseline-wind, baseline-replan
+  std::string name;  // policy, policy-greedy, baseline, baseline-wind, baseline-replan
   std::string spec;  // --policy spec
   env::EvalReport report;
   std::string log_path;

@@ -173,16 +173,29 @@ TEST_F(TrainCommand, ReportDrawsTheFigures) {
        {"report.md", "figures/fig3_learning_curve.png", "figures/fig4_visit_histogram.png",
         "figures/fig5_wind_load.png", "figures/fig2_mission_policy.png",
         "figures/fig2_mission_baseline.png", "figures/fig2_mission_baseline-wind.png",
-        "figures/fig2_mission_baseline-replan.png", "eval/policy/report.json",
+        "figures/fig2_mission_baseline-replan.png", "figures/fig2_mission_policy-greedy.png",
+        "eval/policy/report.json", "eval/policy-greedy/report.json",
         "eval/baseline-wind/report.json", "eval/baseline-replan/report.json"}) {
     EXPECT_TRUE(fs::exists(root_ / "r" / f)) << f;
     EXPECT_GT(fs::file_size(root_ / "r" / f), 100u) << f;
   }
+  // The two policy columns are `swarmrl eval` of the checkpoint, sampled and greedy.
+  for (const char* mode : {"policy", "policy-greedy"}) {
+    const bool greedy = std::string(mode) == "policy-greedy";
+    const fs::path out = root_ / (std::string("eval_") + mode);
+    const Result e =
+        run("eval --config " + (root_ / "r/config.pbtxt").string() +
+            " --policy checkpoint:" + (root_ / "r/checkpoints/best.ckpt").string() +
+            " --episodes 4 --seed 1000 --out " + out.string() + (greedy ? " --deterministic" : ""));
+    ASSERT_EQ(e.exit_code, 0) << e.output;
+    EXPECT_EQ(slurp(root_ / "r/eval" / mode / "report.json"), slurp(out / "report.json")) << mode;
+  }
   const std::string md = slurp(root_ / "r/report.md");
   EXPECT_NE(md.find("| full-coverage rate |"), std::string::npos);
   // The dynamics' metrics are always there; a static run has no failures and no dynamic figures.
-  EXPECT_NE(md.find("| failure rate | 0.000 | 0.000 | 0.000 | 0.000 |"), std::string::npos) << md;
-  EXPECT_NE(md.find("| full-coverage rate after a failure | n/a | n/a | n/a | n/a |"),
+  EXPECT_NE(md.find("| failure rate | 0.000 | 0.000 | 0.000 | 0.000 | 0.000 |"), std::string::npos)
+      << md;
+  EXPECT_NE(md.find("| full-coverage rate after a failure | n/a | n/a | n/a | n/a | n/a |"),
             std::string::npos)
       << md;
   EXPECT_EQ(md.find("## Dynamics"), std::string::npos) << md;
@@ -217,8 +230,8 @@ TEST_F(TrainCommand, ReportOfADynamicRunDrawsConditionAndFailures) {
   ASSERT_EQ(r.exit_code, 0) << r.output;
   for (const char* f :
        {"figures/condition_over_mission.png", "figures/failure_rates.png",
-        "figures/failure_mission_policy.png", "figures/failure_mission_baseline.png",
-        "figures/failure_mission_baseline-wind.png",
+        "figures/failure_mission_policy.png", "figures/failure_mission_policy-greedy.png",
+        "figures/failure_mission_baseline.png", "figures/failure_mission_baseline-wind.png",
         "figures/failure_mission_baseline-replan.png"}) {
     EXPECT_TRUE(fs::exists(root_ / "d" / f)) << f;
     EXPECT_GT(fs::file_size(root_ / "d" / f), 1000u) << f;
@@ -226,15 +239,15 @@ TEST_F(TrainCommand, ReportOfADynamicRunDrawsConditionAndFailures) {
   const std::string md = slurp(root_ / "d/report.md");
   EXPECT_NE(md.find("## Dynamics"), std::string::npos) << md;
   EXPECT_NE(md.find("figures/condition_over_mission.png"), std::string::npos);
-  // Every mission loses a UAV in step 1 (the planners never crash there).
+  // Every mission loses a UAV in step 1 (the planners, columns 2-4, never crash there).
   const auto failures = row(md, "failure rate");
-  ASSERT_EQ(failures.size(), 4u) << md;
-  for (std::size_t p = 1; p < 4; ++p) EXPECT_EQ(failures[p], "1.000") << md;
+  ASSERT_EQ(failures.size(), 5u) << md;
+  for (std::size_t p = 2; p < 5; ++p) EXPECT_EQ(failures[p], "1.000") << md;
   const auto availability = row(md, "availability");
-  ASSERT_EQ(availability.size(), 4u) << md;
+  ASSERT_EQ(availability.size(), 5u) << md;
   for (const auto& a : availability) EXPECT_LE(std::stod(a), 0.5) << md;
-  EXPECT_EQ(row(md, "mean condition loss, bad UAVs").size(), 4u) << md;
-  EXPECT_EQ(row(md, "wear-out rate").size(), 4u) << md;
+  EXPECT_EQ(row(md, "mean condition loss, bad UAVs").size(), 5u) << md;
+  EXPECT_EQ(row(md, "wear-out rate").size(), 5u) << md;
   // The condition data: step 0 .. longest mission, 6 columns (bad, good: mean p10 p90) per policy.
   std::istringstream dat(slurp(root_ / "d/figures/condition_over_mission.dat"));
   std::string line;
@@ -245,7 +258,7 @@ TEST_F(TrainCommand, ReportOfADynamicRunDrawsConditionAndFailures) {
     std::string c;
     int n = 0;
     while (cells >> c) ++n;
-    EXPECT_EQ(n, 1 + 4 * 6) << line;
+    EXPECT_EQ(n, 1 + 5 * 6) << line;
     ++rows;
   }
   EXPECT_GT(rows, 2);
