@@ -4,7 +4,7 @@ PRESET ?= release
 BUILD := build/$(PRESET)
 SWARMRL := $(BUILD)/bin/swarmrl
 
-.PHONY: all bootstrap deploy-tools configure build build-cli train train-dynamic test test-asan clean
+.PHONY: all bootstrap deploy-tools configure build build-cli train train-unmasked train-dynamic test test-asan clean
 
 all: build
 
@@ -39,6 +39,12 @@ endef
 
 train: build-cli
 	$(call train_and_report,configs/quickstart.pbtxt,$(RUN))
+
+# The same 10 minutes without the action mask (configs/unmasked.pbtxt): the
+# paper's setting, in which the policy itself learns not to crash.
+train-unmasked: RUN = unmasked
+train-unmasked: build-cli
+	$(call train_and_report,configs/unmasked.pbtxt,$(RUN))
 
 # The paper's mission with wear, wear-out, sudden failures and wind shifts
 # (configs/dynamic.pbtxt's rules, configs/dynamic_train.pbtxt's rewards and

@@ -76,8 +76,9 @@ def metric(report, name):
 
 
 def train_one(a, name, seed):
+    # One learner thread: --jobs runs are side by side, one core each.
     sets = VARIANTS[name][1] + ["actor.num_actors=1", "trainer.iterations=0", "trainer.checkpoint_every=5",
-                                "trainer.eval_episodes=0"]
+                                "trainer.eval_episodes=0", "trainer.learner_threads=1"]
     run_name = f"{name}_s{seed}"
     run_dir = os.path.join(a.out, run_name)
     log = os.path.join(a.out, run_name + ".log")
@@ -124,7 +125,7 @@ def plot(a, results):
         return None
     png = os.path.join(a.out, "learning_curves.png")
     script = [
-        "set terminal pngcairo size 1100,650",
+        "set terminal pngcairo size 1100,650 noenhanced",  # variant names keep their underscores
         f"set output '{png}'",
         "set datafile separator ','",
         "set key outside right",

@@ -4,6 +4,7 @@
 // message names the refused field and what was expected.
 #include <gtest/gtest.h>
 
+#include <filesystem>
 #include <string>
 #include <vector>
 
@@ -83,6 +84,34 @@ TEST(ResolveConfig, AGoodConfigPasses) {
                      "trainer.iterations=0", "trainer.time_budget_s=60"}),
             "");
   EXPECT_NO_THROW(validate_config(resolve({})));
+}
+
+// Every config the project ships resolves and validates as it is: a typo in
+// one of them would otherwise show only when a user runs it.
+TEST(ResolveConfig, EveryShippedConfigPasses) {
+  const std::filesystem::path dir = std::filesystem::path(SWARMRL_SOURCE_DIR) / "configs";
+  int checked = 0;
+  for (const auto& entry : std::filesystem::directory_iterator(dir)) {
+    if (entry.path().extension() != ".pbtxt") continue;
+    EXPECT_NO_THROW(resolve_config(ConfigOptions{entry.path().string(), {}})) << entry.path();
+    ++checked;
+  }
+  EXPECT_GE(checked, 5);  // paper, quickstart, unmasked, dynamic, dynamic_train
+}
+
+// Issue 12, part 3: the unmasked config may tune the learner and r_complete,
+// not the paper's mission or its other rewards.
+TEST(ResolveConfig, TheUnmaskedConfigKeepsThePapersMission) {
+  const std::string dir = std::string(SWARMRL_SOURCE_DIR) + "/configs/";
+  const pb::Config paper = resolve_config(ConfigOptions{dir + "paper.pbtxt", {}});
+  const pb::Config unmasked = resolve_config(ConfigOptions{dir + "unmasked.pbtxt", {}});
+  EXPECT_EQ(paper.model().action_mask(), pb::ModelConfig::NO_MASK);
+  EXPECT_EQ(unmasked.model().action_mask(), pb::ModelConfig::NO_MASK);
+  pb::Config paper_env, unmasked_env;
+  *paper_env.mutable_env() = paper.env();
+  paper_env.mutable_env()->set_r_complete(unmasked.env().r_complete());
+  *unmasked_env.mutable_env() = unmasked.env();
+  EXPECT_EQ(config::to_text(unmasked_env), config::to_text(paper_env));
 }
 
 struct BadValue {
