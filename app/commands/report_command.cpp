@@ -18,7 +18,6 @@
 #include <string>
 #include <vector>
 
-#include "actor/checkpoint_policy.h"
 #include "app/commands.h"
 #include "app/commands/report_figures.h"
 #include "app/policy_factory.h"
@@ -132,18 +131,12 @@ Command add_report_command(CLI::App& parent) {
     // The checkpoint twice: sampling its actions, as in training, and greedy
     // (RLlib's explore=False), which is how a fielded swarm would fly it.
     std::vector<Evaluated> evals = {{"policy", "checkpoint:" + ckpt, {}, {}},
-                                    {"policy-greedy", "checkpoint:" + ckpt, {}, {}},
+                                    {"policy-greedy", "checkpoint:" + ckpt, {}, {}, true},
                                     {"baseline", "baseline", {}, {}},
                                     {"baseline-wind", "baseline-wind", {}, {}},
                                     {"baseline-replan", "baseline-replan", {}, {}}};
     for (auto& e : evals) {
-      std::unique_ptr<env::Policy> policy;
-      if (e.name == "policy" || e.name == "policy-greedy") {
-        policy = std::make_unique<actor::CheckpointPolicy>(
-            ckpt, scenario, e.name == "policy-greedy", options->seed);
-      } else {
-        policy = make_policy(e.spec, config, options->seed);
-      }
+      const auto policy = make_policy(e.spec, config, options->seed, e.greedy);
       env::EvalMetrics metrics;
       e.log_path = (eval_dir / (e.name + "_episodes.jsonl")).string();
       std::ofstream log(e.log_path, std::ios::binary | std::ios::trunc);

@@ -19,6 +19,7 @@ struct Evaluated {
   std::string spec;  // --policy spec
   env::EvalReport report;
   std::string log_path;
+  bool greedy = false;  // a checkpoint policy takes its most probable action
 };
 
 void figure_learning_curve(const std::filesystem::path& run, const std::filesystem::path& figures,
