@@ -46,6 +46,11 @@ VARIANTS = {
             "actor.fragment_length=200",
         ],
     ),
+    "ray_1_10": (
+        "Ray 1.10's three semantics (value clip, MAX_STEPS, value init); batch counting and fragment length,"
+        " which are settings in every version, stay ours",
+        ["ppo.vf_clip=VALUE_CHANGE", "ppo.max_steps_end=TERMINAL", "ppo.value_init_std=0.01"],
+    ),
     "reward_scale": ("rewards x 0.01 before GAE (not RLlib: ppo.reward_scale)", ["ppo.reward_scale=0.01"]),
 }
 
