@@ -9,7 +9,9 @@ is evaluated on --episodes missions of --eval-seed (never trained on),
 resumed to --minutes in all and evaluated again (latest and best
 checkpoint). From progress.csv: the peak of the training full-coverage rate
 (RLlib's smoothing over the last 100 episodes), the value loss and explained
-variance at the end.
+variance at the end, and the mean training return at the coverage peak and at
+the end (a rising return under falling coverage is the paper rewards'
+lingering income, docs/results.md).
 
   bench/rllib_ablation.py --out runs/ablation            # 10 and 30 minutes, 2 seeds
   bench/rllib_ablation.py --out /tmp/a --early 2 --minutes 5 --seeds 1 --variants paper,rllib_1x
@@ -110,6 +112,11 @@ def train_one(a, name, seed):
         best=metric(best, "full_coverage_rate"),
         crash_end=metric(end, "crash_rate"),
         peak_training=max(float(r["full_coverage_rate"]) for r in rows) if rows else None,
+        # Falling coverage with a rising return is the paper rewards' lingering income
+        # (docs/results.md), with a falling return a failing learner.
+        return_at_peak=float(max(rows, key=lambda r: float(r["full_coverage_rate"]))["episode_reward_mean"])
+        if rows else None,
+        return_end=float(rows[-1]["episode_reward_mean"]) if rows else None,
         vf_loss=float(rows[-1]["vf_loss"]) if rows else None,
         vf_explained_var=float(rows[-1]["vf_explained_var"]) if rows else None,
         agent_steps=int(float(rows[-1]["timesteps_total"])) if rows else None,
@@ -183,16 +190,16 @@ def main():
         f"Evaluation: {a.episodes} missions of seed {a.eval_seed} (never trained on); training seeds 0..{a.seeds - 1}.",
         "",
         f"| variant | seed | full cov. at {a.early:g} min | full cov. at {a.minutes:g} min | best.ckpt |"
-        " peak (training) | crash at end | vf_loss end | vf explained var end | agent-steps |",
-        "|---|---|---|---|---|---|---|---|---|---|",
+        " peak (training) | return at peak / end | crash at end | vf_loss end | vf explained var end | agent-steps |",
+        "|---|---|---|---|---|---|---|---|---|---|---|",
     ]
     for r in results:
         if r["error"]:
-            lines.append(f"| {r['variant']} | {r['seed']} | {r['error']} |||||||| ")
+            lines.append(f"| {r['variant']} | {r['seed']} | {r['error']} ||||||||| ")
             continue
         lines.append(
             f"| {r['variant']} | {r['seed']} | {fmt(r['early'])} | {fmt(r['end'])} | {fmt(r['best'])} | "
-            f"{fmt(r['peak_training'])} | {fmt(r['crash_end'])} | {fmt(r['vf_loss'], 3)} | "
+            f"{fmt(r['peak_training'])} | {fmt(r['return_at_peak'], 0)} / {fmt(r['return_end'], 0)} | {fmt(r['crash_end'])} | {fmt(r['vf_loss'], 3)} | "
             f"{fmt(r['vf_explained_var'])} | {r['agent_steps']} |"
         )
     lines += ["", "Variants:", ""]
