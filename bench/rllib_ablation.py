@@ -106,16 +106,16 @@ def train_one(a, name, seed):
     best = evaluate(a, os.path.join(run_dir, "checkpoints", "best.ckpt"), os.path.join(run_dir, "eval_best"), log)
     with open(os.path.join(run_dir, "progress.csv")) as f:
         rows = list(csv.DictReader(f))
+    peak = max(rows, key=lambda r: float(r["full_coverage_rate"])) if rows else None
     result.update(
         early=metric(early, "full_coverage_rate"),
         end=metric(end, "full_coverage_rate"),
         best=metric(best, "full_coverage_rate"),
         crash_end=metric(end, "crash_rate"),
-        peak_training=max(float(r["full_coverage_rate"]) for r in rows) if rows else None,
+        peak_training=float(peak["full_coverage_rate"]) if peak else None,
         # Falling coverage with a rising return is the paper rewards' lingering income
         # (docs/results.md), with a falling return a failing learner.
-        return_at_peak=float(max(rows, key=lambda r: float(r["full_coverage_rate"]))["episode_reward_mean"])
-        if rows else None,
+        return_at_peak=float(peak["episode_reward_mean"]) if peak else None,
         return_end=float(rows[-1]["episode_reward_mean"]) if rows else None,
         vf_loss=float(rows[-1]["vf_loss"]) if rows else None,
         vf_explained_var=float(rows[-1]["vf_explained_var"]) if rows else None,
@@ -199,7 +199,8 @@ def main():
             continue
         lines.append(
             f"| {r['variant']} | {r['seed']} | {fmt(r['early'])} | {fmt(r['end'])} | {fmt(r['best'])} | "
-            f"{fmt(r['peak_training'])} | {fmt(r['return_at_peak'], 0)} / {fmt(r['return_end'], 0)} | {fmt(r['crash_end'])} | {fmt(r['vf_loss'], 3)} | "
+            f"{fmt(r['peak_training'])} | {fmt(r['return_at_peak'], 0)} / {fmt(r['return_end'], 0)} | "
+            f"{fmt(r['crash_end'])} | {fmt(r['vf_loss'], 3)} | "
             f"{fmt(r['vf_explained_var'])} | {r['agent_steps']} |"
         )
     lines += ["", "Variants:", ""]
