@@ -22,6 +22,12 @@ const char* load_class_name(LoadClass load) {
   return kNames[static_cast<int>(load)];
 }
 
+const char* crash_rule_name(CrashRule rule) {
+  static constexpr const char* kNames[] = {"none", "outside_grid", "obstacle", "same_target",
+                                           "swap"};
+  return kNames[static_cast<int>(rule)];
+}
+
 CoverageEnv::CoverageEnv(const Scenario& scenario)
     : scenario_(scenario),
       cells_(scenario.width * scenario.height),
@@ -219,7 +225,8 @@ void CoverageEnv::begin_episode(float* obs) {
   for (int i = 0; i < kMaxUavs; ++i) {
     const bool exists = i < s.num_uavs;
     active_[i] = exists;
-    acted_[i] = crashed_[i] = failed_[i] = external_pending_[i] = 0;
+    acted_[i] = failed_[i] = external_pending_[i] = 0;
+    crash_rule_[i] = CrashRule::None;
     failure_[i] = FailureCause::None;
     last_action_[i] = -1;
     reward_[i] = uav_return_[i] = 0;
@@ -367,7 +374,7 @@ StepResult CoverageEnv::step(const std::int32_t* actions, float* obs, float* rew
   std::array<int, 4> tx{}, ty{};
   for (int i = 0; i < n; ++i) {
     acted_[i] = active_[i];
-    crashed_[i] = 0;
+    crash_rule_[i] = CrashRule::None;
     reward_[i] = 0;
     last_action_[i] = -1;
     step_start_condition_h_[i] = condition_h_[i];
@@ -388,7 +395,7 @@ StepResult CoverageEnv::step(const std::int32_t* actions, float* obs, float* rew
   int num_active = 0;
   for (int i = 0; i < n; ++i) {
     if (!acted_[i]) continue;
-    if (crashed_[i]) {
+    if (crashed_last_step(i)) {
       active_[i] = 0;
       continue;
     }
@@ -415,7 +422,7 @@ StepResult CoverageEnv::step(const std::int32_t* actions, float* obs, float* rew
   // 6. Movement histories of the survivors of the crash rule (a UAV that
   // failed after its move flew that move).
   for (int i = 0; i < n; ++i) {
-    if (!acted_[i] || crashed_[i]) continue;
+    if (!acted_[i] || crashed_last_step(i)) continue;
     auto& h = history_[i];
     for (int k = kHistoryLength - 1; k > 0; --k) h[k] = h[k - 1];
     h[0] = static_cast<std::int8_t>(last_action_[i]);
@@ -476,7 +483,7 @@ void CoverageEnv::apply_wear() {
   const Scenario& s = scenario_;
   if (!s.wear_on()) return;
   for (int i = 0; i < s.num_uavs; ++i) {
-    if (!acted_[i] || crashed_[i]) continue;
+    if (!acted_[i] || crashed_last_step(i)) continue;
     const LoadClass load = move_load_class_[i];
     const int wear = load == LoadClass::Head
                          ? s.wear_head
@@ -500,12 +507,12 @@ int CoverageEnv::apply_failures() {
     ++count;
   };
   for (int i = 0; i < n; ++i) {
-    if (acted_[i] && !crashed_[i] && condition_h_[i] < threshold_h_[i])
+    if (acted_[i] && !crashed_last_step(i) && condition_h_[i] < threshold_h_[i])
       fail(i, FailureCause::Wearout);
   }
   if (sudden_failure_ && steps_ == sudden_failure_->step) {
     const int i = sudden_failure_->uav;
-    if (acted_[i] && !crashed_[i] && active_[i]) fail(i, FailureCause::Sudden);
+    if (acted_[i] && !crashed_last_step(i) && active_[i]) fail(i, FailureCause::Sudden);
   }
   return count;
 }
@@ -521,17 +528,29 @@ void CoverageEnv::resolve_crashes(const std::array<int, 4>& tx, const std::array
   for (int i = 0; i < n; ++i) {
     if (!acted_[i]) continue;
     const bool outside = tx[i] < 0 || tx[i] >= s.width || ty[i] < 0 || ty[i] >= s.height;
-    const bool into_obstacle = !outside && obstacle_[ty[i] * s.width + tx[i]];
-    crashed_[i] = outside || into_obstacle;
-    candidate[i] = !crashed_[i];
+    if (outside) {
+      crash_rule_[i] = CrashRule::OutsideGrid;
+    } else if (obstacle_[ty[i] * s.width + tx[i]]) {
+      crash_rule_[i] = CrashRule::Obstacle;
+    } else {
+      candidate[i] = true;
+    }
+  }
+  // (c) before (d), so that a UAV fitting both is named by (c); the set of
+  // crashed UAVs does not depend on the order.
+  for (int i = 0; i < n; ++i) {
+    for (int j = i + 1; j < n; ++j) {
+      if (candidate[i] && candidate[j] && tx[i] == tx[j] && ty[i] == ty[j])
+        crash_rule_[i] = crash_rule_[j] = CrashRule::SameTarget;
+    }
   }
   for (int i = 0; i < n; ++i) {
-    if (!candidate[i]) continue;
     for (int j = i + 1; j < n; ++j) {
-      if (!candidate[j]) continue;
-      const bool same_target = tx[i] == tx[j] && ty[i] == ty[j];
       const bool swap = tx[i] == x_[j] && ty[i] == y_[j] && tx[j] == x_[i] && ty[j] == y_[i];
-      if (same_target || swap) crashed_[i] = crashed_[j] = 1;
+      if (!candidate[i] || !candidate[j] || !swap) continue;
+      for (const int k : {i, j}) {
+        if (crash_rule_[k] == CrashRule::None) crash_rule_[k] = CrashRule::Swap;
+      }
     }
   }
 }
@@ -557,7 +576,7 @@ void CoverageEnv::assign_rewards(int unvisited, int num_flying, EndReason reason
   for (int i = 0; i < s.num_uavs; ++i) {
     if (!acted_[i]) continue;
     double r;
-    if (crashed_[i]) {
+    if (crashed_last_step(i)) {
       r = fail;
     } else {
       r = count_[y_[i] * s.width + x_[i]] == 1 ? s.r_new : s.r_revisit;

@@ -27,6 +27,13 @@ const char* end_reason_name(EndReason reason);  // "NONE", "COMPLETE", ...
 enum class LoadClass { Head, Cross, Tail };
 const char* load_class_name(LoadClass load);  // "HEAD", "CROSS", "TAIL"
 
+// Which part of step rule 2 crashed a UAV (ENV_SPEC.md "Step"): a target
+// outside the grid, an obstacle, a target shared with another UAV, a swap of
+// cells. A UAV that fits c and d counts under c, the rule checked first.
+enum class CrashRule : std::uint8_t { None, OutsideGrid, Obstacle, SameTarget, Swap };
+constexpr int kCrashRules = 4;                // the rules after None
+const char* crash_rule_name(CrashRule rule);  // "none", "outside_grid", ...
+
 // Why a UAV failed (ENV_SPEC.md "Dynamics"); crashes are not failures.
 enum class FailureCause : std::uint8_t { None, Wearout, Sudden, External };
 
@@ -147,7 +154,8 @@ class CoverageEnv {
 
   // About the last step:
   bool acted_last_step(int i) const { return acted_[i] != 0; }  // active at its start
-  bool crashed_last_step(int i) const { return crashed_[i] != 0; }
+  bool crashed_last_step(int i) const { return crash_rule_[i] != CrashRule::None; }
+  CrashRule crash_rule_last_step(int i) const { return crash_rule_[i]; }
   // Failed in the last step: by wear-out, suddenly (both after moving) or
   // externally (at the step's start, without acting).
   bool failed_last_step(int i) const { return failed_[i] != 0; }
@@ -224,7 +232,8 @@ class CoverageEnv {
   std::array<std::uint8_t, 4> external_pending_{};
 
   // Last step and episode.
-  std::array<std::uint8_t, 4> acted_{}, crashed_{}, failed_{};
+  std::array<std::uint8_t, 4> acted_{}, failed_{};
+  std::array<CrashRule, 4> crash_rule_{};
   std::array<double, 4> move_energy_cost_{};
   std::array<LoadClass, 4> move_load_class_{};
   std::array<int, 4> last_action_{};

@@ -19,7 +19,10 @@ void EvalMetrics::on_step(const CoverageEnv& env, const StepResult& /*result*/,
   }
   const bool counts_for_wind_load = any_good && any_bad && hi - lo >= 0.5 - 1e-9;
   for (int i = 0; i < n; ++i) {
-    if (env.crashed_last_step(i)) crashed_this_mission_ = true;
+    if (env.crashed_last_step(i)) {
+      crashed_this_mission_ = true;
+      ++crashed_uavs_[static_cast<int>(env.crash_rule_last_step(i)) - 1];
+    }
     if (!env.acted_last_step(i) || env.crashed_last_step(i)) continue;  // no move
     const bool good = env.good_at_step_start(i);
     (good ? energy_good_ : energy_bad_) += env.move_energy_cost(i);
@@ -73,6 +76,7 @@ EvalReport EvalMetrics::report() const {
   rep.full_coverage_rate = complete_ / m;
   rep.inefficient_rate = inefficient_ / m;
   rep.crash_rate = crashed_missions_ / m;
+  rep.crashed_uavs = crashed_uavs_;
   rep.mean_return = return_sum_ / m;
   if (complete_ > 0) rep.mean_steps_complete = static_cast<double>(complete_steps_) / complete_;
   const std::size_t bins = histograms_.front().size();
@@ -130,6 +134,10 @@ std::string report_json(const EvalReport& r) {
   j["wind_load"] = Json{{"bad", load(r.wind_load_bad)}, {"good", load(r.wind_load_good)}};
   j["mean_steps_complete"] = optional(r.mean_steps_complete);
   j["crash_rate"] = r.crash_rate;
+  Json crashed = Json::object();
+  for (int k = 0; k < kCrashRules; ++k)
+    crashed[crash_rule_name(static_cast<CrashRule>(k + 1))] = r.crashed_uavs[k];
+  j["crashed_uavs"] = crashed;
   j["inefficient_rate"] = r.inefficient_rate;
   j["mean_energy_cost_good"] = optional(r.mean_energy_cost_good);
   j["mean_energy_cost_bad"] = optional(r.mean_energy_cost_bad);
@@ -160,6 +168,11 @@ std::string report_table(const EvalReport& r) {
   row("full_coverage_rate", num(r.full_coverage_rate));
   row("mean_steps_complete", r.mean_steps_complete ? num(*r.mean_steps_complete, "%.2f") : "n/a");
   row("crash_rate", num(r.crash_rate));
+  for (int k = 0; k < kCrashRules; ++k) {
+    const std::string name =
+        std::string("crashed_uavs ") + crash_rule_name(static_cast<CrashRule>(k + 1));
+    row(name.c_str(), std::to_string(r.crashed_uavs[k]));
+  }
   row("inefficient_rate", num(r.inefficient_rate));
   row("mean_return", num(r.mean_return, "%.2f"));
   row("mean_energy_cost_good", opt(r.mean_energy_cost_good));

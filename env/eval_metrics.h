@@ -8,6 +8,8 @@
 //   (compared with a 1e-9 tolerance: conditions have 2 decimals);
 // - visit_histogram_std is the population standard deviation (divide by N);
 // - crash_rate: share of missions in which at least one UAV crashed;
+// - crashed_uavs: crashed UAVs of all missions, counted by the part of step
+//   rule 2 that crashed them (CrashRule; a UAV fitting c and d counts under c);
 // - mean_steps_complete, mean_energy_cost_*: null (nullopt) without any
 //   COMPLETE mission / move of that group;
 // - good/bad of a move and the energy cost and load class of a move are
@@ -36,6 +38,7 @@ struct EvalReport {
   std::array<double, 3> wind_load_bad{}, wind_load_good{};  // HEAD, CROSS, TAIL; sum 1 (or all 0)
   std::optional<double> mean_steps_complete;
   double crash_rate = 0;
+  std::array<int, kCrashRules> crashed_uavs{};  // by CrashRule, OutsideGrid first
   double inefficient_rate = 0;
   std::optional<double> mean_energy_cost_good, mean_energy_cost_bad;
   double mean_return = 0;
@@ -59,6 +62,7 @@ class EvalMetrics final : public EpisodeSink {
   long long complete_steps_ = 0;
   double return_sum_ = 0;
   bool crashed_this_mission_ = false;
+  std::array<int, kCrashRules> crashed_uavs_{};
   std::vector<std::vector<int>> histograms_;
   std::array<long long, 3> load_bad_{}, load_good_{};
   double energy_good_ = 0, energy_bad_ = 0;
@@ -71,7 +75,8 @@ class EvalMetrics final : public EpisodeSink {
 
 // report.json: keys missions, full_coverage_rate, visit_histogram_mean,
 // visit_histogram_std, wind_load {bad, good: {HEAD, CROSS, TAIL}},
-// mean_steps_complete, crash_rate, inefficient_rate, mean_energy_cost_good,
+// mean_steps_complete, crash_rate, crashed_uavs {outside_grid, obstacle,
+// same_target, swap}, inefficient_rate, mean_energy_cost_good,
 // mean_energy_cost_bad, mean_return, availability, failure_rate, wearout_rate,
 // full_coverage_rate_after_failure, mean_condition_loss_bad,
 // mean_condition_loss_good.

@@ -51,6 +51,8 @@ TEST(Crash, A_OutsideTheGrid) {
   Fixture f(make_scenario(4, 4, 2, 0), setup({{0, 0}, {3, 3}}));
   f.step({W, S});
   EXPECT_TRUE(f.env.crashed_last_step(0));
+  EXPECT_EQ(f.env.crash_rule_last_step(0), CrashRule::OutsideGrid);
+  EXPECT_EQ(f.env.crash_rule_last_step(1), CrashRule::None);
   EXPECT_FALSE(f.env.active(0));
   EXPECT_EQ(f.env.position(0), std::make_pair(0, 0));  // keeps its last position
   EXPECT_FALSE(f.env.crashed_last_step(1));
@@ -76,6 +78,7 @@ TEST(Crash, B_IntoAnObstacle) {
   Fixture f(make_scenario(4, 4, 2, 1), setup({{0, 0}, {3, 3}}, {{1, 0}}));
   f.step({E, S});
   EXPECT_TRUE(f.env.crashed_last_step(0));
+  EXPECT_EQ(f.env.crash_rule_last_step(0), CrashRule::Obstacle);
   EXPECT_FALSE(f.env.active(0));
   EXPECT_FALSE(f.env.crashed_last_step(1));
   EXPECT_EQ(f.env.visits(1), 0);             // obstacles never count visits
@@ -86,6 +89,7 @@ TEST(Crash, C_SameTargetCrashesAllOfThem) {
   Fixture f(make_scenario(5, 5, 3, 0), setup({{0, 1}, {1, 2}, {2, 1}}));
   f.step({E, S, W});  // all three into (1, 1)
   for (int i = 0; i < 3; ++i) EXPECT_TRUE(f.env.crashed_last_step(i)) << i;
+  for (int i = 0; i < 3; ++i) EXPECT_EQ(f.env.crash_rule_last_step(i), CrashRule::SameTarget) << i;
   EXPECT_EQ(f.env.visits(1 * 5 + 1), 0);
 }
 
@@ -100,6 +104,8 @@ TEST(Crash, D_SwapCrashesBoth) {
   Fixture f(make_scenario(5, 5, 2, 0), setup({{1, 1}, {2, 1}}));
   f.step({E, W});
   expect_crashes(f.env, {true, true});
+  EXPECT_EQ(f.env.crash_rule_last_step(0), CrashRule::Swap);
+  EXPECT_EQ(f.env.crash_rule_last_step(1), CrashRule::Swap);
   EXPECT_EQ(f.env.position(0), std::make_pair(1, 1));
   EXPECT_EQ(f.env.position(1), std::make_pair(2, 1));
 }
@@ -143,6 +149,22 @@ TEST(Crash, SharedTargetWithASwapperCrashesUnderC) {
   Fixture f(make_scenario(5, 5, 3, 0), setup({{1, 1}, {2, 1}, {2, 2}}));
   f.step({E, W, S});
   for (int i = 0; i < 3; ++i) EXPECT_TRUE(f.env.crashed_last_step(i)) << i;
+  // UAV 0 fits (c) and (d) and is named by (c); UAV 1 only swapped.
+  EXPECT_EQ(f.env.crash_rule_last_step(0), CrashRule::SameTarget);
+  EXPECT_EQ(f.env.crash_rule_last_step(1), CrashRule::Swap);
+  EXPECT_EQ(f.env.crash_rule_last_step(2), CrashRule::SameTarget);
+}
+
+TEST(Crash, TheRuleIsClearedByTheNextStepAndByReset) {
+  Fixture f(make_scenario(5, 5, 2, 0), setup({{0, 0}, {4, 4}}));
+  f.step({W, S});
+  ASSERT_EQ(f.env.crash_rule_last_step(0), CrashRule::OutsideGrid);
+  f.step({N, S});  // UAV 0 is inactive: it neither acts nor crashes again
+  EXPECT_EQ(f.env.crash_rule_last_step(0), CrashRule::None);
+  f.step({N, E});
+  ASSERT_EQ(f.env.crash_rule_last_step(1), CrashRule::OutsideGrid);
+  f.env.reset(setup({{0, 0}, {4, 4}}), f.obs.data());
+  EXPECT_EQ(f.env.crash_rule_last_step(1), CrashRule::None);
 }
 
 TEST(Crash, CrashedUavIsIgnoredAfterwards) {

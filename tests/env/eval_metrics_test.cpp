@@ -61,6 +61,7 @@ TEST(EvalMetrics, HandComputedTwoMissions) {
   EXPECT_EQ(r.missions, 2);
   EXPECT_DOUBLE_EQ(r.full_coverage_rate, 0.5);
   EXPECT_DOUBLE_EQ(r.crash_rate, 0.5);
+  EXPECT_EQ(r.crashed_uavs, (std::array<int, kCrashRules>{2, 0, 0, 0}));  // both out of the grid
   EXPECT_DOUBLE_EQ(r.inefficient_rate, 0.0);
   ASSERT_TRUE(r.mean_steps_complete.has_value());
   EXPECT_DOUBLE_EQ(*r.mean_steps_complete, 3.0);
@@ -79,6 +80,29 @@ TEST(EvalMetrics, HandComputedTwoMissions) {
   EXPECT_EQ(r.visit_histogram_std, (std::vector<double>{1.5, 1, 0.5, 0, 0}));
   // Returns: mission 1: 7 + 3 - 1 - 3 + 5 + 3 = 14; mission 2: -103 - 4 - 6 - 103.
   EXPECT_DOUBLE_EQ(r.mean_return, (14.0 - 216.0) / 2);
+}
+
+TEST(EvalMetrics, CrashedUavsAreCountedByTheirRule) {
+  const Scenario s = small(4, 4, 3);
+  CoverageEnv env(s);
+  EvalMetrics m;
+  // Mission 1: UAVs 0 and 1 both into (1, 1) (c); UAV 2 east out of the grid (a).
+  env.reset(mission({{0, 1}, {1, 2}, {3, 3}}, {0.5, 0.5, 0.5}, {1, 0}), nullptr);
+  play(env, m, {{E, S, E}});
+  // Mission 2: UAVs 0 and 1 swap (d); UAV 2 north out of the grid (a).
+  env.reset(mission({{1, 1}, {2, 1}, {3, 3}}, {0.5, 0.5, 0.5}, {1, 0}), nullptr);
+  play(env, m, {{E, W, N}});
+  // Mission 3: no crash.
+  env.reset(mission({{1, 1}, {2, 1}, {3, 3}}, {0.5, 0.5, 0.5}, {1, 0}), nullptr);
+  play(env, m, {{N, N, S}});
+  const EvalReport r = m.report();
+  EXPECT_DOUBLE_EQ(r.crash_rate, 2.0 / 3);
+  EXPECT_EQ(r.crashed_uavs, (std::array<int, kCrashRules>{2, 0, 2, 2}));
+  const auto j = nlohmann::json::parse(report_json(r));
+  EXPECT_EQ(
+      j["crashed_uavs"],
+      nlohmann::json({{"outside_grid", 2}, {"obstacle", 0}, {"same_target", 2}, {"swap", 2}}));
+  EXPECT_NE(report_table(r).find("crashed_uavs same_target"), std::string::npos);
 }
 
 TEST(EvalMetrics, SpanBelowHalfIsNotCountedForWindLoad) {
@@ -192,6 +216,7 @@ TEST(EvalMetrics, ReportJsonHasExactlyTheIssueKeys) {
   std::sort(keys.begin(), keys.end());
   const std::vector<std::string> expected = {"availability",
                                              "crash_rate",
+                                             "crashed_uavs",
                                              "failure_rate",
                                              "full_coverage_rate",
                                              "full_coverage_rate_after_failure",
