@@ -15,6 +15,7 @@ lingering income, docs/results.md).
 
   bench/rllib_ablation.py --out runs/ablation            # 10 and 30 minutes, 2 seeds
   bench/rllib_ablation.py --out /tmp/a --early 2 --minutes 5 --seeds 1 --variants paper,rllib_1x
+  bench/rllib_ablation.py --out runs/ablation --seeds 1 --first-seed 1 --variants paper,rllib_1x
 
 Writes OUT/ablation.md (the table, with the command line) and
 OUT/learning_curves.png (training full-coverage rate over wall time).
@@ -164,6 +165,8 @@ def main():
     p.add_argument("--config", default="configs/paper.pbtxt")
     p.add_argument("--variants", default=",".join(VARIANTS), help="comma-separated, of: " + ", ".join(VARIANTS))
     p.add_argument("--seeds", type=int, default=2)
+    p.add_argument("--first-seed", type=int, default=0,
+                   help="training seeds first-seed .. first-seed+seeds-1 (1 with --seeds 1: a second seed)")
     p.add_argument("--early", type=float, default=10, help="minutes before the first evaluation")
     p.add_argument("--minutes", type=float, default=30, help="minutes of training in all")
     p.add_argument("--episodes", type=int, default=100)
@@ -176,10 +179,12 @@ def main():
         sys.exit(f"rllib_ablation: unknown variant(s) {', '.join(unknown)}; expected some of: {', '.join(VARIANTS)}")
     if not (0 < a.early <= a.minutes):
         sys.exit(f"rllib_ablation: --early {a.early} must be > 0 and <= --minutes {a.minutes}")
+    if a.seeds < 1 or a.first_seed < 0:
+        sys.exit(f"rllib_ablation: --seeds {a.seeds} must be >= 1 and --first-seed {a.first_seed} >= 0")
     if not os.access(a.swarmrl, os.X_OK):
         sys.exit(f"rllib_ablation: {a.swarmrl} is not an executable swarmrl binary (make build-cli, or --swarmrl PATH)")
     os.makedirs(a.out, exist_ok=True)
-    jobs = [(n, s) for n in names for s in range(a.seeds)]
+    jobs = [(n, s) for n in names for s in range(a.first_seed, a.first_seed + a.seeds)]
     with concurrent.futures.ThreadPoolExecutor(max_workers=a.jobs) as pool:
         results = list(pool.map(lambda j: train_one(a, *j), jobs))
     png = plot(a, results)
@@ -187,7 +192,7 @@ def main():
         "# RLlib semantics ablation on " + a.config,
         "",
         "Command: `bench/rllib_ablation.py " + " ".join(shlex.quote(x) for x in sys.argv[1:]) + "`",
-        f"Evaluation: {a.episodes} missions of seed {a.eval_seed} (never trained on); training seeds 0..{a.seeds - 1}.",
+        f"Evaluation: {a.episodes} missions of seed {a.eval_seed} (never trained on); training seeds {a.first_seed}..{a.first_seed + a.seeds - 1}.",
         "",
         f"| variant | seed | full cov. at {a.early:g} min | full cov. at {a.minutes:g} min | best.ckpt |"
         " peak (training) | return at peak / end | crash at end | vf_loss end | vf explained var end | agent-steps |",
