@@ -548,9 +548,8 @@ void CoverageEnv::resolve_crashes(const std::array<int, 4>& tx, const std::array
     for (int j = i + 1; j < n; ++j) {
       const bool swap = tx[i] == x_[j] && ty[i] == y_[j] && tx[j] == x_[i] && ty[j] == y_[i];
       if (!candidate[i] || !candidate[j] || !swap) continue;
-      for (const int k : {i, j}) {
-        if (crash_rule_[k] == CrashRule::None) crash_rule_[k] = CrashRule::Swap;
-      }
+      if (crash_rule_[i] == CrashRule::None) crash_rule_[i] = CrashRule::Swap;
+      if (crash_rule_[j] == CrashRule::None) crash_rule_[j] = CrashRule::Swap;
     }
   }
 }

@@ -5,6 +5,13 @@
 #include <nlohmann/json.hpp>
 
 namespace swarmrl::env {
+namespace {
+
+// EvalReport::crashed_uavs[k] counts the rule k + 1 (None has no slot).
+int crash_slot(CrashRule rule) { return static_cast<int>(rule) - 1; }
+const char* crash_slot_name(int k) { return crash_rule_name(static_cast<CrashRule>(k + 1)); }
+
+}  // namespace
 
 void EvalMetrics::on_step(const CoverageEnv& env, const StepResult& /*result*/,
                           const float* /*obs*/) {
@@ -21,7 +28,7 @@ void EvalMetrics::on_step(const CoverageEnv& env, const StepResult& /*result*/,
   for (int i = 0; i < n; ++i) {
     if (env.crashed_last_step(i)) {
       crashed_this_mission_ = true;
-      ++crashed_uavs_[static_cast<int>(env.crash_rule_last_step(i)) - 1];
+      ++crashed_uavs_[crash_slot(env.crash_rule_last_step(i))];
     }
     if (!env.acted_last_step(i) || env.crashed_last_step(i)) continue;  // no move
     const bool good = env.good_at_step_start(i);
@@ -135,8 +142,7 @@ std::string report_json(const EvalReport& r) {
   j["mean_steps_complete"] = optional(r.mean_steps_complete);
   j["crash_rate"] = r.crash_rate;
   Json crashed = Json::object();
-  for (int k = 0; k < kCrashRules; ++k)
-    crashed[crash_rule_name(static_cast<CrashRule>(k + 1))] = r.crashed_uavs[k];
+  for (int k = 0; k < kCrashRules; ++k) crashed[crash_slot_name(k)] = r.crashed_uavs[k];
   j["crashed_uavs"] = crashed;
   j["inefficient_rate"] = r.inefficient_rate;
   j["mean_energy_cost_good"] = optional(r.mean_energy_cost_good);
@@ -169,8 +175,7 @@ std::string report_table(const EvalReport& r) {
   row("mean_steps_complete", r.mean_steps_complete ? num(*r.mean_steps_complete, "%.2f") : "n/a");
   row("crash_rate", num(r.crash_rate));
   for (int k = 0; k < kCrashRules; ++k) {
-    const std::string name =
-        std::string("crashed_uavs ") + crash_rule_name(static_cast<CrashRule>(k + 1));
+    const std::string name = std::string("crashed_uavs ") + crash_slot_name(k);
     row(name.c_str(), std::to_string(r.crashed_uavs[k]));
   }
   row("inefficient_rate", num(r.inefficient_rate));
