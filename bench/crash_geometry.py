@@ -18,9 +18,14 @@ import sys
 DELTA = [(0, 1), (1, 0), (0, -1), (-1, 0)]  # N, E, S, W
 
 
+def observations(line, number):
+    if "obs" not in line:
+        raise ValueError(f"line {number}: no 'obs' (log with --log-obs)")
+    return line["obs"]
+
+
 def collisions(path):
     counts = collections.Counter()
-    obs = None
     for number, line in enumerate(open(path), 1):
         j = json.loads(line)
         if j["type"] == "episode":
@@ -29,9 +34,7 @@ def collisions(path):
             cells = width * height
             part4 = cells + 2 + 2 * (n - 1)  # after the map, own position, offsets
             sx, sy = max(width - 1, 1), max(height - 1, 1)
-            if "obs" not in j:
-                raise ValueError(f"line {number}: no 'obs' (log with --log-obs)")
-            obs = j["obs"]
+            obs = observations(j, number)
             positions = [tuple(p) for p in j["starts"]]
         elif j["type"] == "step":
             crashed, actions = j["crashed"], j["actions"]
@@ -56,9 +59,7 @@ def collisions(path):
                         if seen[0] == targets[i]:
                             counts["... and it was the cell they collided in"] += 1
             positions = [tuple(p) for p in j["positions"]]
-            if "obs" not in j:
-                raise ValueError(f"line {number}: no 'obs' (log with --log-obs)")
-            obs = j["obs"]
+            obs = observations(j, number)
     return counts
 
 
