@@ -48,6 +48,7 @@ void validate_trainer(const pb::TrainerConfig& t) {
   require_range("trainer.checkpoint_every", t.checkpoint_every(), 1, 1'000'000'000);
   require_range("trainer.keep_checkpoints", t.keep_checkpoints(), 1, 1000);
   require_range("trainer.eval_episodes", t.eval_episodes(), 0, 1'000'000);
+  require_range("trainer.best_window_episodes", t.best_window_episodes(), 1, 100'000);
 }
 
 void validate_actor(const pb::ActorConfig& a) {

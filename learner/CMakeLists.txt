@@ -5,6 +5,7 @@ add_library(swarmrl_learner STATIC
   action_mask.cpp
   actor_critic.cpp
   adam.cpp
+  best_checkpoint.cpp
   categorical.cpp
   checkpoint.cpp
   fragment.cpp

@@ -17,8 +17,10 @@ namespace {
 constexpr std::size_t kEpisodeWindow = 100;
 }
 
-TrainingSession::TrainingSession(const pb::Config& resolved, const ModelSpec& spec, const SessionOptions& options)
-    : config_(resolved) {
+TrainingSession::TrainingSession(const pb::Config& resolved, const ModelSpec& spec,
+                                 const SessionOptions& options)
+    : config_(resolved),
+      best_(resolved.trainer().best_by(), resolved.trainer().best_window_episodes()) {
   const PpoParams params = PpoParams::from_config(config_.ppo());
   trainer_ = std::make_unique<Trainer>(spec, params, config_.trainer().seed(),
                                        config_.trainer().learner_threads());
@@ -30,7 +32,14 @@ TrainingSession::TrainingSession(const pb::Config& resolved, const ModelSpec& sp
     iteration_ = ckpt.iteration();
     timesteps_total_ = ckpt.timesteps_total();
     episodes_total_ = ckpt.episodes_total();
-    best_reward_ = ckpt.has_best_reward() ? ckpt.best_reward() : best_reward_;
+    // A resume with another best rule starts its best afresh.
+    if (ckpt.has_best_score()) {
+      if (ckpt.best_by() == best_.by() && ckpt.best_window_episodes() == best_.window_episodes()) {
+        best_.restore(ckpt.best_score());
+      }
+    } else if (ckpt.has_best_reward() && best_.by() == pb::EPISODE_REWARD_MEAN) {
+      best_.restore(ckpt.best_reward());  // a checkpoint from before best_by
+    }
     elapsed_before_ = ckpt.elapsed_s();
     for (int i = 4; i + 4 <= ckpt.rng_state_size(); i += 4) {
       resumed_worker_rngs_.push_back({ckpt.rng_state(i), ckpt.rng_state(i + 1), ckpt.rng_state(i + 2),
@@ -65,7 +74,9 @@ pb::Checkpoint TrainingSession::make_checkpoint(const std::vector<env::Rng::Stat
   ckpt.set_iteration(iteration_);
   ckpt.set_timesteps_total(timesteps_total_);
   ckpt.set_episodes_total(episodes_total_);
-  ckpt.set_best_reward(best_reward_);
+  ckpt.set_best_by(best_.by());
+  ckpt.set_best_window_episodes(best_.window_episodes());
+  if (best_.has_best()) ckpt.set_best_score(best_.best_score());
   ckpt.set_elapsed_s(elapsed_s());
   store_trainer_state(*trainer_, ckpt);
   for (const auto& s : worker_rngs) {
@@ -92,6 +103,7 @@ MetricsRow TrainingSession::train_iteration(const std::vector<TrajectoryFragment
     for (const auto& e : f.episodes) {
       window_.push_back(e);
       if (window_.size() > kEpisodeWindow) window_.pop_front();
+      best_.add(e);
       ++episodes_this_iter;
     }
   }
@@ -148,8 +160,7 @@ MetricsRow TrainingSession::train_iteration(const std::vector<TrajectoryFragment
   row.transport = transport;
   run_dir_->append_metrics(row);
 
-  const bool is_best = !std::isnan(reward_mean) && reward_mean > best_reward_;
-  if (is_best) best_reward_ = reward_mean;
+  const bool is_best = best_.update();
   const auto& t = config_.trainer();
   run_dir_->save_checkpoint(make_checkpoint(worker_rngs), iteration_, is_best, t.checkpoint_every(),
                             t.keep_checkpoints());

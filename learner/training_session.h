@@ -2,7 +2,7 @@
 // (in-process rollout workers for `swarmrl train --local`, DDS actors for the
 // distributed learner): the run directory, resume from latest.ckpt, one
 // metrics row and progress line per iteration, checkpoints (latest, best by
-// episode_reward_mean, the last few), and the stop rule (iterations or wall
+// trainer.best_by, the last few), and the stop rule (iterations or wall
 // time budget). The caller samples; the session trains and records.
 #pragma once
 
@@ -17,6 +17,7 @@
 #include "env/rng.h"
 #include "idl/swarmrl.pb.h"
 #include "learner/aligned_floats.h"
+#include "learner/best_checkpoint.h"
 #include "learner/fragment.h"
 #include "learner/memory_estimate.h"
 #include "learner/metrics_row.h"
@@ -66,6 +67,7 @@ class TrainingSession {
   pb::Checkpoint make_checkpoint(const std::vector<env::Rng::State>& worker_rngs) const;
 
   pb::Config config_;
+  BestCheckpointRule best_;  // which iteration is best.ckpt
   std::unique_ptr<Trainer> trainer_;
   std::unique_ptr<RunDirectory> run_dir_;
   std::unique_ptr<ProgressLine> progress_;
@@ -75,7 +77,6 @@ class TrainingSession {
   std::int64_t timesteps_total_ = 0;
   std::int64_t env_steps_total_ = 0;
   std::int64_t episodes_total_ = 0;
-  double best_reward_ = -1e300;
   std::deque<EpisodeStats> window_;  // last 100 episodes (RLlib's smoothing)
   std::vector<env::Rng::State> resumed_worker_rngs_;
 };

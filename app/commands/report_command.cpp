@@ -3,7 +3,8 @@
 // missions, and draws the paper's figures with gnuplot into runs/NAME/figures/
 // (learning curve: Fig. 3; cell-visit histogram with error bars: Fig. 4; wind
 // load by condition: Fig. 5; one rendered mission each: Fig. 2), plus
-// runs/NAME/report.md with every evaluation metric of the five side by side.
+// runs/NAME/report.md with every evaluation metric of the five side by side
+// (another checkpoint than best.ckpt: eval-STEM/, figures-STEM/, report-STEM.md).
 // A run with dynamics on also gets condition over the mission, availability
 // and failure rates, and one rendered mission with a failure per policy
 // (report_figures.h).
@@ -38,6 +39,20 @@ std::string fmt(double v, int digits = 3) {
   std::snprintf(buf, sizeof buf, "%.*f", digits, v);
   return buf;
 }
+
+// How best.ckpt was chosen, for the report's first line.
+std::string best_choice(const pb::Checkpoint& meta) {
+  if (meta.has_best_score()) {
+    const bool coverage = meta.best_by() == pb::FULL_COVERAGE_RATE;
+    return std::string("best.ckpt's score (") +
+           (coverage ? "full-coverage rate" : "mean training return") + " over the newest " +
+           std::to_string(meta.best_window_episodes()) + " training missions, `trainer.best_by`) " +
+           fmt(meta.best_score(), coverage ? 3 : 1);
+  }
+  if (meta.has_best_reward()) return "best training mean return " + fmt(meta.best_reward(), 1);
+  return "no training episode had ended";
+}
+
 std::string fmt(const std::optional<double>& v, int digits = 3) {
   return v ? fmt(*v, digits) : "n/a";
 }
@@ -123,8 +138,14 @@ Command add_report_command(CLI::App& parent) {
     if (ckpt == "best" || ckpt == "latest")
       ckpt = (run / "checkpoints" / (ckpt + ".ckpt")).string();
     const pb::Checkpoint meta = learner::read_checkpoint(ckpt);
-    const fs::path figures = run / "figures";
-    const fs::path eval_dir = run / "eval";
+    // best.ckpt reports into eval/, figures/, report.md; any other checkpoint
+    // beside them (eval-latest/, ... report-latest.md), so that one report
+    // does not overwrite another.
+    const std::string stem = fs::path(ckpt).stem().string();
+    const std::string suffix = stem == "best" ? "" : "-" + stem;
+    const std::string figures_name = "figures" + suffix;
+    const fs::path figures = run / figures_name;
+    const fs::path eval_dir = run / ("eval" + suffix);
     fs::create_directories(figures);
     fs::create_directories(eval_dir);
 
@@ -169,8 +190,8 @@ Command add_report_command(CLI::App& parent) {
       figure_failure_rates(figures, evals);
       dynamics_md
           << "## Dynamics\n\n"
-          << "![condition over the mission](figures/condition_over_mission.png)\n\n"
-          << "![availability and failures](figures/failure_rates.png)\n\n"
+          << "![condition over the mission](" << figures_name << "/condition_over_mission.png)\n\n"
+          << "![availability and failures](" << figures_name << "/failure_rates.png)\n\n"
           << "One mission with a failure (and a wind shift if one has both) per policy: a diamond "
              "marks where a UAV failed (label: step and cause), triangles where the UAVs were when "
              "the wind shifted; the top and right border arrows show the new wind, the bottom and "
@@ -183,8 +204,8 @@ Command add_report_command(CLI::App& parent) {
         }
         const std::string png = "failure_mission_" + evals[p].name + ".png";
         run_gnuplot(png_script(*m, (figures / png).string()));
-        dynamics_md << "![mission " << m->episode << ", " << evals[p].name << "](figures/" << png
-                    << ")\n\n";
+        dynamics_md << "![mission " << m->episode << ", " << evals[p].name << "](" << figures_name
+                    << "/" << png << ")\n\n";
       }
     }
 
@@ -192,7 +213,7 @@ Command add_report_command(CLI::App& parent) {
     md << "# Report: " << run.filename().string() << "\n\n"
        << "Checkpoint `" << ckpt << "`: iteration " << meta.iteration() << ", "
        << meta.timesteps_total() << " agent-steps, " << fmt(meta.elapsed_s(), 0)
-       << " s of training; best training mean return " << fmt(meta.best_reward(), 1) << ".\n\n"
+       << " s of training; " << best_choice(meta) << ".\n\n"
        << "Evaluation: " << options->episodes << " missions, seed " << options->seed
        << " (the same missions for every policy); `policy` samples its actions, "
           "`policy-greedy` takes the most probable one.\n\n"
@@ -201,15 +222,17 @@ Command add_report_command(CLI::App& parent) {
           "their "
           "conditions span at least 0.5.\n\n"
        << "## Figures\n\n"
-       << "![learning curve](figures/fig3_learning_curve.png)\n\n"
-       << "![cell visits](figures/fig4_visit_histogram.png)\n\n"
-       << "![wind load](figures/fig5_wind_load.png)\n\n";
+       << "![learning curve](" << figures_name << "/fig3_learning_curve.png)\n\n"
+       << "![cell visits](" << figures_name << "/fig4_visit_histogram.png)\n\n"
+       << "![wind load](" << figures_name << "/fig5_wind_load.png)\n\n";
     for (const auto& e : evals) {
-      md << "![mission 0, " << e.name << "](figures/fig2_mission_" << e.name << ".png)\n\n";
+      md << "![mission 0, " << e.name << "](" << figures_name << "/fig2_mission_" << e.name
+         << ".png)\n\n";
     }
     md << dynamics_md.str();
-    write_file(run / "report.md", md.str());
-    std::cout << "report: " << (run / "report.md").string() << "\n";
+    const fs::path report_md = run / ("report" + suffix + ".md");
+    write_file(report_md, md.str());
+    std::cout << "report: " << report_md.string() << "\n";
     return 0;
   };
   return command;

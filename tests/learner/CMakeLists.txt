@@ -9,6 +9,7 @@ swarmrl_add_test(learner_files_test SOURCES checkpoint_test.cpp memory_estimate_
 swarmrl_add_test(train_command_test SOURCES train_command_test.cpp LABELS process)
 add_dependencies(train_command_test swarmrl)
 swarmrl_add_test(action_mask_test SOURCES action_mask_test.cpp LIBS swarmrl_learner LABELS unit)
+swarmrl_add_test(best_checkpoint_test SOURCES best_checkpoint_test.cpp LIBS swarmrl_learner LABELS unit)
 swarmrl_add_test(quickstart_learns_test SOURCES quickstart_learns_test.cpp LABELS slow TIMEOUT 300)
 add_dependencies(quickstart_learns_test swarmrl)
 swarmrl_add_test(fragment_test SOURCES fragment_test.cpp LIBS swarmrl_learner LABELS unit)

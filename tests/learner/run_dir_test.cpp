@@ -141,6 +141,46 @@ TEST_F(RunDirTest, SessionResumesWhereItStopped) {
   EXPECT_THROW(TrainingSession(config, toy_spec(), opts), CheckpointError);
 }
 
+// best.ckpt by full coverage over a window of 2 episodes, one per iteration,
+// across a resume: the resumed session's first, partial window does not
+// replace the best of the first session.
+TEST_F(RunDirTest, SessionKeepsItsBestCheckpointAcrossAResume) {
+  pb::Config config;
+  config::resolve_defaults(config);
+  config.mutable_model()->clear_hidden_sizes();
+  config.mutable_model()->add_hidden_sizes(4);
+  config.mutable_trainer()->set_iterations(2);
+  config.mutable_trainer()->set_best_by(pb::FULL_COVERAGE_RATE);
+  config.mutable_trainer()->set_best_window_episodes(2);
+  config.mutable_ppo()->set_minibatch_size(2);
+  config.mutable_ppo()->set_num_epochs(1);
+  const auto fragment = [](bool complete) {
+    return testing::learner_fragment({.obs_size = 3, .num_actions = 4}, 2,
+                                     {{1.0, 1, complete, 1.0}});
+  };
+  SessionOptions opts;
+  opts.run_dir = (root_ / "s").string();
+  opts.progress = false;
+  const auto best_iteration = [&] {
+    return read_checkpoint(opts.run_dir + "/checkpoints/best.ckpt").iteration();
+  };
+  {
+    TrainingSession s(config, toy_spec(), opts);
+    s.train_iteration({fragment(true)}, std::nullopt, {});
+    EXPECT_EQ(best_iteration(), 1);  // a partial window: the best so far
+    s.train_iteration({fragment(false)}, std::nullopt, {});
+    EXPECT_EQ(best_iteration(), 2);  // the first full window (0.5) replaces it
+  }
+  config.mutable_trainer()->set_iterations(4);
+  opts.resume = true;
+  TrainingSession r(config, toy_spec(), opts);
+  r.train_iteration({fragment(true)}, std::nullopt, {});
+  EXPECT_EQ(best_iteration(), 2);  // partial 1.0 after the resume does not count
+  r.train_iteration({fragment(true)}, std::nullopt, {});
+  EXPECT_EQ(best_iteration(), 4);  // full 1.0 > 0.5
+  EXPECT_DOUBLE_EQ(read_checkpoint(opts.run_dir + "/checkpoints/best.ckpt").best_score(), 1.0);
+}
+
 TEST(ProgressLine, PlainLinesWhenPipedRedrawnOnATerminal) {
   ProgressInfo info;
   info.iteration = 3;

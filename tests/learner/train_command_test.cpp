@@ -202,6 +202,34 @@ TEST_F(TrainCommand, ReportDrawsTheFigures) {
   EXPECT_FALSE(fs::exists(root_ / "r/figures/condition_over_mission.png"));
 }
 
+// A report of latest.ckpt goes beside the best one's instead of over it; the
+// first line says how best.ckpt was chosen.
+TEST_F(TrainCommand, AReportOfAnotherCheckpointKeepsTheBestOnes) {
+  ASSERT_EQ(run(train("--run r --iterations 3 --set trainer.best_by=FULL_COVERAGE_RATE"
+                      " --set trainer.best_window_episodes=7"))
+                .exit_code,
+            0);
+  const std::string dir = (root_ / "r").string();
+  ASSERT_EQ(run("report --run " + dir + " --episodes 2").exit_code, 0);
+  const std::string best_md = slurp(root_ / "r/report.md");
+  EXPECT_NE(
+      best_md.find("best.ckpt's score (full-coverage rate over the newest 7 training missions"),
+      std::string::npos)
+      << best_md;
+  const std::string best_json = slurp(root_ / "r/eval/policy/report.json");
+  const Result r = run("report --run " + dir + " --episodes 3 --checkpoint latest");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_NE(r.output.find("report-latest.md"), std::string::npos) << r.output;
+  EXPECT_EQ(slurp(root_ / "r/report.md"), best_md);
+  EXPECT_EQ(slurp(root_ / "r/eval/policy/report.json"), best_json);
+  const std::string latest_md = slurp(root_ / "r/report-latest.md");
+  EXPECT_NE(latest_md.find("checkpoints/latest.ckpt`: iteration 3"), std::string::npos)
+      << latest_md;
+  EXPECT_NE(latest_md.find("](figures-latest/fig3_learning_curve.png)"), std::string::npos);
+  EXPECT_TRUE(fs::exists(root_ / "r/figures-latest/fig3_learning_curve.png"));
+  EXPECT_TRUE(fs::exists(root_ / "r/eval-latest/policy-greedy/report.json"));
+}
+
 // The cells of report.md's row `name`, one per policy.
 std::vector<std::string> row(const std::string& md, const std::string& name) {
   const auto start = md.find("| " + name + " |");
