@@ -1,5 +1,6 @@
 #include "env/eval_metrics.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <nlohmann/json.hpp>
@@ -75,6 +76,15 @@ void EvalMetrics::on_end(const CoverageEnv& env, int /*episode*/) {
   complete_after_failure_ += failed && r == EndReason::Complete;
 }
 
+std::array<double, 2> wilson_ci95(int successes, int trials) {
+  if (trials <= 0) return {0.0, 0.0};
+  constexpr double z = 1.96;
+  const double n = trials, p = successes / n, z2n = z * z / n;
+  const double center = (p + z2n / 2) / (1 + z2n);
+  const double half = z / (1 + z2n) * std::sqrt(p * (1 - p) / n + z2n / (4 * n));
+  return {std::max(0.0, center - half), std::min(1.0, center + half)};
+}
+
 EvalReport EvalMetrics::report() const {
   EvalReport rep;
   rep.missions = missions_;
@@ -83,6 +93,8 @@ EvalReport EvalMetrics::report() const {
   rep.full_coverage_rate = complete_ / m;
   rep.inefficient_rate = inefficient_ / m;
   rep.crash_rate = crashed_missions_ / m;
+  rep.full_coverage_ci95 = wilson_ci95(complete_, missions_);
+  rep.crash_ci95 = wilson_ci95(crashed_missions_, missions_);
   rep.crashed_uavs = crashed_uavs_;
   rep.mean_return = return_sum_ / m;
   if (complete_ > 0) rep.mean_steps_complete = static_cast<double>(complete_steps_) / complete_;
@@ -136,11 +148,13 @@ std::string report_json(const EvalReport& r) {
   Json j = Json::object();
   j["missions"] = r.missions;
   j["full_coverage_rate"] = r.full_coverage_rate;
+  j["full_coverage_rate_ci95"] = r.full_coverage_ci95;
   j["visit_histogram_mean"] = r.visit_histogram_mean;
   j["visit_histogram_std"] = r.visit_histogram_std;
   j["wind_load"] = Json{{"bad", load(r.wind_load_bad)}, {"good", load(r.wind_load_good)}};
   j["mean_steps_complete"] = optional(r.mean_steps_complete);
   j["crash_rate"] = r.crash_rate;
+  j["crash_rate_ci95"] = r.crash_ci95;
   Json crashed = Json::object();
   for (int k = 0; k < kCrashRules; ++k) crashed[crash_slot_name(k)] = r.crashed_uavs[k];
   j["crashed_uavs"] = crashed;
@@ -171,9 +185,12 @@ std::string report_table(const EvalReport& r) {
   };
   const auto opt = [&](const std::optional<double>& v) { return v ? num(*v) : std::string("n/a"); };
   row("missions", std::to_string(r.missions));
-  row("full_coverage_rate", num(r.full_coverage_rate));
+  const auto ci = [&](const std::array<double, 2>& c) {
+    return " (95%: " + num(c[0], "%.3f") + " to " + num(c[1], "%.3f") + ")";
+  };
+  row("full_coverage_rate", num(r.full_coverage_rate) + ci(r.full_coverage_ci95));
   row("mean_steps_complete", r.mean_steps_complete ? num(*r.mean_steps_complete, "%.2f") : "n/a");
-  row("crash_rate", num(r.crash_rate));
+  row("crash_rate", num(r.crash_rate) + ci(r.crash_ci95));
   for (int k = 0; k < kCrashRules; ++k) {
     const std::string name = std::string("crashed_uavs ") + crash_slot_name(k);
     row(name.c_str(), std::to_string(r.crashed_uavs[k]));

@@ -8,6 +8,9 @@
 //   (compared with a 1e-9 tolerance: conditions have 2 decimals);
 // - visit_histogram_std is the population standard deviation (divide by N);
 // - crash_rate: share of missions in which at least one UAV crashed;
+// - *_ci95: Wilson score interval (95%) of a rate over the missions, so
+//   that a figure of 100 missions says how far it can be trusted (3 of 100
+//   is 0.010 to 0.085);
 // - crashed_uavs: crashed UAVs of all missions, counted by the part of step
 //   rule 2 that crashed them (CrashRule; a UAV fitting c and d counts under c);
 // - mean_steps_complete, mean_energy_cost_*: null (nullopt) without any
@@ -34,10 +37,12 @@ namespace swarmrl::env {
 struct EvalReport {
   int missions = 0;
   double full_coverage_rate = 0;
+  std::array<double, 2> full_coverage_ci95{};                     // low, high
   std::vector<double> visit_histogram_mean, visit_histogram_std;  // v = 0..max_visits+1
   std::array<double, 3> wind_load_bad{}, wind_load_good{};  // HEAD, CROSS, TAIL; sum 1 (or all 0)
   std::optional<double> mean_steps_complete;
   double crash_rate = 0;
+  std::array<double, 2> crash_ci95{};
   std::array<int, kCrashRules> crashed_uavs{};  // by CrashRule, OutsideGrid first
   double inefficient_rate = 0;
   std::optional<double> mean_energy_cost_good, mean_energy_cost_bad;
@@ -73,7 +78,12 @@ class EvalMetrics final : public EpisodeSink {
   long long uavs_bad_ = 0, uavs_good_ = 0;
 };
 
-// report.json: keys missions, full_coverage_rate, visit_histogram_mean,
+// Wilson score interval at 95% (z = 1.96) of `successes` out of `trials`
+// ({0, 0} without trials).
+std::array<double, 2> wilson_ci95(int successes, int trials);
+
+// report.json: keys missions, full_coverage_rate, full_coverage_rate_ci95
+// [low, high], crash_rate_ci95, visit_histogram_mean,
 // visit_histogram_std, wind_load {bad, good: {HEAD, CROSS, TAIL}},
 // mean_steps_complete, crash_rate, crashed_uavs {outside_grid, obstacle,
 // same_target, swap}, inefficient_rate, mean_energy_cost_good,

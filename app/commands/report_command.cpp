@@ -70,7 +70,11 @@ std::string metrics_table(const std::vector<Evaluated>& evals) {
     t << "\n";
   };
   row("full-coverage rate", [](const env::EvalReport& r) { return fmt(r.full_coverage_rate); });
+  const auto interval = [](const std::array<double, 2>& c) { return fmt(c[0]) + "-" + fmt(c[1]); };
+  row("full-coverage rate, 95% interval",
+      [&](const env::EvalReport& r) { return interval(r.full_coverage_ci95); });
   row("crash rate", [](const env::EvalReport& r) { return fmt(r.crash_rate); });
+  row("crash rate, 95% interval", [&](const env::EvalReport& r) { return interval(r.crash_ci95); });
   row("INEFFICIENT rate", [](const env::EvalReport& r) { return fmt(r.inefficient_rate); });
   row("mean steps of a COMPLETE mission",
       [](const env::EvalReport& r) { return fmt(r.mean_steps_complete, 1); });

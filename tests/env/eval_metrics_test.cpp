@@ -206,6 +206,35 @@ TEST(EvalMetrics, DynamicsHandComputedThreeMissions) {
   }
 }
 
+// The Wilson intervals against hand-computed ones: 3 of 100 is 0.010254 to
+// 0.084521, 100 of 100 is 0.963 to 1, 0 of 10 is 0 to 0.2775.
+TEST(EvalMetrics, RatesCarryTheirWilsonInterval) {
+  auto c = wilson_ci95(3, 100);
+  EXPECT_NEAR(c[0], 0.010254, 1e-6);
+  EXPECT_NEAR(c[1], 0.084521, 1e-6);
+  c = wilson_ci95(100, 100);
+  EXPECT_NEAR(c[0], 0.963005, 1e-6);
+  EXPECT_NEAR(c[1], 1.0, 1e-12);
+  c = wilson_ci95(0, 10);
+  EXPECT_NEAR(c[0], 0.0, 1e-12);
+  EXPECT_NEAR(c[1], 0.277540, 1e-6);
+  EXPECT_EQ(wilson_ci95(0, 0), (std::array<double, 2>{0.0, 0.0}));
+  // In the report: the interval of the missions evaluated.
+  BaselinePolicy policy(BaselinePolicy::Variant::Wind);
+  EvalMetrics m;
+  run_episodes(Scenario::paper(), policy, 20, 1, {&m});
+  const EvalReport r = m.report();
+  const auto expected = wilson_ci95(static_cast<int>(std::lround(r.full_coverage_rate * 20)), 20);
+  EXPECT_EQ(r.full_coverage_ci95, expected);
+  EXPECT_LT(r.full_coverage_ci95[0], r.full_coverage_rate);
+  const auto j = nlohmann::json::parse(report_json(r));
+  EXPECT_DOUBLE_EQ(j["full_coverage_rate_ci95"][0].get<double>(), expected[0]);
+  EXPECT_DOUBLE_EQ(j["crash_rate_ci95"][1].get<double>(), r.crash_ci95[1]);
+  EXPECT_NE(report_table(r).find("full_coverage_rate                1.0000 (95%: 0.839 to 1.000)"),
+            std::string::npos)
+      << report_table(r);
+}
+
 TEST(EvalMetrics, ReportJsonHasExactlyTheIssueKeys) {
   BaselinePolicy policy(BaselinePolicy::Variant::Wind);
   EvalMetrics m;
@@ -216,10 +245,12 @@ TEST(EvalMetrics, ReportJsonHasExactlyTheIssueKeys) {
   std::sort(keys.begin(), keys.end());
   const std::vector<std::string> expected = {"availability",
                                              "crash_rate",
+                                             "crash_rate_ci95",
                                              "crashed_uavs",
                                              "failure_rate",
                                              "full_coverage_rate",
                                              "full_coverage_rate_after_failure",
+                                             "full_coverage_rate_ci95",
                                              "inefficient_rate",
                                              "mean_condition_loss_bad",
                                              "mean_condition_loss_good",
