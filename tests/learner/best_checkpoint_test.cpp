@@ -9,12 +9,7 @@
 namespace swarmrl::learner {
 namespace {
 
-EpisodeStats episode(double ret, bool complete) {
-  EpisodeStats e;
-  e.episode_return = ret;
-  e.complete = complete;
-  return e;
-}
+EpisodeStats episode(double ret, bool complete) { return {ret, 0, complete, 0.0}; }
 
 TEST(BestCheckpointRule, RewardAndCoverageDisagreeOnTheSameEpisodes) {
   // Iteration 1: high return, no mission complete; iteration 2: the reverse.
