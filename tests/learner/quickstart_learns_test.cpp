@@ -2,12 +2,14 @@
 // train --local`) for 60 iterations (about 1 M agent-steps, under a minute on
 // an idle 2-core machine): the training episodes' full-coverage rate,
 // averaged over 10 consecutive iterations, must reach 85% somewhere in the
-// run. Measured with seeds 0, 1, 2: best 0.975, 0.971, 0.952. The same config
-// without the mask stays at 0% there (seeds 1, 2), so a broken mask, reward,
-// loss or config shows. The best window, not the last: with the quickstart's
-// rewards the rate dips after it first reaches 95% (the last ten iterations
-// average 0.72-0.97 over those seeds) before the 10-minute run settles at
-// 100% (docs/results.md, "The rewards of the quickstart").
+// run. Measured with seeds 0, 1, 2 on the 64 x 64 quickstart of 2026-12-21:
+// best 0.910, 0.979, 0.982. The same config without the mask stays at
+// 0.0-0.2% there (seeds 1, 2), so a broken mask, reward, loss or config
+// shows. The best window, not the last: with the quickstart's rewards the
+// rate can dip after it first reaches 95% (the last ten iterations averaged
+// 0.72-0.97 with the 128 x 128 quickstart, 0.91-0.98 now) before the
+// 10-minute run settles at 100% (docs/results.md, "The rewards of the
+// quickstart").
 #include <gtest/gtest.h>
 
 #include <unistd.h>
