@@ -37,12 +37,10 @@ bool BestCheckpointRule::update() {
       std::accumulate(ring_.begin(), ring_.begin() + static_cast<std::ptrdiff_t>(count_), 0.0) /
       static_cast<double>(count_);
   const bool full = count_ == ring_.size();
-  bool best = false;
-  if (!has_best_ || (full && !best_is_full_)) {
-    best = true;
-  } else if (full == best_is_full_) {
-    best = score >= best_score_;
-  }
+  // A window competes with a best of its own kind (partial or full); the
+  // first full one wins outright.
+  const bool best =
+      !has_best_ || (full && !best_is_full_) || (full == best_is_full_ && score >= best_score_);
   if (best) {
     has_best_ = true;
     best_is_full_ = full;

@@ -1,7 +1,6 @@
 #include "learner/training_session.h"
 
 #include <algorithm>
-#include <cmath>
 #include <cstdio>
 #include <limits>
 #include <stdexcept>
