@@ -13,6 +13,7 @@ add_library(swarmrl_learner STATIC
   memory_estimate.cpp
   memory_limit.cpp
   mlp.cpp
+  observation_filter.cpp
   ppo_loss.cpp
   progress_line.cpp
   run_dir.cpp

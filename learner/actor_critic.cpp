@@ -1,11 +1,13 @@
 #include "learner/actor_critic.h"
 
+#include <algorithm>
 #include <stdexcept>
 #include <string>
 
 #include "env/rng.h"
 #include "env/scenario.h"
 #include "idl/swarmrl.pb.h"
+#include "learner/observation_filter.h"
 
 namespace swarmrl::learner {
 
@@ -26,6 +28,7 @@ ModelSpec ModelSpec::from_config(const pb::Config& config) {
   }
   spec.activation = model.activation() == pb::RELU ? Activation::kRelu : Activation::kTanh;
   spec.mask = ActionMask::from_config(model, env::ObsLayout::of(scenario));
+  spec.observation_filter = model.observation_filter() == pb::ModelConfig::MEAN_STD;
   return spec;
 }
 
@@ -39,6 +42,10 @@ std::vector<float> ActorCritic::initial_params(std::uint64_t seed, float logits_
   env::Rng rng(env::derive_seed(seed, 0x1417));
   policy_.init(params.data(), rng, 1.0f, logits_std);
   value_.init(params.data() + value_offset(), rng, 1.0f, value_std);
+  if (spec_.observation_filter) {
+    float* const scale = params.data() + filter_offset() + spec_.obs_size;
+    std::fill(scale, scale + spec_.obs_size, 1.0f);  // shift 0 (as initialised), scale 1
+  }
   return params;
 }
 
@@ -46,7 +53,8 @@ InferenceModel::InferenceModel(const ModelSpec& spec, int max_batch)
     : model_(spec),
       weights_(static_cast<std::size_t>(model_.num_params()), 0.0f),
       policy_ws_(model_.policy(), max_batch),
-      value_ws_(model_.value(), max_batch) {}
+      value_ws_(model_.value(), max_batch),
+      input_(spec.observation_filter ? static_cast<std::size_t>(max_batch) * spec.obs_size : 0) {}
 
 void InferenceModel::set_weights(std::span<const float> weights, std::int64_t version) {
   set_weights(weights.data(), static_cast<std::int64_t>(weights.size()), version);
@@ -62,14 +70,26 @@ void InferenceModel::set_weights(const float* weights, std::int64_t count, std::
   version_ = version;
 }
 
+const float* InferenceModel::net_input(const float* obs, int n) {
+  if (!model_.spec().observation_filter) return obs;
+  if (n > policy_ws_.max_batch())
+    throw std::invalid_argument("evaluate: batch exceeds the model's");
+  const float* shift = weights_.data() + model_.filter_offset();
+  apply_observation_filter(shift, shift + model_.spec().obs_size, model_.spec().obs_size, n, obs,
+                           input_.data());
+  return input_.data();
+}
+
 void InferenceModel::evaluate_policy(const float* obs, int n) {
-  mlp_forward(model_.policy(), weights_.data(), obs, n, policy_ws_);
-  model_.spec().mask.apply(obs, n, policy_ws_.output());
+  mlp_forward(model_.policy(), weights_.data(), net_input(obs, n), n, policy_ws_);
+  model_.spec().mask.apply(obs, n, policy_ws_.output());  // the mask reads the raw observation
 }
 
 void InferenceModel::evaluate(const float* obs, int n) {
-  evaluate_policy(obs, n);
-  mlp_forward(model_.value(), weights_.data() + model_.value_offset(), obs, n, value_ws_);
+  const float* input = net_input(obs, n);
+  mlp_forward(model_.policy(), weights_.data(), input, n, policy_ws_);
+  model_.spec().mask.apply(obs, n, policy_ws_.output());
+  mlp_forward(model_.value(), weights_.data() + model_.value_offset(), input, n, value_ws_);
 }
 
 }  // namespace swarmrl::learner

@@ -1,6 +1,10 @@
 // The shared model of every UAV: a policy MLP (observation -> action logits)
 // and a separate value MLP (observation -> V), both in ONE flat parameter
-// vector [policy | value] so the weights travel as one message.
+// vector [policy | value] so the weights travel as one message. With
+// model.observation_filter MEAN_STD the vector ends with the filter's shift
+// and scale ([policy | value | shift | scale], observation_filter.h): both
+// nets read the filtered observation, the action mask the raw one. The
+// filter block is not trained; the learner writes it.
 #pragma once
 
 #include <cstdint>
@@ -24,6 +28,7 @@ struct ModelSpec {
   std::vector<int> hidden_sizes{256, 256};
   Activation activation = Activation::kTanh;
   ActionMask mask;  // applied to the policy's logits wherever they are computed
+  bool observation_filter = false;  // model.observation_filter MEAN_STD
 
   // The model of a resolved config, the only factory: observation size and
   // mask layout from config.env, hidden sizes, activation and mask from
@@ -39,12 +44,19 @@ class ActorCritic {
   const ModelSpec& spec() const { return spec_; }
   const Mlp& policy() const { return policy_; }
   const Mlp& value() const { return value_; }
-  std::int64_t num_params() const { return policy_.num_params() + value_.num_params(); }
+  std::int64_t num_params() const { return filter_offset() + filter_size(); }
   std::int64_t value_offset() const { return policy_.num_params(); }
+  // The trained parameters are [0, filter_offset()); then the filter's shift
+  // and scale (obs_size each), if any.
+  std::int64_t filter_offset() const { return policy_.num_params() + value_.num_params(); }
+  std::int64_t filter_size() const {
+    return spec_.observation_filter ? 2 * std::int64_t{spec_.obs_size} : 0;
+  }
 
   // Fresh parameters, RLlib-style normc: hidden layers 1.0, the policy's
   // logits layer `logits_std`, the value output `value_std` (PpoConfig's
-  // logits_init_std, value_init_std).
+  // logits_init_std, value_init_std); the filter, if any, the identity
+  // (shift 0, scale 1) until the learner has seen observations.
   std::vector<float> initial_params(std::uint64_t seed, float logits_std = 0.01f, float value_std = 1.0f) const;
 
  private:
@@ -74,11 +86,15 @@ class InferenceModel {
   const float* values() const { return value_ws_.output(); }
 
  private:
+  // The nets' input: `obs` itself, or its filtered copy in input_.
+  const float* net_input(const float* obs, int n);
+
   ActorCritic model_;
   AlignedFloats weights_;
   std::int64_t version_ = 0;
   MlpWorkspace<float> policy_ws_;
   MlpWorkspace<float> value_ws_;
+  AlignedFloats input_;  // filtered observations (observation_filter only)
 };
 
 }  // namespace swarmrl::learner

@@ -133,6 +133,10 @@ void store_trainer_state(const Trainer& trainer, pb::Checkpoint& checkpoint) {
   for (std::uint64_t word : trainer.rng().state()) checkpoint.add_rng_state(word);
   checkpoint.set_obs_size(trainer.model().spec().obs_size);
   checkpoint.set_num_actions(trainer.model().spec().num_actions);
+  const ObservationStats& stats = trainer.observation_stats();
+  checkpoint.set_obs_filter_count(stats.count());
+  checkpoint.mutable_obs_filter_mean()->Assign(stats.mean().begin(), stats.mean().end());
+  checkpoint.mutable_obs_filter_m2()->Assign(stats.m2().begin(), stats.m2().end());
 }
 
 void restore_trainer_state(const pb::Checkpoint& checkpoint, Trainer& trainer) {
@@ -143,6 +147,16 @@ void restore_trainer_state(const pb::Checkpoint& checkpoint, Trainer& trainer) {
                   {checkpoint.adam_m().begin(), checkpoint.adam_m().end()},
                   {checkpoint.adam_v().begin(), checkpoint.adam_v().end()}, checkpoint.adam_step(),
                   checkpoint.kl_coeff(), rng, checkpoint.policy_version());
+  const int width = trainer.observation_stats().width();
+  if (width == 0) return;
+  try {
+    trainer.restore_observation_stats(
+        ObservationStats(width, checkpoint.obs_filter_count(),
+                         {checkpoint.obs_filter_mean().begin(), checkpoint.obs_filter_mean().end()},
+                         {checkpoint.obs_filter_m2().begin(), checkpoint.obs_filter_m2().end()}));
+  } catch (const std::invalid_argument& e) {
+    throw CheckpointError(std::string("checkpoint: ") + e.what());
+  }
 }
 
 pb::Checkpoint untrained_checkpoint(const pb::Config& resolved, std::uint64_t seed) {

@@ -75,10 +75,11 @@ MemoryEstimate estimate_memory(const pb::Config& resolved, const ModelSpec& spec
   // Weights, m and v in the Checkpoint message, its payload and the envelope's bytes.
   l.checkpoint = 3 * (3 * params * kFloat);
   const std::int64_t m = ppo.minibatch_size;
-  // obs (one copy per net), old logits, d_logits; actions, old logp, advantages,
-  // targets, old values, d_values.
-  l.minibatch = m * (kFloat * (2 * d + 2 * k) + 6 * 4) + workspace_bytes(model.policy(), m) +
-                workspace_bytes(model.value(), m);
+  // obs (one copy per net, and the policy's filtered one), old logits,
+  // d_logits; actions, old logp, advantages, targets, old values, d_values.
+  const std::int64_t obs_copies = spec.observation_filter ? 3 : 2;
+  l.minibatch = m * (kFloat * (obs_copies * d + 2 * k) + 6 * 4) +
+                workspace_bytes(model.policy(), m) + workspace_bytes(model.value(), m);
 
   ActorMemory& a = e.actor;
   // Per-cell state of each env, and the batch's observations and final observations.
@@ -89,8 +90,10 @@ MemoryEstimate estimate_memory(const pb::Config& resolved, const ModelSpec& spec
   // The fragment, and its DDS sample when the actor is a process.
   a.fragment = (plan.local ? 1 : 2) * fragment_bytes;
   a.fragments_in_flight = plan.actor_fragments_in_flight * fragment_bytes;
+  // Weights, both nets' workspaces, and the filtered observations.
   a.network = params * kFloat + workspace_bytes(model.policy(), agents) +
-              workspace_bytes(model.value(), agents);
+              workspace_bytes(model.value(), agents) +
+              (spec.observation_filter ? agents * d * kFloat : 0);
   return e;
 }
 

@@ -124,11 +124,13 @@ Trainer::Trainer(const ModelSpec& spec, const PpoParams& params, std::uint64_t s
       adam_(weights_.size(), params.lr_at(0)),
       rng_(env::derive_seed(seed, 0x7EA1)),
       kl_coeff_(params.kl_coeff),
+      obs_stats_(spec.observation_filter ? spec.obs_size : 0),
       policy_ws_(model_.policy(), params.minibatch_size),
       value_ws_(model_.value(), params.minibatch_size),
       nets_(threads > 1) {
   const int m = params.minibatch_size;
   mb_obs_.resize(static_cast<std::size_t>(m) * spec.obs_size);
+  if (spec.observation_filter) mb_policy_in_.resize(mb_obs_.size());
   mb_value_obs_.resize(mb_obs_.size());
   mb_logp_.resize(m);
   mb_logits_.resize(static_cast<std::size_t>(m) * spec.num_actions);
@@ -152,6 +154,15 @@ void Trainer::restore(std::vector<float> weights, std::vector<float> adam_m,
   kl_coeff_ = kl_coeff;
   rng_.set_state(rng_state);
   policy_version_ = policy_version;
+}
+
+void Trainer::restore_observation_stats(ObservationStats stats) {
+  if (stats.width() != obs_stats_.width()) {
+    throw std::invalid_argument("observation filter statistics of " +
+                                std::to_string(stats.width()) + " features; the model filters " +
+                                std::to_string(obs_stats_.width()));
+  }
+  obs_stats_ = std::move(stats);
 }
 
 double Trainer::flops_per_update() const {
@@ -272,6 +283,11 @@ TrainStats Trainer::train(const std::vector<TrajectoryFragment>& fragments) {
   // RLlib updates the coefficient from the mean KL of the iteration.
   if (kl_coeff_ > 0) kl_coeff_ = adapt_kl_coeff(kl_coeff_, stats.kl, params_.kl_target);
   stats.kl_coeff = kl_coeff_;
+  if (spec.observation_filter) {
+    obs_stats_.push(obs_.data(), static_cast<std::int64_t>(n));
+    float* const shift = weights_.data() + model_.filter_offset();
+    obs_stats_.write_filter(shift, shift + spec.obs_size);
+  }
   ++policy_version_;
   return stats;
 }
@@ -311,7 +327,10 @@ PpoLossStats Trainer::update_minibatch(const std::uint32_t* indices, int m) {
   float* const value_params = weights_.data() + model_.value_offset();
   float* const policy_grad = grad_.data();
   float* const value_grad = grad_.data() + model_.value_offset();
-  const std::size_t value_begin = model_.value_offset(), end = weights_.size();
+  // The filter block after `end` is written by train(), not by Adam.
+  const std::size_t value_begin = model_.value_offset(), end = model_.filter_offset();
+  const ModelSpec& spec = model_.spec();
+  const float* const shift = weights_.data() + end;  // the filter, if any
 
   PpoMinibatch<float> batch;
   batch.size = m;
@@ -341,17 +360,27 @@ PpoLossStats Trainer::update_minibatch(const std::uint32_t* indices, int m) {
   double policy_squares = 0.0, value_squares = 0.0;
   auto policy_update = [&] {
     gather_policy_inputs(indices, m);
-    mlp_forward(model_.policy(), policy_params, mb_obs_.data(), m, policy_ws_);
-    model_.spec().mask.apply(mb_obs_.data(), m, policy_ws_.output());  // as the actors sampled
+    const float* input = mb_obs_.data();
+    if (spec.observation_filter) {
+      apply_observation_filter(shift, shift + spec.obs_size, spec.obs_size, m, input,
+                               mb_policy_in_.data());
+      input = mb_policy_in_.data();
+    }
+    mlp_forward(model_.policy(), policy_params, input, m, policy_ws_);
+    spec.mask.apply(mb_obs_.data(), m, policy_ws_.output());  // as the actors sampled
     policy_stats = ppo_policy_terms(batch, policy_ws_.output(), loss_params, d_logits_.data());
     std::fill(policy_grad, value_grad, 0.0f);
-    mlp_backward(model_.policy(), policy_params, mb_obs_.data(), m, d_logits_.data(), policy_ws_,
+    mlp_backward(model_.policy(), policy_params, input, m, d_logits_.data(), policy_ws_,
                  policy_grad);
     policy_squares = sum_of_squares(policy_grad, value_begin);
     if (!clip) adam_.update(weights_.data(), grad_.data(), 0, value_begin);
   };
   auto value_update = [&] {
     gather_value_inputs(indices, m);
+    if (spec.observation_filter) {
+      apply_observation_filter(shift, shift + spec.obs_size, spec.obs_size, m, mb_value_obs_.data(),
+                               mb_value_obs_.data());
+    }
     mlp_forward(model_.value(), value_params, mb_value_obs_.data(), m, value_ws_);
     value_stats = ppo_value_term(batch, value_ws_.output(), loss_params, d_values_.data());
     std::fill(value_grad, grad_.data() + end, 0.0f);

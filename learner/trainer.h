@@ -15,6 +15,7 @@
 #include "learner/aligned_floats.h"
 #include "learner/fragment.h"
 #include "learner/mlp.h"
+#include "learner/observation_filter.h"
 #include "learner/parallel_pair.h"
 #include "learner/ppo_loss.h"
 #include "learner/train_stats.h"
@@ -95,6 +96,15 @@ class Trainer {
                std::int64_t adam_steps, double kl_coeff, const env::Rng::State& rng_state,
                std::int64_t policy_version);
 
+  // model.observation_filter MEAN_STD: every observation trained on so far.
+  // Batch k is trained with the filter its actors sampled with (that of
+  // version k - 1, exact in SYNC mode); its observations then join the
+  // statistics, and the filter block of weights() is rewritten from them for
+  // version k. Empty (width 0) without the filter.
+  const ObservationStats& observation_stats() const { return obs_stats_; }
+  // Throws std::invalid_argument if the width is not the model's obs_size.
+  void restore_observation_stats(ObservationStats stats);
+
   // Floating-point operations of the GEMMs of one minibatch update
   // (forward + backward of both nets).
   double flops_per_update() const;
@@ -114,6 +124,7 @@ class Trainer {
   double kl_coeff_;
   std::int64_t policy_version_ = 0;
   double last_grad_norm_ = 0.0;
+  ObservationStats obs_stats_;
 
   // The assembled train batch.
   AlignedFloats obs_, logp_, logits_, values_, advantages_, targets_;
@@ -121,7 +132,10 @@ class Trainer {
   std::vector<std::uint32_t> order_;
   // One minibatch, gathered contiguous; each net reads its own copy of the
   // observations, so neither waits for the other's gather.
-  AlignedFloats mb_obs_, mb_value_obs_, mb_logp_, mb_logits_, mb_adv_, mb_targets_, mb_values_;
+  // mb_policy_in_: the policy's filtered copy of mb_obs_ (observation_filter
+  // only; the mask reads mb_obs_).
+  AlignedFloats mb_obs_, mb_policy_in_, mb_value_obs_, mb_logp_, mb_logits_, mb_adv_, mb_targets_,
+      mb_values_;
   std::vector<std::int32_t> mb_actions_;
   AlignedFloats d_logits_, d_values_;
   MlpWorkspace<float> policy_ws_, value_ws_;

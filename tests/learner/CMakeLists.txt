@@ -1,7 +1,7 @@
 swarmrl_add_test(learner_numerics_test
   SOURCES adam_test.cpp categorical_test.cpp gae_test.cpp mlp_test.cpp ppo_loss_test.cpp
   LIBS swarmrl_learner LABELS unit)
-swarmrl_add_test(learner_trainer_test SOURCES trainer_test.cpp LIBS swarmrl_learner LABELS unit)
+swarmrl_add_test(learner_trainer_test SOURCES trainer_test.cpp observation_filter_test.cpp LIBS swarmrl_learner LABELS unit)
 swarmrl_add_test(learner_parallel_pair_test SOURCES parallel_pair_test.cpp LIBS swarmrl_learner LABELS unit)
 swarmrl_add_test(learner_files_test SOURCES checkpoint_test.cpp memory_estimate_test.cpp run_dir_test.cpp
   tensorboard_test.cpp
