@@ -1,5 +1,6 @@
 #include "env/baseline_policy.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdlib>
 
@@ -30,6 +31,8 @@ void BaselinePolicy::begin_episode(const CoverageEnv& env) {
     for (int c = 0; c < s.num_cells(); ++c) in_region[c] = regions_[c] == i;
     walks_[i] = plan_lanes(s.width, s.height, in_region, starts[i], axes_[i]);
   }
+  targets_.assign(n, -1);
+  on_plan_.assign(n, false);
   t_ = 0;
 }
 
@@ -45,17 +48,59 @@ int BaselinePolicy::planned_cell(int uav, int t) const {
 
 void BaselinePolicy::act(const CoverageEnv& env, const float* /*obs*/, std::int32_t* actions) {
   const int width = env.scenario().width;
-  for (int i = 0; i < env.num_uavs(); ++i) {
+  const int n = env.num_uavs();
+  for (int i = 0; i < n; ++i) {
+    const auto [x, y] = env.position(i);
+    targets_[i] = env.active(i) ? planned_cell(i, t_ + 1) : -1;
+    on_plan_[i] = env.active(i) && planned_cell(i, t_) == y * width + x;
+  }
+  for (int i = 0; i < n; ++i) {
     actions[i] = 0;
     if (!env.active(i)) continue;
     const auto [x, y] = env.position(i);
-    const int next = planned_cell(i, t_ + 1);
-    const int dx = next % width - x, dy = next / width - y;
+    int planned = -1;
+    const int dx = targets_[i] % width - x, dy = targets_[i] / width - y;
     for (int a = 0; a < kNumActions; ++a) {
-      if (kActionDx[a] == dx && kActionDy[a] == dy) actions[i] = a;
+      if (on_plan_[i] && kActionDx[a] == dx && kActionDy[a] == dy) planned = a;
     }
+    actions[i] = planned >= 0 && safe(env, i, planned) ? planned : fallback(env, i, planned);
+    targets_[i] = (y + kActionDy[actions[i]]) * width + x + kActionDx[actions[i]];
   }
   ++t_;
+}
+
+// Where UAV i's move `a` does not crash by ENV_SPEC step 2: inside the grid,
+// not an obstacle, and neither the target of another UAV (the moves chosen so
+// far, the plans of the rest) nor a swap with one.
+bool BaselinePolicy::safe(const CoverageEnv& env, int i, int a) const {
+  const Scenario& s = env.scenario();
+  const auto [x, y] = env.position(i);
+  const int tx = x + kActionDx[a], ty = y + kActionDy[a];
+  if (tx < 0 || ty < 0 || tx >= s.width || ty >= s.height) return false;
+  const int target = ty * s.width + tx, here = y * s.width + x;
+  if (env.obstacle(target)) return false;
+  for (int j = 0; j < env.num_uavs(); ++j) {
+    if (j == i || !env.active(j)) continue;
+    const auto [xj, yj] = env.position(j);
+    if (targets_[j] == target || (yj * s.width + xj == target && targets_[j] == here)) return false;
+  }
+  return true;
+}
+
+// A UAV whose walk gives it no move (its region is its start cell alone,
+// boxed in by the border, obstacles and another UAV's start), or that has
+// left its walk for that reason, flies to its least visited safe neighbour
+// (ties: the lowest action); with no safe move, the planned one, else N.
+int BaselinePolicy::fallback(const CoverageEnv& env, int i, int planned) const {
+  const int width = env.scenario().width;
+  const auto [x, y] = env.position(i);
+  int best = -1, best_visits = 0;
+  for (int a = 0; a < kNumActions; ++a) {
+    if (!safe(env, i, a)) continue;
+    const int visits = env.visits((y + kActionDy[a]) * width + x + kActionDx[a]);
+    if (best < 0 || visits < best_visits) best = a, best_visits = visits;
+  }
+  return best >= 0 ? best : std::max(planned, 0);
 }
 
 }  // namespace swarmrl::env

@@ -2,7 +2,9 @@
 // are split into one contiguous region per UAV (region_partition.h) and each
 // UAV covers its own region in boustrophedon lanes (lane_planner.h). Paths
 // never leave the own region, so UAVs never collide; a UAV that is done flies
-// its walk back and forth (every UAV must move every step).
+// its walk back and forth (every UAV must move every step). A UAV whose
+// region is its start cell alone has no walk to fly: it leaves it for its
+// least visited neighbour that no other UAV enters, and so on (fallback()).
 //   Fixed: lanes east-west for every UAV (blind to condition and wind).
 //   Wind:  good UAVs fly lanes along the wind axis (head/tail legs), bad UAVs
 //          lanes across it (crosswind legs).
@@ -30,11 +32,18 @@ class BaselinePolicy final : public Policy {
 
  private:
   int planned_cell(int uav, int t) const;
+  bool safe(const CoverageEnv& env, int uav, int action) const;
+  int fallback(const CoverageEnv& env, int uav, int planned) const;
 
   Variant variant_;
   std::vector<int> regions_;
   std::vector<std::vector<int>> walks_;
   std::vector<LaneAxis> axes_;
+  // act()'s per-UAV scratch, sized by begin_episode(): the cell each UAV
+  // will enter (chosen, or planned for those not yet chosen), and whether it
+  // is where its walk says.
+  std::vector<int> targets_;
+  std::vector<bool> on_plan_;
   int t_ = 0;
 };
 

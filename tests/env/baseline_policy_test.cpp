@@ -2,8 +2,11 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <map>
 #include <vector>
+
+#include "env/rollout.h"
 
 namespace swarmrl::env {
 namespace {
@@ -68,6 +71,32 @@ TEST(BaselineWind, FourUavsNearlyAlwaysComplete) {
   int complete = 0;
   for (int seed = 0; seed < 300; ++seed) complete += run(env, policy, static_cast<std::uint64_t>(seed)) == EndReason::Complete;
   EXPECT_GE(complete, 295);
+}
+
+TEST(BaselineWind, AUavBoxedInItsStartCellFliesOutSafely) {
+  // On the 1000 missions of `eval --seed 2000` a corner start is walled in by
+  // an obstacle and the other UAV's start: the partition leaves it its start
+  // cell alone, no walk. It used to fly out of the grid (action 0); now it
+  // follows the other UAV out, and every mission completes without a crash.
+  const Scenario s = Scenario::paper();
+  CoverageEnv env(s);
+  BaselinePolicy policy(BaselinePolicy::Variant::Wind);
+  int boxed = 0, crashes = 0;
+  for (int k = 0; k < 1000; ++k) {
+    std::vector<float> obs(env.num_uavs() * env.obs_size());
+    env.reset(rollout_seed(2000, k), obs.data());
+    policy.begin_episode(env);
+    bool one_cell = false;
+    for (int i = 0; i < env.num_uavs(); ++i) {
+      one_cell |= std::count(policy.regions().begin(), policy.regions().end(), i) == 1;
+    }
+    boxed += one_cell;
+    const EndReason r = run(env, policy, rollout_seed(2000, k), &crashes);
+    EXPECT_EQ(r, EndReason::Complete)
+        << "mission " << k << (one_cell ? " (a one-cell region)" : "");
+  }
+  EXPECT_GE(boxed, 1);  // the case is exercised
+  EXPECT_EQ(crashes, 0);
 }
 
 TEST(Baseline, RegionsAreContiguousBalancedAndHoldTheirStart) {
