@@ -4,7 +4,8 @@
 // (learning curve: Fig. 3; cell-visit histogram with error bars: Fig. 4; wind
 // load by condition: Fig. 5; one rendered mission each: Fig. 2), plus
 // runs/NAME/report.md with every evaluation metric of the five side by side
-// (another checkpoint than best.ckpt: eval-STEM/, figures-STEM/, report-STEM.md).
+// (another checkpoint than best.ckpt: eval-STEM/, figures-STEM/, report-STEM.md;
+// another run's: eval-OTHER-STEM/, ...).
 // A run with dynamics on also gets condition over the mission, availability
 // and failure rates, and one rendered mission with a failure per policy
 // (report_figures.h).
@@ -109,6 +110,22 @@ std::string metrics_table(const std::vector<Evaluated>& evals) {
   return t.str();
 }
 
+// The run's own best.ckpt reports into eval/, figures/, report.md; any other
+// checkpoint beside them, so that one report does not overwrite another:
+// "-STEM" (eval-latest/, report-latest.md), or "-RUN-STEM" for a checkpoint of
+// another run (runs/RUN/checkpoints/STEM.ckpt).
+std::string report_suffix(const fs::path& run, const fs::path& ckpt) {
+  std::error_code ec;
+  const fs::path own = run / "checkpoints";
+  const bool ours = fs::equivalent(ckpt.parent_path().empty() ? "." : ckpt.parent_path(), own, ec);
+  const std::string stem = ckpt.stem().string();
+  if (ours) return stem == "best" ? "" : "-" + stem;
+  const fs::path dir = fs::absolute(ckpt, ec).parent_path();
+  const std::string origin =
+      dir.filename() == "checkpoints" ? dir.parent_path().filename().string() + "-" : "";
+  return "-" + origin + stem;
+}
+
 }  // namespace
 
 Command add_report_command(CLI::App& parent) {
@@ -142,11 +159,7 @@ Command add_report_command(CLI::App& parent) {
     if (ckpt == "best" || ckpt == "latest")
       ckpt = (run / "checkpoints" / (ckpt + ".ckpt")).string();
     const pb::Checkpoint meta = learner::read_checkpoint(ckpt);
-    // best.ckpt reports into eval/, figures/, report.md; any other checkpoint
-    // beside them (eval-latest/, ... report-latest.md), so that one report
-    // does not overwrite another.
-    const std::string stem = fs::path(ckpt).stem().string();
-    const std::string suffix = stem == "best" ? "" : "-" + stem;
+    const std::string suffix = report_suffix(run, ckpt);
     const std::string figures_name = "figures" + suffix;
     const fs::path figures = run / figures_name;
     const fs::path eval_dir = run / ("eval" + suffix);

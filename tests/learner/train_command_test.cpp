@@ -228,6 +228,16 @@ TEST_F(TrainCommand, AReportOfAnotherCheckpointKeepsTheBestOnes) {
   EXPECT_NE(latest_md.find("](figures-latest/fig3_learning_curve.png)"), std::string::npos);
   EXPECT_TRUE(fs::exists(root_ / "r/figures-latest/fig3_learning_curve.png"));
   EXPECT_TRUE(fs::exists(root_ / "r/eval-latest/policy-greedy/report.json"));
+  // Another run's best.ckpt goes beside them too, named by its run.
+  fs::create_directories(root_ / "o/checkpoints");
+  fs::copy_file(root_ / "r/checkpoints/best.ckpt", root_ / "o/checkpoints/best.ckpt");
+  const Result o = run("report --run " + dir + " --episodes 2 --checkpoint " +
+                       (root_ / "o/checkpoints/best.ckpt").string());
+  ASSERT_EQ(o.exit_code, 0) << o.output;
+  EXPECT_TRUE(fs::exists(root_ / "r/report-o-best.md")) << o.output;
+  EXPECT_TRUE(fs::exists(root_ / "r/eval-o-best/policy/report.json"));
+  EXPECT_EQ(slurp(root_ / "r/report.md"), best_md);
+  EXPECT_EQ(slurp(root_ / "r/eval/policy/report.json"), best_json);
 }
 
 // The cells of report.md's row `name`, one per policy.
