@@ -134,6 +134,7 @@ void store_trainer_state(const Trainer& trainer, pb::Checkpoint& checkpoint) {
   checkpoint.set_obs_size(trainer.model().spec().obs_size);
   checkpoint.set_num_actions(trainer.model().spec().num_actions);
   const ObservationStats& stats = trainer.observation_stats();
+  if (stats.width() == 0) return;  // no filter
   checkpoint.set_obs_filter_count(stats.count());
   checkpoint.mutable_obs_filter_mean()->Assign(stats.mean().begin(), stats.mean().end());
   checkpoint.mutable_obs_filter_m2()->Assign(stats.m2().begin(), stats.m2().end());

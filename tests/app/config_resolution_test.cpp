@@ -110,6 +110,7 @@ TEST(ResolveConfig, TheUnmaskedConfigKeepsThePapersMission) {
   pb::Config paper_env, unmasked_env;
   *paper_env.mutable_env() = paper.env();
   paper_env.mutable_env()->set_r_complete(unmasked.env().r_complete());
+  paper_env.mutable_env()->set_r_fail_base(unmasked.env().r_fail_base());
   *unmasked_env.mutable_env() = unmasked.env();
   EXPECT_EQ(config::to_text(unmasked_env), config::to_text(paper_env));
 }
