@@ -99,8 +99,9 @@ TEST(ResolveConfig, EveryShippedConfigPasses) {
   EXPECT_GE(checked, 5);  // paper, quickstart, unmasked, dynamic, dynamic_train
 }
 
-// Issue 12, part 3: the unmasked config may tune the learner and r_complete,
-// not the paper's mission or its other rewards.
+// Issue 12, part 3: the unmasked config may tune the learner, r_complete and
+// r_fail_base (the crash penalty; docs/results.md, "g1"), not the paper's
+// mission or its other rewards.
 TEST(ResolveConfig, TheUnmaskedConfigKeepsThePapersMission) {
   const std::string dir = std::string(SWARMRL_SOURCE_DIR) + "/configs/";
   const pb::Config paper = resolve_config(ConfigOptions{dir + "paper.pbtxt", {}});
