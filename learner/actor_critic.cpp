@@ -80,15 +80,18 @@ const float* InferenceModel::net_input(const float* obs, int n) {
   return input_.data();
 }
 
-void InferenceModel::evaluate_policy(const float* obs, int n) {
-  mlp_forward(model_.policy(), weights_.data(), net_input(obs, n), n, policy_ws_);
+void InferenceModel::forward_policy(const float* input, const float* obs, int n) {
+  mlp_forward(model_.policy(), weights_.data(), input, n, policy_ws_);
   model_.spec().mask.apply(obs, n, policy_ws_.output());  // the mask reads the raw observation
 }
 
+void InferenceModel::evaluate_policy(const float* obs, int n) {
+  forward_policy(net_input(obs, n), obs, n);
+}
+
 void InferenceModel::evaluate(const float* obs, int n) {
-  const float* input = net_input(obs, n);
-  mlp_forward(model_.policy(), weights_.data(), input, n, policy_ws_);
-  model_.spec().mask.apply(obs, n, policy_ws_.output());
+  const float* input = net_input(obs, n);  // filtered once for both nets
+  forward_policy(input, obs, n);
   mlp_forward(model_.value(), weights_.data() + model_.value_offset(), input, n, value_ws_);
 }
 

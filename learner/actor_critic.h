@@ -88,6 +88,8 @@ class InferenceModel {
  private:
   // The nets' input: `obs` itself, or its filtered copy in input_.
   const float* net_input(const float* obs, int n);
+  // The policy net on `input`, masked by the raw observations `obs`.
+  void forward_policy(const float* input, const float* obs, int n);
 
   ActorCritic model_;
   AlignedFloats weights_;
