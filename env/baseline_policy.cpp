@@ -32,7 +32,6 @@ void BaselinePolicy::begin_episode(const CoverageEnv& env) {
     walks_[i] = plan_lanes(s.width, s.height, in_region, starts[i], axes_[i]);
   }
   targets_.assign(n, -1);
-  on_plan_.assign(n, false);
   t_ = 0;
 }
 
@@ -49,19 +48,18 @@ int BaselinePolicy::planned_cell(int uav, int t) const {
 void BaselinePolicy::act(const CoverageEnv& env, const float* /*obs*/, std::int32_t* actions) {
   const int width = env.scenario().width;
   const int n = env.num_uavs();
-  for (int i = 0; i < n; ++i) {
-    const auto [x, y] = env.position(i);
-    targets_[i] = env.active(i) ? planned_cell(i, t_ + 1) : -1;
-    on_plan_[i] = env.active(i) && planned_cell(i, t_) == y * width + x;
-  }
+  for (int i = 0; i < n; ++i) targets_[i] = env.active(i) ? planned_cell(i, t_ + 1) : -1;
   for (int i = 0; i < n; ++i) {
     actions[i] = 0;
     if (!env.active(i)) continue;
     const auto [x, y] = env.position(i);
+    // The walk's move, if the UAV is where its walk says and the walk has one.
     int planned = -1;
-    const int dx = targets_[i] % width - x, dy = targets_[i] / width - y;
-    for (int a = 0; a < kNumActions; ++a) {
-      if (on_plan_[i] && kActionDx[a] == dx && kActionDy[a] == dy) planned = a;
+    if (planned_cell(i, t_) == y * width + x) {
+      const int dx = targets_[i] % width - x, dy = targets_[i] / width - y;
+      for (int a = 0; a < kNumActions; ++a) {
+        if (kActionDx[a] == dx && kActionDy[a] == dy) planned = a;
+      }
     }
     actions[i] = planned >= 0 && safe(env, i, planned) ? planned : fallback(env, i, planned);
     targets_[i] = (y + kActionDy[actions[i]]) * width + x + kActionDx[actions[i]];

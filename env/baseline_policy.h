@@ -40,10 +40,8 @@ class BaselinePolicy final : public Policy {
   std::vector<std::vector<int>> walks_;
   std::vector<LaneAxis> axes_;
   // act()'s per-UAV scratch, sized by begin_episode(): the cell each UAV
-  // will enter (chosen, or planned for those not yet chosen), and whether it
-  // is where its walk says.
+  // will enter (chosen, or planned for those not yet chosen).
   std::vector<int> targets_;
-  std::vector<bool> on_plan_;
   int t_ = 0;
 };
 
