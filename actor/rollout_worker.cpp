@@ -111,7 +111,8 @@ void RolloutWorker::sample(learner::TrajectoryFragment& out) {
       }
     }
     for (const env::EpisodeSummary& e : batch.finished()) {
-      out.episodes.push_back({e.episode_return, e.length, e.reason == env::EndReason::Complete, e.coverage});
+      out.episodes.push_back({e.episode_return, e.length, e.reason == env::EndReason::Complete,
+                              e.coverage, e.crashed_uavs});
     }
   }
 

@@ -16,6 +16,7 @@ EnvBatch::EnvBatch(const Scenario& scenario, int num_envs, std::uint64_t seed, s
       obs_size_(scenario.obs_size()),
       envs_(static_cast<std::size_t>(std::max(num_envs, 0)), CoverageEnv(scenario)),
       episodes_(envs_.size(), 0),
+      crashes_(envs_.size(), 0),
       obs_(static_cast<std::size_t>(num_agents_) * obs_size_),
       final_obs_(obs_.size()),
       rewards_(num_agents_),
@@ -31,6 +32,7 @@ EnvBatch::EnvBatch(const Scenario& scenario, int num_envs, std::uint64_t seed, s
 void EnvBatch::reset_env(int k) {
   envs_[k].reset(episode_seed(seed_, stream_, static_cast<std::uint64_t>(k), episodes_[k]),
                  obs_.data() + static_cast<std::size_t>(k) * num_uavs_ * obs_size_);
+  crashes_[k] = 0;
   std::fill_n(active_.begin() + k * num_uavs_, num_uavs_, 1);
 }
 
@@ -57,6 +59,7 @@ void EnvBatch::step(const std::int32_t* actions) {
     for (int u = 0; u < num_uavs_; ++u) {
       const int a = base + u;
       const bool acted = env.acted_last_step(u);
+      crashes_[k] += env.crashed_last_step(u) ? 1 : 0;
       // A failure ends the UAV's trajectory like a crash (ENV_SPEC.md "Dynamics").
       const bool terminated =
           acted && (env.crashed_last_step(u) || env.failed_last_step(u) || result.terminated);
@@ -78,6 +81,7 @@ void EnvBatch::step(const std::int32_t* actions) {
       summary.length = env.steps();
       summary.reason = env.end_reason();
       summary.coverage = env.coverage();
+      summary.crashed_uavs = crashes_[k];
       finished_.push_back(summary);
       ++episodes_[k];
       reset_env(k);

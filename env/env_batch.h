@@ -22,6 +22,7 @@ struct EpisodeSummary {
   int length = 0;             // steps
   EndReason reason = EndReason::None;
   double coverage = 0;  // visited free cells / free cells
+  int crashed_uavs = 0;  // UAVs that crashed in the episode (failures are not crashes)
 };
 
 class EnvBatch {
@@ -72,6 +73,7 @@ class EnvBatch {
   int num_uavs_, num_agents_, obs_size_;
   std::vector<CoverageEnv> envs_;
   std::vector<std::uint64_t> episodes_;  // index of each env's current episode
+  std::vector<int> crashes_;             // UAVs crashed in each env's current episode
   std::vector<float> obs_, final_obs_, rewards_;
   std::vector<std::uint8_t> acted_, terminated_, truncated_, active_;
   std::vector<EpisodeSummary> finished_;

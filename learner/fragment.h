@@ -23,6 +23,7 @@ struct EpisodeStats {
   int length = 0;               // env steps
   bool complete = false;        // ended COMPLETE (full coverage)
   double coverage = 0.0;
+  int crashed_uavs = 0;  // UAVs that crashed in it
 };
 
 struct TrajectoryFragment {

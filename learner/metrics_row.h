@@ -19,6 +19,8 @@ struct TrainingMetrics {
   double episode_len_mean = 0;
   int episodes_this_iter = 0;
   double full_coverage_rate = 0;  // share of the last 100 episodes that ended COMPLETE
+  double crash_rate =
+      0;  // share of the last 100 episodes in which a UAV crashed (eval's crash_rate)
   TrainStats update;              // this iteration's PPO update
   double steps_per_s = 0;         // agent-steps per second of this iteration's wall time
   double time_total_s = 0;
@@ -62,6 +64,7 @@ struct TrainingMetrics {
     column("sample_time_share", sample_time_share);
     column("learn_time_share", learn_time_share);
     column("cur_lr", update.lr);
+    column("crash_rate", crash_rate);  // after the first runs: new columns go last
   }
 };
 

@@ -27,10 +27,12 @@ std::string format_progress(const ProgressInfo& info) {
     const long s = std::lround(info.time_left_s);
     std::snprintf(left, sizeof left, "%ld:%02ld", s / 60, s % 60);
   }
-  std::snprintf(buf, sizeof buf,
-                "iter %s  steps %lld  %.0f steps/s  reward %s  coverage %.0f%%  kl %.4f  entropy %.3f  left %s",
-                iter, info.timesteps, info.steps_per_s, reward, 100.0 * info.coverage_rate, info.kl,
-                info.entropy, left);
+  std::snprintf(
+      buf, sizeof buf,
+      "iter %s  steps %lld  %.0f steps/s  reward %s  coverage %.0f%%  crashes %.0f%%  kl %.4f  "
+      "entropy %.3f  left %s",
+      iter, info.timesteps, info.steps_per_s, reward, 100.0 * info.coverage_rate,
+      100.0 * info.crash_rate, info.kl, info.entropy, left);
   return buf;
 }
 

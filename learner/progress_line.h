@@ -14,6 +14,7 @@ struct ProgressInfo {
   double steps_per_s = 0.0;
   double reward_mean = 0.0;     // NaN: no episode ended yet
   double coverage_rate = 0.0;   // share of ended episodes that were COMPLETE
+  double crash_rate = 0.0;      // share of ended episodes in which a UAV crashed
   double kl = 0.0;
   double entropy = 0.0;
   double time_left_s = -1.0;    // < 0: unknown

@@ -110,17 +110,21 @@ MetricsRow TrainingSession::train_iteration(const std::vector<TrajectoryFragment
   env_steps_total_ += env_steps;
   episodes_total_ += episodes_this_iter;
 
-  double reward_mean = std::numeric_limits<double>::quiet_NaN(), len_mean = reward_mean, coverage_rate = 0;
+  double reward_mean = std::numeric_limits<double>::quiet_NaN(), len_mean = reward_mean;
+  double coverage_rate = 0, crash_rate = 0;
   if (!window_.empty()) {
-    double r = 0, l = 0, c = 0;
+    double r = 0, l = 0, c = 0, crashed = 0;
     for (const auto& e : window_) {
       r += e.episode_return;
       l += e.length;
       c += e.complete ? 1 : 0;
+      crashed += e.crashed_uavs > 0 ? 1 : 0;
     }
-    reward_mean = r / window_.size();
-    len_mean = l / window_.size();
-    coverage_rate = c / window_.size();
+    const double n = static_cast<double>(window_.size());
+    reward_mean = r / n;
+    len_mean = l / n;
+    coverage_rate = c / n;
+    crash_rate = crashed / n;
   }
 
   const double elapsed = elapsed_s();
@@ -137,6 +141,7 @@ MetricsRow TrainingSession::train_iteration(const std::vector<TrajectoryFragment
   m.episode_len_mean = len_mean;
   m.episodes_this_iter = episodes_this_iter;
   m.full_coverage_rate = coverage_rate;
+  m.crash_rate = crash_rate;
   m.update = stats;
   m.steps_per_s = stats.num_samples / std::max(iteration_s, 1e-9);
   m.time_total_s = elapsed;
@@ -172,6 +177,7 @@ MetricsRow TrainingSession::train_iteration(const std::vector<TrajectoryFragment
     info.steps_per_s = m.steps_per_s;
     info.reward_mean = reward_mean;
     info.coverage_rate = coverage_rate;
+    info.crash_rate = crash_rate;
     info.kl = stats.kl;
     info.entropy = stats.entropy;
     double left = -1;

@@ -57,6 +57,7 @@ transport::TrajectoryFragment to_message(const learner::TrajectoryFragment& f,
     m.episode_lengths.push_back(e.length);
     m.episode_complete.push_back(e.complete ? 1 : 0);
     m.episode_coverage.push_back(e.coverage);
+    m.episode_crashed_uavs.push_back(static_cast<std::uint8_t>(e.crashed_uavs));
   }
   return m;
 }
@@ -73,6 +74,7 @@ learner::TrajectoryFragment to_learner(transport::TrajectoryFragment&& m) {
     f.episodes[i].length = m.episode_lengths[i];
     f.episodes[i].complete = m.episode_complete[i] != 0;
     f.episodes[i].coverage = m.episode_coverage[i];
+    f.episodes[i].crashed_uavs = m.episode_crashed_uavs[i];
   }
   return f;
 }
@@ -110,7 +112,8 @@ FragmentFault FragmentValidator::check(const transport::TrajectoryFragment& m) c
       m.truncated.size() != n || m.bootstrap_values.size() != n ||
       m.episode_lengths.size() != m.episode_returns.size() ||
       m.episode_complete.size() != m.episode_returns.size() ||
-      m.episode_coverage.size() != m.episode_returns.size()) {
+      m.episode_coverage.size() != m.episode_returns.size() ||
+      m.episode_crashed_uavs.size() != m.episode_returns.size()) {
     return FragmentFault::bad_shape;
   }
   for (const auto a : m.actions) {

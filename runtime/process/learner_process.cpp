@@ -276,6 +276,7 @@ class LearnerLoop {
       p.episode_reward_mean = row->episode_reward_mean;
       p.episode_len_mean = row->episode_len_mean;
       p.full_coverage_rate = row->full_coverage_rate;
+      p.crash_rate = row->crash_rate;
       p.steps_per_s = row->steps_per_s;
     }
     p.transport_wait_share = wait_share;

@@ -48,11 +48,12 @@ std::string MonitorView::render() const {
     std::snprintf(
         line, sizeof line,
         "learner: %s  iteration %llu  policy v%llu  timesteps %llu  reward %.3f  coverage %.3f  "
-        "steps/s %.0f  dropped %llu\n",
+        "crashes %.3f  steps/s %.0f  dropped %llu\n",
         state_name(p.state), static_cast<unsigned long long>(p.iteration),
         static_cast<unsigned long long>(p.policy_version),
         static_cast<unsigned long long>(p.timesteps_total), p.episode_reward_mean,
-        p.full_coverage_rate, p.steps_per_s, static_cast<unsigned long long>(p.dropped_total));
+        p.full_coverage_rate, p.crash_rate, p.steps_per_s,
+        static_cast<unsigned long long>(p.dropped_total));
     out += line;
     // What the progress topic carries beyond that, and what follows from it:
     // the version differences are the batch's policy lag; the share of the

@@ -60,7 +60,8 @@
   X(std::vector<double>, episode_returns)                        \
   X(std::vector<std::int32_t>, episode_lengths)                  \
   X(std::vector<std::uint8_t>, episode_complete)                 \
-  X(std::vector<double>, episode_coverage)
+  X(std::vector<double>, episode_coverage)                       \
+  X(std::vector<std::uint8_t>, episode_crashed_uavs)
 
 // actors -> learner, monitors, swarmrl/actor_status (keyed by actor_id).
 #define SWARMRL_WIRE_FIELDS_ActorStatus(X)                                        \
@@ -84,6 +85,7 @@
   X(double, episode_reward_mean)                                                     \
   X(double, episode_len_mean)                                                        \
   X(double, full_coverage_rate)                                                      \
+  X(double, crash_rate)                                                              \
   X(double, steps_per_s)                                                             \
   X(double, transport_wait_share) /* learner wall time spent waiting on fragments */ \
   X(std::int32_t, alive_actors)                                                      \

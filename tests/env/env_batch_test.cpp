@@ -54,7 +54,7 @@ TEST(EnvBatch, FlagsMatchASingleEnvAndAutoResetIsDeterministic) {
   std::uint64_t episode = 0;
   env.reset(episode_seed(99, 0, 1, episode), obs.data());
   Rng rng(8);
-  int finished = 0, crashes = 0;
+  int finished = 0, crashes = 0, episode_crashes = 0, crashed_episodes = 0;
   for (int t = 0; t < 2000; ++t) {
     const auto actions = random_actions(rng, 4);
     batch.step(actions.data());
@@ -72,6 +72,7 @@ TEST(EnvBatch, FlagsMatchASingleEnvAndAutoResetIsDeterministic) {
                                batch.final_observations() + a * 135));
       }
       crashes += env.crashed_last_step(u);
+      episode_crashes += env.crashed_last_step(u);
     }
     if (env.done()) {
       bool found = false;
@@ -83,9 +84,12 @@ TEST(EnvBatch, FlagsMatchASingleEnvAndAutoResetIsDeterministic) {
         EXPECT_DOUBLE_EQ(f.episode_return, env.episode_return());
         EXPECT_DOUBLE_EQ(f.coverage, env.coverage());
         EXPECT_EQ(f.seed, episode_seed(99, 0, 1, episode));
+        EXPECT_EQ(f.crashed_uavs, episode_crashes);
       }
       ASSERT_TRUE(found);
       ++finished;
+      crashed_episodes += episode_crashes > 0;
+      episode_crashes = 0;
       env.reset(episode_seed(99, 0, 1, ++episode), obs.data());
       for (int u = 0; u < 2; ++u) ASSERT_EQ(batch.active()[2 + u], 1);
     }
@@ -93,6 +97,7 @@ TEST(EnvBatch, FlagsMatchASingleEnvAndAutoResetIsDeterministic) {
   }
   EXPECT_GT(finished, 10);
   EXPECT_GT(crashes, 10);
+  EXPECT_GT(crashed_episodes, 0);
 }
 
 TEST(EnvBatch, MaxStepsSetsTruncatedNotTerminated) {

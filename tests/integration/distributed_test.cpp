@@ -76,9 +76,11 @@ class DistributedTest : public ::testing::TestWithParam<std::string> {
 };
 
 TEST_P(DistributedTest, LearnerAndTwoActorsTrainThreeIterations) {
-  auto l = learner("basic", 160, {});
-  auto a0 = actor("basic", 160, 0, {});
-  auto a1 = actor("basic", 160, 1, {});
+  // Without the mask an untrained swarm crashes: the crash counts cross the wire.
+  const std::vector<std::string> sets{"model.action_mask=NO_MASK"};
+  auto l = learner("basic", 160, sets);
+  auto a0 = actor("basic", 160, 0, sets);
+  auto a1 = actor("basic", 160, 1, sets);
   ASSERT_EQ(l->wait(30s), 0) << l->log();
   const auto csv = read_progress(progress("basic"));
   ASSERT_EQ(csv.rows.size(), 3u);
@@ -88,7 +90,10 @@ TEST_P(DistributedTest, LearnerAndTwoActorsTrainThreeIterations) {
     EXPECT_EQ(csv.at(i, "alive_actors"), 2);
     EXPECT_EQ(csv.at(i, "dropped_bad_shape") + csv.at(i, "dropped_non_finite"), 0);
     EXPECT_EQ(csv.at(i, "version_diff_max"), 0);
+    EXPECT_GE(csv.at(i, "crash_rate"), 0);
+    EXPECT_LE(csv.at(i, "crash_rate"), 1);
   }
+  EXPECT_GT(csv.at(2, "crash_rate"), 0) << "no crashed mission arrived from the actors";
   EXPECT_GT(csv.at(2, "timesteps_total"), csv.at(0, "timesteps_total"));
   // The learner's Control stop ends the actors cleanly.
   EXPECT_EQ(a0->wait(10s), 0) << a0->log();

@@ -60,6 +60,7 @@ inline transport::TrajectoryFragment sample_fragment(std::uint64_t seq, int tran
   f.episode_lengths = {17, 200};
   f.episode_complete = {1, 0};
   f.episode_coverage = {1.0, 0.375};
+  f.episode_crashed_uavs = {0, 2};
   return f;
 }
 
@@ -92,6 +93,7 @@ inline transport::TrainingProgress sample_progress(std::uint64_t iteration,
           .episode_reward_mean = -12.25,
           .episode_len_mean = 88.5,
           .full_coverage_rate = 0.875,
+          .crash_rate = 0.0625,
           .steps_per_s = 15000.0,
           .transport_wait_share = 0.125,
           .alive_actors = 2,

@@ -42,7 +42,7 @@ constexpr const char* kTrainingHeader =
     "time_s,"
     "env_steps_total,episodes_total,vf_explained_var,clip_fraction,grad_norm,policy_version,policy_"
     "lag_mean,"
-    "policy_lag_max,sample_time_share,learn_time_share,cur_lr";
+    "policy_lag_max,sample_time_share,learn_time_share,cur_lr,crash_rate";
 
 TEST_F(RunDirTest, WritesCsvAndJsonlRowsWithAFixedHeader) {
   RunDirectory run((root_ / "r").string(), false);
@@ -57,7 +57,7 @@ TEST_F(RunDirTest, WritesCsvAndJsonlRowsWithAFixedHeader) {
   b.transport->num_fragments = 3;  // late columns go to result.jsonl, not the CSV header
   run.append_metrics(b);
   std::string tail;
-  for (int i = 0; i < 22; ++i) tail += ",0";
+  for (int i = 0; i < 23; ++i) tail += ",0";
   EXPECT_EQ(slurp(root_ / "r/progress.csv"),
             std::string(kTrainingHeader) + "\n1,0,-12.5" + tail + "\n2,0,NaN" + tail + "\n");
   const std::string jsonl = slurp(root_ / "r/result.jsonl");
@@ -141,6 +141,40 @@ TEST_F(RunDirTest, SessionResumesWhereItStopped) {
   EXPECT_THROW(TrainingSession(config, toy_spec(), opts), CheckpointError);
 }
 
+// full_coverage_rate and crash_rate over the last 100 episodes, by hand: a
+// mission with one or two crashed UAVs counts once, as in eval's crash_rate.
+TEST_F(RunDirTest, SessionCountsCrashedMissionsOverTheLast100Episodes) {
+  pb::Config config;
+  config::resolve_defaults(config);
+  config.mutable_model()->clear_hidden_sizes();
+  config.mutable_model()->add_hidden_sizes(4);
+  config.mutable_trainer()->set_iterations(3);
+  config.mutable_ppo()->set_minibatch_size(2);
+  config.mutable_ppo()->set_num_epochs(1);
+  SessionOptions opts;
+  opts.run_dir = (root_ / "c").string();
+  opts.progress = false;
+  TrainingSession s(config, toy_spec(), opts);
+  // Iteration 1: 4 episodes, 1 complete, 2 with crashes (one of them both UAVs).
+  const std::vector<EpisodeStats> first{{1.0, 5, true, 1.0, 0},
+                                        {1.0, 5, false, 0.5, 1},
+                                        {1.0, 5, false, 0.5, 2},
+                                        {1.0, 5, false, 0.9, 0}};
+  MetricsRow row = s.train_iteration(
+      {testing::learner_fragment({.obs_size = 3, .num_actions = 4}, 2, first)}, std::nullopt, {});
+  EXPECT_DOUBLE_EQ(row.training.full_coverage_rate, 0.25);
+  EXPECT_DOUBLE_EQ(row.training.crash_rate, 0.5);
+  // Iteration 2: 98 clean complete episodes fill the window to 102; the
+  // oldest 2 (one complete, one crashed) leave it: 1 crashed of 100, 98 + 0 complete.
+  const std::vector<EpisodeStats> clean(98, EpisodeStats{1.0, 5, true, 1.0, 0});
+  row = s.train_iteration({testing::learner_fragment({.obs_size = 3, .num_actions = 4}, 2, clean)},
+                          std::nullopt, {});
+  EXPECT_DOUBLE_EQ(row.training.crash_rate, 0.01);
+  EXPECT_DOUBLE_EQ(row.training.full_coverage_rate, 0.98);
+  const std::string csv = slurp(root_ / "c/progress.csv");
+  EXPECT_NE(csv.find(",0.01\n"), std::string::npos) << csv;  // the last column
+}
+
 // best.ckpt by full coverage over a window of 2 episodes, one per iteration,
 // across a resume: the resumed session's first, partial window does not
 // replace the best of the first session.
@@ -189,12 +223,13 @@ TEST(ProgressLine, PlainLinesWhenPipedRedrawnOnATerminal) {
   info.steps_per_s = 4000;
   info.reward_mean = -50.25;
   info.coverage_rate = 0.5;
+  info.crash_rate = 0.125;
   info.kl = 0.01;
   info.entropy = 1.2;
   info.time_left_s = 75;
   EXPECT_EQ(format_progress(info),
-            "iter 3/10  steps 12000  4000 steps/s  reward -50.2  coverage 50%  kl 0.0100  entropy "
-            "1.200  left 1:15");
+            "iter 3/10  steps 12000  4000 steps/s  reward -50.2  coverage 50%  crashes 12%  kl "
+            "0.0100  entropy 1.200  left 1:15");
   char* buf = nullptr;
   std::size_t size = 0;
   std::FILE* mem = open_memstream(&buf, &size);

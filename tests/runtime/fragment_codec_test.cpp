@@ -23,7 +23,7 @@ transport::TrajectoryFragment message_of(const learner::TrajectoryFragment& f) {
 learner::TrajectoryFragment sample() {
   return testing::learner_fragment(
       {.policy_version = 4, .actor_id = 2, .sequence = 6, .obs_size = 3, .num_actions = 4}, 2,
-      {{12.5, 30, true, 0.95}});
+      {{12.5, 30, true, 0.95, 1}});
 }
 
 TEST(FragmentCodecTest, RoundTripsThroughTheMessage) {
@@ -44,6 +44,7 @@ TEST(FragmentCodecTest, RoundTripsThroughTheMessage) {
   EXPECT_EQ(g.episodes[0].length, 30);
   EXPECT_TRUE(g.episodes[0].complete);
   EXPECT_DOUBLE_EQ(g.episodes[0].coverage, 0.95);
+  EXPECT_EQ(g.episodes[0].crashed_uavs, 1);
 }
 
 TEST(FragmentCodecTest, ValidatorAcceptsAGoodFragment) {
@@ -78,6 +79,9 @@ TEST(FragmentCodecTest, ValidatorNamesEachFault) {
   auto open_end = m;
   open_end.truncated.back() = 0;
   EXPECT_EQ(v.check(open_end), FragmentFault::bad_shape);
+  auto crashes = m;  // one count per finished episode
+  crashes.episode_crashed_uavs.push_back(0);
+  EXPECT_EQ(v.check(crashes), FragmentFault::bad_shape);
   auto empty = m;
   empty.actions.clear();
   EXPECT_EQ(v.check(empty), FragmentFault::bad_shape);
