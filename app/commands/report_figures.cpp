@@ -13,8 +13,10 @@ namespace swarmrl::cli {
 namespace fs = std::filesystem;
 namespace {
 
-// Reads the columns `x` and `ys` of progress.csv as a whitespace data file for gnuplot.
-std::string learning_curve_data(const fs::path& csv_path, const std::vector<std::string>& columns) {
+// Reads `columns` of progress.csv as a whitespace data file for gnuplot. The
+// `optional` ones, newer than some runs, are NaN (a gap) where a run has none.
+std::string learning_curve_data(const fs::path& csv_path, const std::vector<std::string>& columns,
+                                const std::vector<std::string>& optional = {}) {
   std::ifstream in(csv_path);
   if (!in)
     throw std::runtime_error("cannot read '" + csv_path.string() + "': is this a run directory?");
@@ -35,6 +37,10 @@ std::string learning_curve_data(const fs::path& csv_path, const std::vector<std:
     if (found < 0) throw std::runtime_error(csv_path.string() + ": no column '" + c + "'");
     index.push_back(found);
   }
+  for (const auto& c : optional) {
+    const auto at = std::find(names.begin(), names.end(), c);
+    index.push_back(at == names.end() ? -1 : static_cast<int>(at - names.begin()));
+  }
   std::string out, line;
   while (std::getline(in, line)) {
     std::vector<std::string> cells;
@@ -42,7 +48,8 @@ std::string learning_curve_data(const fs::path& csv_path, const std::vector<std:
     std::string item;
     while (std::getline(s, item, ',')) cells.push_back(item);
     for (std::size_t i = 0; i < index.size(); ++i) {
-      const std::string v = index[i] < static_cast<int>(cells.size()) ? cells[index[i]] : "NaN";
+      const bool have = index[i] >= 0 && index[i] < static_cast<int>(cells.size());
+      const std::string v = have ? cells[index[i]] : "NaN";
       out += (i ? " " : "") + v;
     }
     out += "\n";
@@ -67,7 +74,8 @@ void figure_learning_curve(const fs::path& run, const fs::path& figures,
   const fs::path data = figures / "learning_curve.dat";
   write_file(data,
              learning_curve_data(run / "progress.csv",
-                                 {"timesteps_total", "episode_reward_mean", "full_coverage_rate"}));
+                                 {"timesteps_total", "episode_reward_mean", "full_coverage_rate"},
+                                 {"crash_rate"}));
   std::ostringstream g;
   g << "set terminal pngcairo size 1400,500 font 'Sans,11'\n"
     << "set output " << quote(figures / "fig3_learning_curve.png") << "\n"
@@ -81,9 +89,10 @@ void figure_learning_curve(const fs::path& run, const fs::path& figures,
     g << ", " << evals[i].report.mean_return << " with lines dt 2 lw 2 lc rgb '"
       << kPolicyColours[i % kColours] << "' title '" << evals[i].name << " (eval)'";
   }
-  g << "\nset ylabel 'full-coverage rate'\nset yrange [0:1.05]\n";
+  g << "\nset ylabel 'full-coverage rate, crash rate'\nset yrange [0:1.05]\n";
   g << "plot " << quote(data)
-    << " using 1:3 with lines lw 2 lc rgb '#2060a0' title 'PPO policy (training)'";
+    << " using 1:3 with lines lw 2 lc rgb '#2060a0' title 'PPO policy (training)', " << quote(data)
+    << " using 1:4 with lines lw 1 lc rgb '#c03030' title 'crash rate (training)'";
   for (std::size_t i = 0; i < evals.size(); ++i) {
     g << ", " << evals[i].report.full_coverage_rate << " with lines dt 2 lw 2 lc rgb '"
       << kPolicyColours[i % kColours] << "' title '" << evals[i].name << " (eval)'";

@@ -200,6 +200,33 @@ TEST_F(TrainCommand, ReportDrawsTheFigures) {
       << md;
   EXPECT_EQ(md.find("## Dynamics"), std::string::npos) << md;
   EXPECT_FALSE(fs::exists(root_ / "r/figures/condition_over_mission.png"));
+
+  // The learning curve's data: agent-steps, return, coverage and crash rate of each iteration.
+  const auto csv = swarmrl::testing::read_progress((root_ / "r/progress.csv").string());
+  std::istringstream dat(slurp(root_ / "r/figures/learning_curve.dat"));
+  for (std::size_t i = 0; i < csv.rows.size(); ++i) {
+    double steps = -1, reward = 0, coverage = -1, crashes = -1;
+    ASSERT_TRUE(dat >> steps >> reward >> coverage >> crashes) << "row " << i;
+    EXPECT_EQ(steps, csv.at(i, "timesteps_total"));
+    EXPECT_EQ(crashes, csv.at(i, "crash_rate"));
+  }
+}
+
+// A run recorded before progress.csv had crash_rate still gets its report:
+// the curve has a gap there, not an error.
+TEST_F(TrainCommand, ReportDrawsARunWithoutTheCrashRateColumn) {
+  ASSERT_EQ(run(train("--run old --iterations 2")).exit_code, 0);
+  const fs::path csv = root_ / "old/progress.csv";
+  std::istringstream in(slurp(csv));
+  std::string out, line;
+  while (std::getline(in, line))
+    out += line.substr(0, line.rfind(',')) + "\n";  // crash_rate is last
+  ASSERT_NE(out.find("cur_lr\n"), std::string::npos) << out;
+  std::ofstream(csv) << out;
+  const Result r = run("report --run " + (root_ / "old").string() + " --episodes 2");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_GT(fs::file_size(root_ / "old/figures/fig3_learning_curve.png"), 100u);
+  EXPECT_NE(slurp(root_ / "old/figures/learning_curve.dat").find(" NaN\n"), std::string::npos);
 }
 
 // A report of latest.ckpt goes beside the best one's instead of over it; the
