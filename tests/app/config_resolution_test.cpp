@@ -99,9 +99,9 @@ TEST(ResolveConfig, EveryShippedConfigPasses) {
   EXPECT_GE(checked, 5);  // paper, quickstart, unmasked, dynamic, dynamic_train
 }
 
-// Issue 12, part 3: the unmasked config may tune the learner, r_complete and
-// r_fail_base (the crash penalty; docs/results.md, "g1"), not the paper's
-// mission or its other rewards.
+// Issue 12, part 3: the unmasked config may tune the learner and r_complete,
+// the one reward parameter part 3 lists, not the paper's mission or its other
+// rewards (the crash penalty included).
 TEST(ResolveConfig, TheUnmaskedConfigKeepsThePapersMission) {
   const std::string dir = std::string(SWARMRL_SOURCE_DIR) + "/configs/";
   const pb::Config paper = resolve_config(ConfigOptions{dir + "paper.pbtxt", {}});
@@ -111,7 +111,6 @@ TEST(ResolveConfig, TheUnmaskedConfigKeepsThePapersMission) {
   pb::Config paper_env, unmasked_env;
   *paper_env.mutable_env() = paper.env();
   paper_env.mutable_env()->set_r_complete(unmasked.env().r_complete());
-  paper_env.mutable_env()->set_r_fail_base(unmasked.env().r_fail_base());
   *unmasked_env.mutable_env() = unmasked.env();
   EXPECT_EQ(config::to_text(unmasked_env), config::to_text(paper_env));
 }
