@@ -19,10 +19,10 @@ struct TrainingMetrics {
   double episode_len_mean = 0;
   int episodes_this_iter = 0;
   double full_coverage_rate = 0;  // share of the last 100 episodes that ended COMPLETE
-  double crash_rate =
-      0;  // share of the last 100 episodes in which a UAV crashed (eval's crash_rate)
-  TrainStats update;              // this iteration's PPO update
-  double steps_per_s = 0;         // agent-steps per second of this iteration's wall time
+  // Share of the last 100 episodes in which a UAV crashed (eval's crash_rate).
+  double crash_rate = 0;
+  TrainStats update;       // this iteration's PPO update
+  double steps_per_s = 0;  // agent-steps per second of this iteration's wall time
   double time_total_s = 0;
   double learn_time_s = 0;
   std::int64_t env_steps_total = 0;
@@ -88,7 +88,7 @@ struct TransportMetrics {
   int num_fragments = 0;
   int alive_actors = 0;
   DroppedFragments dropped;
-  int other_learners = 0;                   // second learners of the run seen on the domain
+  int other_learners = 0;  // second learners of the run seen on the domain
   int version_diff_min = 0;
   double version_diff_avg = 0;
   int version_diff_max = 0;
