@@ -20,37 +20,32 @@ std::string learning_curve_data(const fs::path& csv_path, const std::vector<std:
   std::ifstream in(csv_path);
   if (!in)
     throw std::runtime_error("cannot read '" + csv_path.string() + "': is this a run directory?");
-  std::string header;
-  std::getline(in, header);
-  std::vector<std::string> names;
-  {
-    std::stringstream s(header);
-    std::string item;
-    while (std::getline(s, item, ',')) names.push_back(item);
-  }
-  std::vector<int> index;
-  for (const auto& c : columns) {
-    int found = -1;
-    for (std::size_t i = 0; i < names.size(); ++i) {
-      if (names[i] == c) found = static_cast<int>(i);
-    }
-    if (found < 0) throw std::runtime_error(csv_path.string() + ": no column '" + c + "'");
-    index.push_back(found);
-  }
-  for (const auto& c : optional) {
-    const auto at = std::find(names.begin(), names.end(), c);
-    index.push_back(at == names.end() ? -1 : static_cast<int>(at - names.begin()));
-  }
-  std::string out, line;
-  while (std::getline(in, line)) {
+  const auto split = [](const std::string& line) {
     std::vector<std::string> cells;
     std::stringstream s(line);
     std::string item;
     while (std::getline(s, item, ',')) cells.push_back(item);
+    return cells;
+  };
+  std::string line;
+  std::getline(in, line);
+  const std::vector<std::string> names = split(line);
+  const auto index_of = [&names](const std::string& c) {  // -1: not in this run's header
+    const auto at = std::find(names.begin(), names.end(), c);
+    return at == names.end() ? -1 : static_cast<int>(at - names.begin());
+  };
+  std::vector<int> index;
+  for (const auto& c : columns) {
+    index.push_back(index_of(c));
+    if (index.back() < 0) throw std::runtime_error(csv_path.string() + ": no column '" + c + "'");
+  }
+  for (const auto& c : optional) index.push_back(index_of(c));
+  std::string out;
+  while (std::getline(in, line)) {
+    const std::vector<std::string> cells = split(line);
     for (std::size_t i = 0; i < index.size(); ++i) {
       const bool have = index[i] >= 0 && index[i] < static_cast<int>(cells.size());
-      const std::string v = have ? cells[index[i]] : "NaN";
-      out += (i ? " " : "") + v;
+      out += (i ? " " : "") + (have ? cells[index[i]] : std::string("NaN"));
     }
     out += "\n";
   }
