@@ -6,6 +6,7 @@
 #include <type_traits>
 #include <utility>
 
+#include "env/scenario.h"
 #include "runtime/transport/enum_name.h"
 
 namespace swarmrl::process {
@@ -118,6 +119,9 @@ FragmentFault FragmentValidator::check(const transport::TrajectoryFragment& m) c
   }
   for (const auto a : m.actions) {
     if (a < 0 || a >= num_actions_) return FragmentFault::bad_shape;
+  }
+  for (const auto crashed : m.episode_crashed_uavs) {
+    if (crashed > env::kMaxUavs) return FragmentFault::bad_shape;  // more UAVs than a mission has
   }
   // Every trajectory segment must be closed: the last transition ends one.
   if (!m.terminated.back() && !m.truncated.back()) return FragmentFault::bad_shape;

@@ -82,6 +82,9 @@ TEST(FragmentCodecTest, ValidatorNamesEachFault) {
   auto crashes = m;  // one count per finished episode
   crashes.episode_crashed_uavs.push_back(0);
   EXPECT_EQ(v.check(crashes), FragmentFault::bad_shape);
+  auto too_many = m;
+  too_many.episode_crashed_uavs[0] = 5;  // a mission has at most 4 UAVs
+  EXPECT_EQ(v.check(too_many), FragmentFault::bad_shape);
   auto empty = m;
   empty.actions.clear();
   EXPECT_EQ(v.check(empty), FragmentFault::bad_shape);
