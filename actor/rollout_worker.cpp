@@ -100,7 +100,8 @@ void RolloutWorker::sample(learner::TrajectoryFragment& out) {
     for (int a = 0; a < agents; ++a) {
       if (truncated_[row + a]) {
         std::memcpy(gather_obs_.data() + gather_index_.size() * d,
-                    batch.final_observations() + static_cast<std::size_t>(a) * d, sizeof(float) * d);
+                    batch.final_observations() + static_cast<std::size_t>(a) * d,
+                    sizeof(float) * d);
         gather_index_.push_back(a);
       }
     }
@@ -111,8 +112,11 @@ void RolloutWorker::sample(learner::TrajectoryFragment& out) {
       }
     }
     for (const env::EpisodeSummary& e : batch.finished()) {
+      const env::WindLoadCounts& w = e.wind_load;
       out.episodes.push_back({e.episode_return, e.length, e.reason == env::EndReason::Complete,
-                              e.coverage, e.crashed_uavs});
+                              e.coverage, e.crashed_uavs, static_cast<int>(w.total(w.bad)),
+                              static_cast<int>(w.cross(w.bad)), static_cast<int>(w.total(w.good)),
+                              static_cast<int>(w.cross(w.good))});
     }
   }
 

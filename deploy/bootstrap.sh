@@ -18,6 +18,8 @@ packages=(
   # tests and benchmarks; iproute2 for the multi-host tests in network namespaces;
   # time (GNU time) for the CPU use in bench/sync_vs_async.sh
   libgtest-dev libgmock-dev libbenchmark-dev iproute2 time
+  # python3: the summaries of bench/seeds.sh
+  python3
 )
 
 # Only with --deploy: containers without a Docker engine (deploy/podman-setup.sh).

@@ -6,6 +6,7 @@ add_library(swarmrl_env STATIC
   env_batch.cpp
   episode_log.cpp
   eval_metrics.cpp
+  wind_load.cpp
   lane_planner.cpp
   layout.cpp
   random_policy.cpp

@@ -17,6 +17,7 @@ EnvBatch::EnvBatch(const Scenario& scenario, int num_envs, std::uint64_t seed, s
       envs_(static_cast<std::size_t>(std::max(num_envs, 0)), CoverageEnv(scenario)),
       episodes_(envs_.size(), 0),
       crashes_(envs_.size(), 0),
+      wind_loads_(envs_.size()),
       obs_(static_cast<std::size_t>(num_agents_) * obs_size_),
       final_obs_(obs_.size()),
       rewards_(num_agents_),
@@ -33,6 +34,7 @@ void EnvBatch::reset_env(int k) {
   envs_[k].reset(episode_seed(seed_, stream_, static_cast<std::uint64_t>(k), episodes_[k]),
                  obs_.data() + static_cast<std::size_t>(k) * num_uavs_ * obs_size_);
   crashes_[k] = 0;
+  wind_loads_[k].clear();
   std::fill_n(active_.begin() + k * num_uavs_, num_uavs_, 1);
 }
 
@@ -56,6 +58,7 @@ void EnvBatch::step(const std::int32_t* actions) {
     const int base = k * num_uavs_;
     float* obs = obs_.data() + static_cast<std::size_t>(base) * row;
     const StepResult result = env.step(actions + base, obs, rewards_.data() + base);
+    wind_loads_[k].add_step(env);
     for (int u = 0; u < num_uavs_; ++u) {
       const int a = base + u;
       const bool acted = env.acted_last_step(u);
@@ -82,6 +85,7 @@ void EnvBatch::step(const std::int32_t* actions) {
       summary.reason = env.end_reason();
       summary.coverage = env.coverage();
       summary.crashed_uavs = crashes_[k];
+      summary.wind_load = wind_loads_[k];
       finished_.push_back(summary);
       ++episodes_[k];
       reset_env(k);

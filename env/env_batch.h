@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "env/coverage_env.h"
+#include "env/wind_load.h"
 
 namespace swarmrl::env {
 
@@ -21,8 +22,9 @@ struct EpisodeSummary {
   double episode_return = 0;  // sum over UAVs of all their rewards
   int length = 0;             // steps
   EndReason reason = EndReason::None;
-  double coverage = 0;  // visited free cells / free cells
-  int crashed_uavs = 0;  // UAVs that crashed in the episode (failures are not crashes)
+  double coverage = 0;       // visited free cells / free cells
+  int crashed_uavs = 0;      // UAVs that crashed in the episode (failures are not crashes)
+  WindLoadCounts wind_load;  // its moves by condition and load class (env/wind_load.h)
 };
 
 class EnvBatch {
@@ -72,8 +74,9 @@ class EnvBatch {
   std::uint64_t seed_, stream_;
   int num_uavs_, num_agents_, obs_size_;
   std::vector<CoverageEnv> envs_;
-  std::vector<std::uint64_t> episodes_;  // index of each env's current episode
-  std::vector<int> crashes_;             // UAVs crashed in each env's current episode
+  std::vector<std::uint64_t> episodes_;     // index of each env's current episode
+  std::vector<int> crashes_;                // UAVs crashed in each env's current episode
+  std::vector<WindLoadCounts> wind_loads_;  // each env's current episode
   std::vector<float> obs_, final_obs_, rewards_;
   std::vector<std::uint8_t> acted_, terminated_, truncated_, active_;
   std::vector<EpisodeSummary> finished_;

@@ -16,17 +16,8 @@ const char* crash_slot_name(int k) { return crash_rule_name(static_cast<CrashRul
 
 void EvalMetrics::on_step(const CoverageEnv& env, const StepResult& /*result*/,
                           const float* /*obs*/) {
-  const int n = env.num_uavs();
-  bool any_good = false, any_bad = false;
-  double lo = 2, hi = -1;
-  for (int i = 0; i < n; ++i) {
-    if (!env.acted_last_step(i)) continue;
-    (env.good_at_step_start(i) ? any_good : any_bad) = true;
-    lo = std::min(lo, env.step_start_condition(i));
-    hi = std::max(hi, env.step_start_condition(i));
-  }
-  const bool counts_for_wind_load = any_good && any_bad && hi - lo >= 0.5 - 1e-9;
-  for (int i = 0; i < n; ++i) {
+  wind_load_.add_step(env);
+  for (int i = 0; i < env.num_uavs(); ++i) {
     if (env.crashed_last_step(i)) {
       crashed_this_mission_ = true;
       ++crashed_uavs_[crash_slot(env.crash_rule_last_step(i))];
@@ -35,8 +26,6 @@ void EvalMetrics::on_step(const CoverageEnv& env, const StepResult& /*result*/,
     const bool good = env.good_at_step_start(i);
     (good ? energy_good_ : energy_bad_) += env.move_energy_cost(i);
     (good ? moves_good_ : moves_bad_) += 1;
-    if (counts_for_wind_load)
-      (good ? load_good_ : load_bad_)[static_cast<int>(env.move_load_class(i))] += 1;
   }
 }
 
@@ -119,8 +108,8 @@ EvalReport EvalMetrics::report() const {
     }
     return shares;
   };
-  rep.wind_load_bad = normalise(load_bad_);
-  rep.wind_load_good = normalise(load_good_);
+  rep.wind_load_bad = normalise(wind_load_.bad);
+  rep.wind_load_good = normalise(wind_load_.good);
   if (moves_good_ > 0) rep.mean_energy_cost_good = energy_good_ / moves_good_;
   if (moves_bad_ > 0) rep.mean_energy_cost_bad = energy_bad_ / moves_bad_;
   rep.availability = available_sum_ / m;

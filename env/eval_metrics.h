@@ -3,9 +3,7 @@
 //
 // Definitions where the spec leaves a choice:
 // - a move is a step of a UAV that survives it (crashed UAVs do not move);
-// - wind load counts the moves of the steps whose UAVs active at the step's
-//   start include a good and a bad one and whose conditions span >= 0.5
-//   (compared with a 1e-9 tolerance: conditions have 2 decimals);
+// - wind load: env/wind_load.h's rule (the one the training metrics use);
 // - visit_histogram_std is the population standard deviation (divide by N);
 // - crash_rate: share of missions in which at least one UAV crashed;
 // - *_ci95: Wilson score interval (95%) of a rate over the missions, so
@@ -31,6 +29,7 @@
 #include <vector>
 
 #include "env/rollout.h"
+#include "env/wind_load.h"
 
 namespace swarmrl::env {
 
@@ -69,7 +68,7 @@ class EvalMetrics final : public EpisodeSink {
   bool crashed_this_mission_ = false;
   std::array<int, kCrashRules> crashed_uavs_{};
   std::vector<std::vector<int>> histograms_;
-  std::array<long long, 3> load_bad_{}, load_good_{};
+  WindLoadCounts wind_load_;
   double energy_good_ = 0, energy_bad_ = 0;
   long long moves_good_ = 0, moves_bad_ = 0;
   double available_sum_ = 0;

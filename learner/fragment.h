@@ -24,27 +24,30 @@ struct EpisodeStats {
   bool complete = false;        // ended COMPLETE (full coverage)
   double coverage = 0.0;
   int crashed_uavs = 0;  // UAVs that crashed in it
+  // Its moves of bad and of good UAVs, all and crosswind, in the steps the
+  // wind load by condition counts (env/wind_load.h): the CROSS shares.
+  int moves_bad = 0, cross_bad = 0, moves_good = 0, cross_good = 0;
 };
 
 struct TrajectoryFragment {
   std::int64_t policy_version = 0;  // version of the weights that acted
   int actor_id = 0;
-  std::int64_t sequence = 0;        // fragment number of this actor
+  std::int64_t sequence = 0;  // fragment number of this actor
   int obs_size = 0;
   int num_actions = 0;
-  std::int64_t env_steps = 0;       // env steps stepped to make it (timesteps)
+  std::int64_t env_steps = 0;  // env steps stepped to make it (timesteps)
 
-  std::vector<float> obs;               // size() * obs_size, row per transition
+  std::vector<float> obs;  // size() * obs_size, row per transition
   std::vector<std::int32_t> actions;
   std::vector<float> rewards;
-  std::vector<float> logp;              // behaviour log-probability of the action
-  std::vector<float> logits;            // behaviour logits, num_actions per transition
-  std::vector<float> values;            // behaviour value prediction V(obs)
+  std::vector<float> logp;    // behaviour log-probability of the action
+  std::vector<float> logits;  // behaviour logits, num_actions per transition
+  std::vector<float> values;  // behaviour value prediction V(obs)
   std::vector<std::uint8_t> terminated;
   std::vector<std::uint8_t> truncated;
   std::vector<float> bootstrap_values;  // V(next obs) where truncated, else 0
 
-  std::vector<EpisodeStats> episodes;   // episodes that ended inside the fragment
+  std::vector<EpisodeStats> episodes;  // episodes that ended inside the fragment
 
   std::size_t size() const { return actions.size(); }
   void clear();

@@ -21,6 +21,10 @@ struct TrainingMetrics {
   double full_coverage_rate = 0;  // share of the last 100 episodes that ended COMPLETE
   // Share of the last 100 episodes in which a UAV crashed (eval's crash_rate).
   double crash_rate = 0;
+  // CROSS shares of the bad and of the good UAVs' moves over the episodes
+  // that ended in this iteration (eval's wind load by condition,
+  // env/wind_load.h); NaN without such a move.
+  double cross_bad = 0, cross_good = 0;
   TrainStats update;       // this iteration's PPO update
   double steps_per_s = 0;  // agent-steps per second of this iteration's wall time
   double time_total_s = 0;
@@ -65,6 +69,8 @@ struct TrainingMetrics {
     column("learn_time_share", learn_time_share);
     column("cur_lr", update.lr);
     column("crash_rate", crash_rate);  // after the first runs: new columns go last
+    column("cross_bad", cross_bad);
+    column("cross_good", cross_good);
   }
 };
 

@@ -27,12 +27,23 @@ std::string format_progress(const ProgressInfo& info) {
     const long s = std::lround(info.time_left_s);
     std::snprintf(left, sizeof left, "%ld:%02ld", s / 60, s % 60);
   }
-  std::snprintf(
-      buf, sizeof buf,
-      "iter %s  steps %lld  %.0f steps/s  reward %s  coverage %.0f%%  crashes %.0f%%  kl %.4f  "
-      "entropy %.3f  left %s",
-      iter, info.timesteps, info.steps_per_s, reward, 100.0 * info.coverage_rate,
-      100.0 * info.crash_rate, info.kl, info.entropy, left);
+  // The condition rule: how often bad and good UAVs fly crosswind ("-": no
+  // episode of this iteration had both).
+  const auto share = [](double v, char* out, std::size_t n) {
+    if (std::isnan(v)) {
+      std::snprintf(out, n, "-");
+    } else {
+      std::snprintf(out, n, "%.2f", v);
+    }
+  };
+  char cross_bad[16], cross_good[16];
+  share(info.cross_bad, cross_bad, sizeof cross_bad);
+  share(info.cross_good, cross_good, sizeof cross_good);
+  std::snprintf(buf, sizeof buf,
+                "iter %s  steps %lld  %.0f steps/s  reward %s  coverage %.0f%%  crashes %.0f%%  "
+                "cross bad %s good %s  kl %.4f  entropy %.3f  left %s",
+                iter, info.timesteps, info.steps_per_s, reward, 100.0 * info.coverage_rate,
+                100.0 * info.crash_rate, cross_bad, cross_good, info.kl, info.entropy, left);
   return buf;
 }
 

@@ -2,6 +2,7 @@
 // terminal, one plain line per iteration when the output is piped.
 #pragma once
 
+#include <cmath>
 #include <cstdio>
 #include <string>
 
@@ -9,15 +10,17 @@ namespace swarmrl::learner {
 
 struct ProgressInfo {
   int iteration = 0;
-  int iterations = 0;           // 0: no limit
+  int iterations = 0;  // 0: no limit
   long long timesteps = 0;
   double steps_per_s = 0.0;
-  double reward_mean = 0.0;     // NaN: no episode ended yet
-  double coverage_rate = 0.0;   // share of ended episodes that were COMPLETE
-  double crash_rate = 0.0;      // share of ended episodes in which a UAV crashed
+  double reward_mean = 0.0;          // NaN: no episode ended yet
+  double coverage_rate = 0.0;        // share of ended episodes that were COMPLETE
+  double crash_rate = 0.0;           // share of ended episodes in which a UAV crashed
+  double cross_bad = std::nan("");   // CROSS share of bad / good UAVs' moves this
+  double cross_good = std::nan("");  // iteration; NaN: no such move
   double kl = 0.0;
   double entropy = 0.0;
-  double time_left_s = -1.0;    // < 0: unknown
+  double time_left_s = -1.0;  // < 0: unknown
 };
 
 std::string format_progress(const ProgressInfo& info);

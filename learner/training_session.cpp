@@ -14,7 +14,28 @@
 namespace swarmrl::learner {
 namespace {
 constexpr std::size_t kEpisodeWindow = 100;
-}
+
+// The bad and good UAVs' CROSS shares over a set of episodes.
+class CrossShares {
+ public:
+  void add(const EpisodeStats& e) {
+    moves_bad_ += e.moves_bad;
+    cross_bad_ += e.cross_bad;
+    moves_good_ += e.moves_good;
+    cross_good_ += e.cross_good;
+  }
+  double bad() const { return share(cross_bad_, moves_bad_); }
+  double good() const { return share(cross_good_, moves_good_); }
+
+ private:
+  static double share(long long cross, long long moves) {
+    return moves > 0 ? static_cast<double>(cross) / static_cast<double>(moves)
+                     : std::numeric_limits<double>::quiet_NaN();
+  }
+  long long moves_bad_ = 0, cross_bad_ = 0, moves_good_ = 0, cross_good_ = 0;
+};
+
+}  // namespace
 
 TrainingSession::TrainingSession(const pb::Config& resolved, const ModelSpec& spec,
                                  const SessionOptions& options)
@@ -41,14 +62,15 @@ TrainingSession::TrainingSession(const pb::Config& resolved, const ModelSpec& sp
     }
     elapsed_before_ = ckpt.elapsed_s();
     for (int i = 4; i + 4 <= ckpt.rng_state_size(); i += 4) {
-      resumed_worker_rngs_.push_back({ckpt.rng_state(i), ckpt.rng_state(i + 1), ckpt.rng_state(i + 2),
-                                      ckpt.rng_state(i + 3)});
+      resumed_worker_rngs_.push_back(
+          {ckpt.rng_state(i), ckpt.rng_state(i + 1), ckpt.rng_state(i + 2), ckpt.rng_state(i + 3)});
     }
   }
   run_dir_->write_config(config_);
   const auto limit = available_memory();
   run_dir_->write_resources(resources_json(estimate_memory(config_, spec, options.memory_plan),
-                                           limit ? limit->bytes : -1, limit ? limit->source : "unknown"));
+                                           limit ? limit->bytes : -1,
+                                           limit ? limit->source : "unknown"));
   if (options.progress) progress_ = std::make_unique<ProgressLine>(stderr);
   start_ = std::chrono::steady_clock::now();
   last_iteration_end_ = start_;
@@ -66,7 +88,8 @@ bool TrainingSession::done() const {
   return false;
 }
 
-pb::Checkpoint TrainingSession::make_checkpoint(const std::vector<env::Rng::State>& worker_rngs) const {
+pb::Checkpoint TrainingSession::make_checkpoint(
+    const std::vector<env::Rng::State>& worker_rngs) const {
   pb::Checkpoint ckpt;
   *ckpt.mutable_config() = config_;
   ckpt.set_config_hash(config::config_hash(config_));
@@ -92,14 +115,17 @@ MetricsRow TrainingSession::train_iteration(const std::vector<TrajectoryFragment
   // RLlib sets the lr from the steps sampled before this batch (lr_schedule).
   trainer_->set_lr(trainer_->params().lr_at(timesteps_total_));
   const TrainStats stats = trainer_->train(fragments);
-  const double learn_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  const double learn_s =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   ++iteration_;
 
   int episodes_this_iter = 0;
   std::int64_t env_steps = 0;
+  CrossShares cross;
   for (const auto& f : fragments) {
     env_steps += f.env_steps;
     for (const auto& e : f.episodes) {
+      cross.add(e);
       window_.push_back(e);
       if (window_.size() > kEpisodeWindow) window_.pop_front();
       best_.add(e);
@@ -142,6 +168,8 @@ MetricsRow TrainingSession::train_iteration(const std::vector<TrajectoryFragment
   m.episodes_this_iter = episodes_this_iter;
   m.full_coverage_rate = coverage_rate;
   m.crash_rate = crash_rate;
+  m.cross_bad = cross.bad();
+  m.cross_good = cross.good();
   m.update = stats;
   m.steps_per_s = stats.num_samples / std::max(iteration_s, 1e-9);
   m.time_total_s = elapsed;
@@ -178,6 +206,8 @@ MetricsRow TrainingSession::train_iteration(const std::vector<TrajectoryFragment
     info.reward_mean = reward_mean;
     info.coverage_rate = coverage_rate;
     info.crash_rate = crash_rate;
+    info.cross_bad = m.cross_bad;
+    info.cross_good = m.cross_good;
     info.kl = stats.kl;
     info.entropy = stats.entropy;
     double left = -1;

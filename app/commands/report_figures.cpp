@@ -70,11 +70,11 @@ void figure_learning_curve(const fs::path& run, const fs::path& figures,
   write_file(data,
              learning_curve_data(run / "progress.csv",
                                  {"timesteps_total", "episode_reward_mean", "full_coverage_rate"},
-                                 {"crash_rate"}));
+                                 {"crash_rate", "cross_bad", "cross_good"}));
   std::ostringstream g;
-  g << "set terminal pngcairo size 1400,500 font 'Sans,11'\n"
+  g << "set terminal pngcairo size 2000,500 font 'Sans,11'\n"
     << "set output " << quote(figures / "fig3_learning_curve.png") << "\n"
-    << "set multiplot layout 1,2 title 'Learning curve (Fig. 3): training episodes (mean of the "
+    << "set multiplot layout 1,3 title 'Learning curve (Fig. 3): training episodes (mean of the "
        "last 100)'\n"
     << "set grid\nset key bottom right\nset xlabel 'agent-steps'\n"
     << "set ylabel 'mission return'\n";
@@ -91,6 +91,16 @@ void figure_learning_curve(const fs::path& run, const fs::path& figures,
   for (std::size_t i = 0; i < evals.size(); ++i) {
     g << ", " << evals[i].report.full_coverage_rate << " with lines dt 2 lw 2 lc rgb '"
       << kPolicyColours[i % kColours] << "' title '" << evals[i].name << " (eval)'";
+  }
+  // The condition rule while it is learned (or lost): columns 5 and 6 are
+  // the CROSS shares of the bad and the good UAVs' moves per iteration; runs
+  // from before them leave the panel empty.
+  g << "\nset ylabel 'CROSS share of moves'\nset yrange [0:1.05]\n";
+  g << "plot " << quote(data) << " using 1:5 with lines lw 2 lc rgb '#c03030' title 'bad UAVs', "
+    << quote(data) << " using 1:6 with lines lw 2 lc rgb '#30a030' title 'good UAVs'";
+  for (std::size_t i = 0; i < evals.size(); ++i) {
+    g << ", " << evals[i].report.wind_load_bad[1] << " with lines dt 2 lw 1 lc rgb '"
+      << kPolicyColours[i % kColours] << "' title '" << evals[i].name << " bad (eval)'";
   }
   g << "\nunset multiplot\n";
   run_gnuplot(g.str());

@@ -59,6 +59,10 @@ transport::TrajectoryFragment to_message(const learner::TrajectoryFragment& f,
     m.episode_complete.push_back(e.complete ? 1 : 0);
     m.episode_coverage.push_back(e.coverage);
     m.episode_crashed_uavs.push_back(static_cast<std::uint8_t>(e.crashed_uavs));
+    m.episode_moves_bad.push_back(e.moves_bad);
+    m.episode_cross_bad.push_back(e.cross_bad);
+    m.episode_moves_good.push_back(e.moves_good);
+    m.episode_cross_good.push_back(e.cross_good);
   }
   return m;
 }
@@ -76,6 +80,10 @@ learner::TrajectoryFragment to_learner(transport::TrajectoryFragment&& m) {
     f.episodes[i].complete = m.episode_complete[i] != 0;
     f.episodes[i].coverage = m.episode_coverage[i];
     f.episodes[i].crashed_uavs = m.episode_crashed_uavs[i];
+    f.episodes[i].moves_bad = m.episode_moves_bad[i];
+    f.episodes[i].cross_bad = m.episode_cross_bad[i];
+    f.episodes[i].moves_good = m.episode_moves_good[i];
+    f.episodes[i].cross_good = m.episode_cross_good[i];
   }
   return f;
 }
@@ -114,8 +122,19 @@ FragmentFault FragmentValidator::check(const transport::TrajectoryFragment& m) c
       m.episode_lengths.size() != m.episode_returns.size() ||
       m.episode_complete.size() != m.episode_returns.size() ||
       m.episode_coverage.size() != m.episode_returns.size() ||
-      m.episode_crashed_uavs.size() != m.episode_returns.size()) {
+      m.episode_crashed_uavs.size() != m.episode_returns.size() ||
+      m.episode_moves_bad.size() != m.episode_returns.size() ||
+      m.episode_cross_bad.size() != m.episode_returns.size() ||
+      m.episode_moves_good.size() != m.episode_returns.size() ||
+      m.episode_cross_good.size() != m.episode_returns.size()) {
     return FragmentFault::bad_shape;
+  }
+  // Crosswind moves are some of the moves: 0 <= cross <= moves.
+  for (std::size_t i = 0; i < m.episode_returns.size(); ++i) {
+    if (m.episode_cross_bad[i] < 0 || m.episode_cross_bad[i] > m.episode_moves_bad[i] ||
+        m.episode_cross_good[i] < 0 || m.episode_cross_good[i] > m.episode_moves_good[i]) {
+      return FragmentFault::bad_shape;
+    }
   }
   for (const auto a : m.actions) {
     if (a < 0 || a >= num_actions_) return FragmentFault::bad_shape;

@@ -2,6 +2,7 @@
 
 #include <chrono>
 #include <cstdio>
+#include <limits>
 #include <map>
 #include <memory>
 #include <set>
@@ -277,7 +278,11 @@ class LearnerLoop {
       p.episode_len_mean = row->episode_len_mean;
       p.full_coverage_rate = row->full_coverage_rate;
       p.crash_rate = row->crash_rate;
+      p.cross_bad = row->cross_bad;
+      p.cross_good = row->cross_good;
       p.steps_per_s = row->steps_per_s;
+    } else {
+      p.cross_bad = p.cross_good = std::numeric_limits<double>::quiet_NaN();
     }
     p.transport_wait_share = wait_share;
     p.alive_actors = roster_.count();

@@ -2,13 +2,23 @@
 
 #include <algorithm>
 #include <array>
+#include <cmath>
 #include <cstdio>
+#include <string>
 
 #include "runtime/transport/enum_name.h"
 
 namespace swarmrl::process {
 
 namespace {
+
+// A CROSS share, "-" when the iteration had no move to count.
+std::string share(double v) {
+  if (std::isnan(v)) return "-";
+  char buf[16];
+  std::snprintf(buf, sizeof buf, "%.2f", v);
+  return buf;
+}
 
 const char* state_name(transport::ActorState s) {
   constexpr std::array<const char*, 4> kNames{"starting", "waiting", "running", "stopping"};
@@ -48,12 +58,12 @@ std::string MonitorView::render() const {
     std::snprintf(
         line, sizeof line,
         "learner: %s  iteration %llu  policy v%llu  timesteps %llu  reward %.3f  coverage %.3f  "
-        "crashes %.3f  steps/s %.0f  dropped %llu\n",
+        "crashes %.3f  cross bad %s good %s  steps/s %.0f  dropped %llu\n",
         state_name(p.state), static_cast<unsigned long long>(p.iteration),
         static_cast<unsigned long long>(p.policy_version),
         static_cast<unsigned long long>(p.timesteps_total), p.episode_reward_mean,
-        p.full_coverage_rate, p.crash_rate, p.steps_per_s,
-        static_cast<unsigned long long>(p.dropped_total));
+        p.full_coverage_rate, p.crash_rate, share(p.cross_bad).c_str(), share(p.cross_good).c_str(),
+        p.steps_per_s, static_cast<unsigned long long>(p.dropped_total));
     out += line;
     // What the progress topic carries beyond that, and what follows from it:
     // the version differences are the batch's policy lag; the share of the

@@ -61,7 +61,11 @@
   X(std::vector<std::int32_t>, episode_lengths)                  \
   X(std::vector<std::uint8_t>, episode_complete)                 \
   X(std::vector<double>, episode_coverage)                       \
-  X(std::vector<std::uint8_t>, episode_crashed_uavs)
+  X(std::vector<std::uint8_t>, episode_crashed_uavs)             \
+  X(std::vector<std::int32_t>, episode_moves_bad)                \
+  X(std::vector<std::int32_t>, episode_cross_bad)                \
+  X(std::vector<std::int32_t>, episode_moves_good)               \
+  X(std::vector<std::int32_t>, episode_cross_good)
 
 // actors -> learner, monitors, swarmrl/actor_status (keyed by actor_id).
 #define SWARMRL_WIRE_FIELDS_ActorStatus(X)                                        \
@@ -78,21 +82,23 @@
   X(ActorState, state)
 
 // learner -> monitors, swarmrl/progress: one sample per iteration.
-#define SWARMRL_WIRE_FIELDS_TrainingProgress(X)                                      \
-  SWARMRL_WIRE_RUN_HEADER(X)                                                         \
-  X(std::uint64_t, iteration)                                                        \
-  X(std::uint64_t, timesteps_total)                                                  \
-  X(double, episode_reward_mean)                                                     \
-  X(double, episode_len_mean)                                                        \
-  X(double, full_coverage_rate)                                                      \
-  X(double, crash_rate)                                                              \
-  X(double, steps_per_s)                                                             \
-  X(double, transport_wait_share) /* learner wall time spent waiting on fragments */ \
-  X(std::int32_t, alive_actors)                                                      \
-  X(std::uint64_t, dropped_total)                                                    \
-  X(std::int32_t, version_diff_min)                                                  \
-  X(double, version_diff_avg)                                                        \
-  X(std::int32_t, version_diff_max)                                                  \
+#define SWARMRL_WIRE_FIELDS_TrainingProgress(X)                                       \
+  SWARMRL_WIRE_RUN_HEADER(X)                                                          \
+  X(std::uint64_t, iteration)                                                         \
+  X(std::uint64_t, timesteps_total)                                                   \
+  X(double, episode_reward_mean)                                                      \
+  X(double, episode_len_mean)                                                         \
+  X(double, full_coverage_rate)                                                       \
+  X(double, crash_rate)                                                               \
+  X(double, cross_bad) /* CROSS share of bad UAVs' moves this iteration, NaN: none */ \
+  X(double, cross_good)                                                               \
+  X(double, steps_per_s)                                                              \
+  X(double, transport_wait_share) /* learner wall time spent waiting on fragments */  \
+  X(std::int32_t, alive_actors)                                                       \
+  X(std::uint64_t, dropped_total)                                                     \
+  X(std::int32_t, version_diff_min)                                                   \
+  X(double, version_diff_avg)                                                         \
+  X(std::int32_t, version_diff_max)                                                   \
   X(LearnerState, state)
 
 // CLI -> all, swarmrl/control.

@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include <array>
+#include <cmath>
 #include <vector>
 
 #include "env/random_policy.h"
@@ -55,10 +57,24 @@ TEST(EnvBatch, FlagsMatchASingleEnvAndAutoResetIsDeterministic) {
   env.reset(episode_seed(99, 0, 1, episode), obs.data());
   Rng rng(8);
   int finished = 0, crashes = 0, episode_crashes = 0, crashed_episodes = 0;
+  // The episode's wind load by condition, by the spec's rule for two UAVs:
+  // a step counts when both flew it, one good and one bad, conditions 0.5
+  // apart; then every surviving UAV's move by its load class.
+  std::array<std::array<long long, 3>, 2> load{};  // [good][class]
+  long long counted_moves = 0;
   for (int t = 0; t < 2000; ++t) {
     const auto actions = random_actions(rng, 4);
     batch.step(actions.data());
     const StepResult r = env.step(actions.data() + 2, obs.data(), rewards.data());
+    if (env.acted_last_step(0) && env.acted_last_step(1) &&
+        env.good_at_step_start(0) != env.good_at_step_start(1) &&
+        std::abs(env.step_start_condition(0) - env.step_start_condition(1)) >= 0.5 - 1e-9) {
+      for (int u = 0; u < 2; ++u) {
+        if (env.crashed_last_step(u)) continue;
+        ++load[env.good_at_step_start(u)][static_cast<int>(env.move_load_class(u))];
+        ++counted_moves;
+      }
+    }
     for (int u = 0; u < 2; ++u) {
       const int a = 2 + u;
       ASSERT_EQ(batch.acted()[a], env.acted_last_step(u));
@@ -85,7 +101,10 @@ TEST(EnvBatch, FlagsMatchASingleEnvAndAutoResetIsDeterministic) {
         EXPECT_DOUBLE_EQ(f.coverage, env.coverage());
         EXPECT_EQ(f.seed, episode_seed(99, 0, 1, episode));
         EXPECT_EQ(f.crashed_uavs, episode_crashes);
+        EXPECT_EQ(f.wind_load.bad, load[0]);
+        EXPECT_EQ(f.wind_load.good, load[1]);
       }
+      load = {};
       ASSERT_TRUE(found);
       ++finished;
       crashed_episodes += episode_crashes > 0;
@@ -98,6 +117,7 @@ TEST(EnvBatch, FlagsMatchASingleEnvAndAutoResetIsDeterministic) {
   EXPECT_GT(finished, 10);
   EXPECT_GT(crashes, 10);
   EXPECT_GT(crashed_episodes, 0);
+  EXPECT_GT(counted_moves, 100);  // the wind-load comparison compared something
 }
 
 TEST(EnvBatch, MaxStepsSetsTruncatedNotTerminated) {

@@ -53,9 +53,10 @@ class DistributedTest : public ::testing::TestWithParam<std::string> {
   }
   std::unique_ptr<ChildProcess> actor(const std::string& run, int base, int id,
                                       const std::vector<std::string>& sets) {
-    return testing::spawn_role("actor", common(run, base, sets, testing::actor_vendor(GetParam())),
-                               {"--actor-id", std::to_string(id)},
-                               log_path(run + "_actor" + std::to_string(id) + "_" + std::to_string(++spawned_)));
+    return testing::spawn_role(
+        "actor", common(run, base, sets, testing::actor_vendor(GetParam())),
+        {"--actor-id", std::to_string(id)},
+        log_path(run + "_actor" + std::to_string(id) + "_" + std::to_string(++spawned_)));
   }
   // `swarmrl train`'s vendors (the actors' own with --actor-transport) and domain.
   void add_train_transport(std::vector<std::string>& args, int base) const {
@@ -84,6 +85,7 @@ TEST_P(DistributedTest, LearnerAndTwoActorsTrainThreeIterations) {
   ASSERT_EQ(l->wait(30s), 0) << l->log();
   const auto csv = read_progress(progress("basic"));
   ASSERT_EQ(csv.rows.size(), 3u);
+  int counted_cross = 0;
   for (std::size_t i = 0; i < 3; ++i) {
     EXPECT_EQ(csv.at(i, "training_iteration"), i + 1);
     EXPECT_EQ(csv.at(i, "num_fragments"), 2);  // one per actor (sync quota)
@@ -92,7 +94,15 @@ TEST_P(DistributedTest, LearnerAndTwoActorsTrainThreeIterations) {
     EXPECT_EQ(csv.at(i, "version_diff_max"), 0);
     EXPECT_GE(csv.at(i, "crash_rate"), 0);
     EXPECT_LE(csv.at(i, "crash_rate"), 1);
+    // The CROSS shares come from the actors' episode counts: a share, or
+    // NaN where no ended episode paired a good and a bad UAV's moves.
+    for (const char* share : {"cross_bad", "cross_good"}) {
+      const double v = csv.at(i, share);
+      EXPECT_TRUE(std::isnan(v) || (v >= 0 && v <= 1)) << share << " " << v;
+    }
+    counted_cross += !std::isnan(csv.at(i, "cross_bad"));
   }
+  EXPECT_GT(counted_cross, 0) << "no CROSS share arrived from the actors";
   EXPECT_GT(csv.at(2, "crash_rate"), 0) << "no crashed mission arrived from the actors";
   EXPECT_GT(csv.at(2, "timesteps_total"), csv.at(0, "timesteps_total"));
   // The learner's Control stop ends the actors cleanly.

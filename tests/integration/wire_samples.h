@@ -61,6 +61,10 @@ inline transport::TrajectoryFragment sample_fragment(std::uint64_t seq, int tran
   f.episode_complete = {1, 0};
   f.episode_coverage = {1.0, 0.375};
   f.episode_crashed_uavs = {0, 2};
+  f.episode_moves_bad = {12, 0};
+  f.episode_cross_bad = {9, 0};
+  f.episode_moves_good = {12, 0};
+  f.episode_cross_good = {3, 0};
   return f;
 }
 
@@ -94,6 +98,8 @@ inline transport::TrainingProgress sample_progress(std::uint64_t iteration,
           .episode_len_mean = 88.5,
           .full_coverage_rate = 0.875,
           .crash_rate = 0.0625,
+          .cross_bad = 0.75,
+          .cross_good = 0.25,
           .steps_per_s = 15000.0,
           .transport_wait_share = 0.125,
           .alive_actors = 2,

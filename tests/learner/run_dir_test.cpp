@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -12,6 +13,7 @@
 #include "learner/training_session.h"
 #include "tests/common/files.h"
 #include "tests/common/fragment_builder.h"
+#include "tests/common/progress_csv.h"
 
 namespace swarmrl::learner {
 namespace {
@@ -42,7 +44,7 @@ constexpr const char* kTrainingHeader =
     "time_s,"
     "env_steps_total,episodes_total,vf_explained_var,clip_fraction,grad_norm,policy_version,policy_"
     "lag_mean,"
-    "policy_lag_max,sample_time_share,learn_time_share,cur_lr,crash_rate";
+    "policy_lag_max,sample_time_share,learn_time_share,cur_lr,crash_rate,cross_bad,cross_good";
 
 TEST_F(RunDirTest, WritesCsvAndJsonlRowsWithAFixedHeader) {
   RunDirectory run((root_ / "r").string(), false);
@@ -57,7 +59,7 @@ TEST_F(RunDirTest, WritesCsvAndJsonlRowsWithAFixedHeader) {
   b.transport->num_fragments = 3;  // late columns go to result.jsonl, not the CSV header
   run.append_metrics(b);
   std::string tail;
-  for (int i = 0; i < 23; ++i) tail += ",0";
+  for (int i = 0; i < 25; ++i) tail += ",0";
   EXPECT_EQ(slurp(root_ / "r/progress.csv"),
             std::string(kTrainingHeader) + "\n1,0,-12.5" + tail + "\n2,0,NaN" + tail + "\n");
   const std::string jsonl = slurp(root_ / "r/result.jsonl");
@@ -172,7 +174,54 @@ TEST_F(RunDirTest, SessionCountsCrashedMissionsOverTheLast100Episodes) {
   EXPECT_DOUBLE_EQ(row.training.crash_rate, 0.01);
   EXPECT_DOUBLE_EQ(row.training.full_coverage_rate, 0.98);
   const std::string csv = slurp(root_ / "c/progress.csv");
-  EXPECT_NE(csv.find(",0.01\n"), std::string::npos) << csv;  // the last column
+  // crash_rate, then the CROSS shares: no episode counted a move.
+  EXPECT_NE(csv.find(",0.01,NaN,NaN\n"), std::string::npos) << csv;
+}
+
+// The CROSS shares are of the episodes that ended in the iteration (not the
+// 100-episode window): moves pooled over them, NaN when none counted.
+TEST_F(RunDirTest, SessionRecordsTheCrossSharesOfEachIteration) {
+  pb::Config config;
+  config::resolve_defaults(config);
+  config.mutable_model()->clear_hidden_sizes();
+  config.mutable_model()->add_hidden_sizes(4);
+  config.mutable_trainer()->set_iterations(3);
+  config.mutable_ppo()->set_minibatch_size(2);
+  config.mutable_ppo()->set_num_epochs(1);
+  SessionOptions opts;
+  opts.run_dir = (root_ / "x").string();
+  opts.progress = false;
+  TrainingSession s(config, toy_spec(), opts);
+  const auto episode = [](int moves_bad, int cross_bad, int moves_good, int cross_good) {
+    EpisodeStats e{1.0, 5, true, 1.0, 0};
+    e.moves_bad = moves_bad;
+    e.cross_bad = cross_bad;
+    e.moves_good = moves_good;
+    e.cross_good = cross_good;
+    return e;
+  };
+  const auto iterate = [&](const std::vector<EpisodeStats>& episodes) {
+    return s
+        .train_iteration(
+            {testing::learner_fragment({.obs_size = 3, .num_actions = 4}, 2, episodes)},
+            std::nullopt, {})
+        .training;
+  };
+  // Pooled: (30 + 10) / (40 + 60) bad, (5 + 15) / (40 + 60) good.
+  TrainingMetrics m = iterate({episode(40, 30, 40, 5), episode(60, 10, 60, 15)});
+  EXPECT_DOUBLE_EQ(m.cross_bad, 0.4);
+  EXPECT_DOUBLE_EQ(m.cross_good, 0.2);
+  m = iterate({episode(10, 10, 20, 0)});  // the first iteration's episodes no longer count
+  EXPECT_DOUBLE_EQ(m.cross_bad, 1.0);
+  EXPECT_DOUBLE_EQ(m.cross_good, 0.0);
+  m = iterate({episode(0, 0, 0, 0)});  // no step paired a good and a bad UAV
+  EXPECT_TRUE(std::isnan(m.cross_bad));
+  EXPECT_TRUE(std::isnan(m.cross_good));
+  const auto csv = swarmrl::testing::read_progress((root_ / "x/progress.csv").string());
+  ASSERT_EQ(csv.rows.size(), 3u);
+  EXPECT_DOUBLE_EQ(csv.at(0, "cross_bad"), 0.4);
+  EXPECT_DOUBLE_EQ(csv.at(1, "cross_good"), 0.0);
+  EXPECT_TRUE(std::isnan(csv.at(2, "cross_bad")));
 }
 
 // best.ckpt by full coverage over a window of 2 episodes, one per iteration,
@@ -228,8 +277,12 @@ TEST(ProgressLine, PlainLinesWhenPipedRedrawnOnATerminal) {
   info.entropy = 1.2;
   info.time_left_s = 75;
   EXPECT_EQ(format_progress(info),
-            "iter 3/10  steps 12000  4000 steps/s  reward -50.2  coverage 50%  crashes 12%  kl "
-            "0.0100  entropy 1.200  left 1:15");
+            "iter 3/10  steps 12000  4000 steps/s  reward -50.2  coverage 50%  crashes 12%  "
+            "cross bad - good -  kl 0.0100  entropy 1.200  left 1:15");
+  info.cross_bad = 0.784;
+  info.cross_good = 0.25;
+  EXPECT_NE(format_progress(info).find("cross bad 0.78 good 0.25  kl"), std::string::npos)
+      << format_progress(info);
   char* buf = nullptr;
   std::size_t size = 0;
   std::FILE* mem = open_memstream(&buf, &size);

@@ -5,6 +5,7 @@
 #include "tests/common/progress_csv.h"
 #include "tests/common/swarmrl_binary.h"
 
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -119,8 +120,9 @@ TEST_F(TrainCommand, BadInputIsNamed) {
 // run directory exists, with the estimate and the limit.
 TEST_F(TrainCommand, RefusesWhatCannotFitInMemory) {
   for (const std::string mode : {"--local ", ""}) {
-    const Result r = run("train " + mode + "--config " + config_.string() + " --runs-dir " + root_.string() +
-                         " --run huge --set ppo.train_batch_size=2000000000 --iterations 1");
+    const Result r =
+        run("train " + mode + "--config " + config_.string() + " --runs-dir " + root_.string() +
+            " --run huge --set ppo.train_batch_size=2000000000 --iterations 1");
     EXPECT_EQ(r.exit_code, 1) << mode << r.output;
     EXPECT_NE(r.output.find("of memory"), std::string::npos) << r.output;
     EXPECT_NE(r.output.find("available ("), std::string::npos) << r.output;
@@ -201,26 +203,45 @@ TEST_F(TrainCommand, ReportDrawsTheFigures) {
   EXPECT_EQ(md.find("## Dynamics"), std::string::npos) << md;
   EXPECT_FALSE(fs::exists(root_ / "r/figures/condition_over_mission.png"));
 
-  // The learning curve's data: agent-steps, return, coverage and crash rate of each iteration.
+  // The learning curve's data: agent-steps, return, coverage, crash rate and
+  // the CROSS shares of bad and good UAVs of each iteration.
   const auto csv = swarmrl::testing::read_progress((root_ / "r/progress.csv").string());
   std::istringstream dat(slurp(root_ / "r/figures/learning_curve.dat"));
+  int iterations_with_cross = 0;
   for (std::size_t i = 0; i < csv.rows.size(); ++i) {
-    double steps = -1, reward = 0, coverage = -1, crashes = -1;
-    ASSERT_TRUE(dat >> steps >> reward >> coverage >> crashes) << "row " << i;
-    EXPECT_EQ(steps, csv.at(i, "timesteps_total"));
-    EXPECT_EQ(crashes, csv.at(i, "crash_rate"));
+    std::string steps, reward, coverage, crashes, cross_bad, cross_good;
+    ASSERT_TRUE(dat >> steps >> reward >> coverage >> crashes >> cross_bad >> cross_good)
+        << "row " << i;
+    EXPECT_EQ(std::stod(steps), csv.at(i, "timesteps_total"));
+    EXPECT_EQ(std::stod(crashes), csv.at(i, "crash_rate"));
+    const double bad = csv.at(i, "cross_bad"), good = csv.at(i, "cross_good");
+    if (std::isnan(bad)) {
+      EXPECT_EQ(cross_bad, "NaN") << "row " << i;
+      continue;
+    }
+    EXPECT_EQ(std::stod(cross_bad), bad);
+    EXPECT_EQ(std::stod(cross_good), good);
+    EXPECT_GE(bad, 0);
+    EXPECT_LE(bad, 1);
+    EXPECT_GE(good, 0);
+    EXPECT_LE(good, 1);
+    ++iterations_with_cross;
   }
+  // Conditions span 0.1-1.0: most missions pair a good and a bad UAV.
+  EXPECT_GT(iterations_with_cross, 0) << "no iteration counted a CROSS share";
 }
 
-// A run recorded before progress.csv had crash_rate still gets its report:
-// the curve has a gap there, not an error.
+// A run recorded before progress.csv had crash_rate (and the CROSS shares
+// after it) still gets its report: the curve has a gap there, not an error.
 TEST_F(TrainCommand, ReportDrawsARunWithoutTheCrashRateColumn) {
   ASSERT_EQ(run(train("--run old --iterations 2")).exit_code, 0);
   const fs::path csv = root_ / "old/progress.csv";
   std::istringstream in(slurp(csv));
   std::string out, line;
-  while (std::getline(in, line))
-    out += line.substr(0, line.rfind(',')) + "\n";  // crash_rate is last
+  while (std::getline(in, line)) {
+    for (int k = 0; k < 3; ++k) line = line.substr(0, line.rfind(','));  // the 3 newest columns
+    out += line + "\n";
+  }
   ASSERT_NE(out.find("cur_lr\n"), std::string::npos) << out;
   std::ofstream(csv) << out;
   const Result r = run("report --run " + (root_ / "old").string() + " --episodes 2");

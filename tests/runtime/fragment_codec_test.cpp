@@ -23,7 +23,7 @@ transport::TrajectoryFragment message_of(const learner::TrajectoryFragment& f) {
 learner::TrajectoryFragment sample() {
   return testing::learner_fragment(
       {.policy_version = 4, .actor_id = 2, .sequence = 6, .obs_size = 3, .num_actions = 4}, 2,
-      {{12.5, 30, true, 0.95, 1}});
+      {{12.5, 30, true, 0.95, 1, 20, 15, 30, 6}});
 }
 
 TEST(FragmentCodecTest, RoundTripsThroughTheMessage) {
@@ -45,6 +45,10 @@ TEST(FragmentCodecTest, RoundTripsThroughTheMessage) {
   EXPECT_TRUE(g.episodes[0].complete);
   EXPECT_DOUBLE_EQ(g.episodes[0].coverage, 0.95);
   EXPECT_EQ(g.episodes[0].crashed_uavs, 1);
+  EXPECT_EQ(g.episodes[0].moves_bad, 20);
+  EXPECT_EQ(g.episodes[0].cross_bad, 15);
+  EXPECT_EQ(g.episodes[0].moves_good, 30);
+  EXPECT_EQ(g.episodes[0].cross_good, 6);
 }
 
 TEST(FragmentCodecTest, ValidatorAcceptsAGoodFragment) {
@@ -85,6 +89,15 @@ TEST(FragmentCodecTest, ValidatorNamesEachFault) {
   auto too_many = m;
   too_many.episode_crashed_uavs[0] = 5;  // a mission has at most 4 UAVs
   EXPECT_EQ(v.check(too_many), FragmentFault::bad_shape);
+  auto moves = m;  // one count of moves per finished episode
+  moves.episode_moves_good.push_back(0);
+  EXPECT_EQ(v.check(moves), FragmentFault::bad_shape);
+  auto more_cross = m;  // more crosswind moves than moves
+  more_cross.episode_cross_bad[0] = 21;
+  EXPECT_EQ(v.check(more_cross), FragmentFault::bad_shape);
+  auto negative_cross = m;
+  negative_cross.episode_cross_good[0] = -1;
+  EXPECT_EQ(v.check(negative_cross), FragmentFault::bad_shape);
   auto empty = m;
   empty.actions.clear();
   EXPECT_EQ(v.check(empty), FragmentFault::bad_shape);

@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 namespace swarmrl::process {
 namespace {
 
@@ -42,6 +44,8 @@ TEST(MonitorViewTest, RendersTheLearnerAndActors) {
   p.episode_reward_mean = -3.5;
   p.full_coverage_rate = 0.25;
   p.crash_rate = 0.125;
+  p.cross_bad = 0.781;
+  p.cross_good = std::nan("");  // no good UAV's move counted
   p.state = transport::LearnerState::training;
   p.timesteps_total = 4800;
   p.version_diff_avg = 0.5;
@@ -53,7 +57,8 @@ TEST(MonitorViewTest, RendersTheLearnerAndActors) {
   const auto text = v.render();
   EXPECT_NE(text.find("iteration 12"), std::string::npos) << text;
   EXPECT_NE(text.find("reward -3.500"), std::string::npos) << text;
-  EXPECT_NE(text.find("coverage 0.250  crashes 0.125"), std::string::npos) << text;
+  EXPECT_NE(text.find("coverage 0.250  crashes 0.125  cross bad 0.78 good -"), std::string::npos)
+      << text;
   EXPECT_NE(text.find("1 actor(s) alive"), std::string::npos) << text;
   EXPECT_NE(text.find("1234"), std::string::npos) << text;
   EXPECT_NE(text.find("dropped  2nd"), std::string::npos) << text;
