@@ -4,3 +4,6 @@ swarmrl_add_test(env_commands_test SOURCES env_commands_test.cpp LIBS nlohmann_j
 add_dependencies(env_commands_test swarmrl)
 swarmrl_add_test(config_resolution_test SOURCES config_resolution_test.cpp LIBS swarmrl_app LABELS unit)
 swarmrl_add_test(episode_render_test SOURCES episode_render_test.cpp LIBS swarmrl_app LABELS unit)
+# bench/seeds.sh end to end on a tiny config (trains and evaluates: a process test).
+swarmrl_add_test(seeds_script_test SOURCES seeds_script_test.cpp LABELS process TIMEOUT 300)
+add_dependencies(seeds_script_test swarmrl)
