@@ -2,6 +2,7 @@
 
 #include <array>
 #include <cstdio>
+#include <string_view>
 
 #include "runtime/process/mission_codec.h"
 #include "runtime/transport/enum_name.h"
@@ -26,7 +27,14 @@ bool consistent(const transport::MissionState& s) {
          (s.lost.empty() || s.lost.size() == n);
 }
 
-char uav_char(std::size_t id) { return id < 10 ? static_cast<char>('0' + id) : '*'; }
+// One character per UAV of the largest swarm (env::kMaxUavs): digits, then
+// capitals, then small letters without 'x' (the lost marker), then three
+// signs; the list under the grid names each UAV's character.
+constexpr std::string_view kUavGlyphs =
+    "0123456789ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwyz+=@";
+static_assert(kUavGlyphs.size() == 64, "one glyph per UAV of the largest swarm");
+
+char uav_char(std::size_t id) { return id < kUavGlyphs.size() ? kUavGlyphs[id] : '*'; }
 
 }  // namespace
 
@@ -113,11 +121,18 @@ std::string MissionView::render() const {
     out += ' ';
     out += static_cast<char>('0' + x % 10);
   }
-  out += "\n  # obstacle  . unvisited  : visited  0-9 UAV  x lost or inactive\n";
+  out +=
+      field_.x.size() <= 10
+          ? "\n  # obstacle  . unvisited  : visited  0-9 UAV  x lost or inactive\n"
+          : "\n  # obstacle  . unvisited  : visited  0-9 A-Z a-z + = @ UAV (list below)  x lost or "
+            "inactive\n";
 
   for (std::size_t i = 0; i < field_.x.size(); ++i) {
     const std::int32_t c = field_.conditions[i];
-    std::snprintf(line, sizeof line, "  uav %zu  at (%d,%d)  condition %s%d.%02d  %s\n", i,
+    // UAVs 0-9 are drawn as their number; the others' character is named.
+    char glyph[8] = "";
+    if (i >= 10) std::snprintf(glyph, sizeof glyph, " (%c)", uav_char(i));
+    std::snprintf(line, sizeof line, "  uav %zu%s  at (%d,%d)  condition %s%d.%02d  %s\n", i, glyph,
                   field_.x[i], field_.y[i], c < 0 ? "-" : "", (c < 0 ? -c : c) / 100,
                   (c < 0 ? -c : c) % 100,
                   lost_[i] ? "lost" : (field_.active[i] ? "active" : "inactive"));

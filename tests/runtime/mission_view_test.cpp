@@ -4,6 +4,8 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <sstream>
 #include <string>
 
 namespace swarmrl::process {
@@ -111,6 +113,43 @@ TEST(MissionViewTest, NoFreeCellsGiveCoverageZeroNotNaN) {
   const std::string text = v.render();
   EXPECT_TRUE(has(text, "coverage 0.00 (0/0 free cells)")) << text;
   EXPECT_TRUE(has(text, "   0  0 # # #\n")) << text;
+}
+
+// The largest swarm on the largest grid: every UAV drawn with a character of
+// its own (none of them a cell marker), named in the list under the grid.
+TEST(MissionViewTest, SixtyFourUavsEachDrawnWithItsOwnCharacter) {
+  transport::MissionState s;
+  s.run_id = "big";
+  s.width = 64;
+  s.height = 64;
+  s.visits.assign(64 * 64, 0);
+  for (int i = 0; i < 64; ++i) {
+    s.x.push_back(i);  // UAV i on the diagonal (i, i)
+    s.y.push_back(i);
+    s.active.push_back(1);
+    s.conditions.push_back(50);
+  }
+  s.lost.assign(64, 0);
+  MissionView v("big");
+  v.on_state(s);
+  const std::string text = v.render();
+  // Row y holds one UAV at column y: the character after "y " + 2 * x spaces.
+  std::string seen;
+  std::istringstream rows(text);
+  std::string row;
+  std::getline(rows, row);  // the heading
+  for (int y = 63; y >= 0; --y) {
+    ASSERT_TRUE(std::getline(rows, row)) << y;
+    const char c = row.at(5 + 2 * static_cast<std::size_t>(y) + 1);
+    EXPECT_EQ(std::string("#.:x").find(c), std::string::npos) << "UAV " << y << " drawn as " << c;
+    seen += c;
+  }
+  std::sort(seen.begin(), seen.end());
+  EXPECT_EQ(std::unique(seen.begin(), seen.end()), seen.end()) << "two UAVs share a character";
+  EXPECT_TRUE(has(text, "  uav 9  at (9,9)  condition 0.50  active\n")) << text;
+  EXPECT_TRUE(has(text, "  uav 10 (A)  at (10,10)  condition 0.50  active\n")) << text;
+  EXPECT_TRUE(has(text, "  uav 63 (@)  at (63,63)  condition 0.50  active\n")) << text;
+  EXPECT_TRUE(has(text, "0-9 A-Z a-z + = @ UAV (list below)")) << text;
 }
 
 }  // namespace
