@@ -38,10 +38,14 @@ void validate_trainer(const pb::TrainerConfig& t) {
     throw std::invalid_argument("trainer.time_budget_s: " + number(t.time_budget_s()) +
                                 "; expected a number of seconds >= 0 (0: no limit)");
   }
-  if (t.iterations() == 0 && t.time_budget_s() <= 0) {
+  if (t.timesteps_total() < 0) {
+    throw std::invalid_argument("trainer.timesteps_total: " + std::to_string(t.timesteps_total()) +
+                                "; expected a number of agent-steps >= 0 (0: no limit)");
+  }
+  if (t.iterations() == 0 && t.time_budget_s() <= 0 && t.timesteps_total() == 0) {
     throw std::invalid_argument(
-        "trainer.iterations is 0 (no limit) and no time budget: the run would never stop; "
-        "set --iterations N or --time-budget SEC");
+        "trainer.iterations is 0 (no limit) and no time or agent-step budget: the run would never "
+        "stop; set --iterations N, --time-budget SEC or --timesteps N");
   }
   require_range("trainer.max_policy_lag", t.max_policy_lag(), 0, 1000);
   require_range("trainer.learner_threads", t.learner_threads(), 1, 2);

@@ -15,6 +15,8 @@
 #                         into one DIR add seeds to one summary
 #     --time-budget SEC   training wall time per seed (default: the config's)
 #     --iterations N      stop each training after N iterations instead
+#     --timesteps N       stop each training after N agent-steps instead (what
+#                         a shared machine's wall time does not change)
 #     --eval-seed S       seed of the evaluation missions (default 1000)
 #     --episodes M        evaluation missions (default 100)
 #     --targets NAME      quickstart | unmasked | dynamic | none (default:
@@ -35,7 +37,7 @@ here="$(cd "$(dirname "$0")" && pwd)"
 root="$(dirname "$here")"
 swarmrl="${SWARMRL:-$root/build/release/bin/swarmrl}"
 
-usage() { sed -n '2,26p' "$0" | sed 's/^# \{0,1\}//' >&2; exit 2; }
+usage() { sed -n '2,28p' "$0" | sed 's/^# \{0,1\}//' >&2; exit 2; }
 die() { echo "seeds.sh: $*" >&2; exit 2; }
 
 [ $# -ge 1 ] || usage
@@ -47,7 +49,7 @@ shift 2
 [ -f "$config" ] || die "config '$config' is not a file"
 [[ "$count" =~ ^[0-9]+$ ]] && [ "$count" -ge 1 ] || die "N='$count': expected a whole number >= 1"
 
-mode=dds actors=2 first_seed=0 out="" budget="" iterations="" eval_seed=1000 episodes=100
+mode=dds actors=2 first_seed=0 out="" budget="" iterations="" timesteps="" eval_seed=1000 episodes=100
 targets="" summary_only=0
 train_flags=()
 number() { [[ "$2" =~ ^[0-9]+$ ]] || die "$1 '$2': expected a whole number"; }
@@ -59,6 +61,7 @@ while [ $# -gt 0 ]; do
     --out) [ $# -ge 2 ] || die "--out needs a value"; out="$2"; shift ;;
     --time-budget) [ $# -ge 2 ] || die "--time-budget needs a value"; number --time-budget "$2"; budget="$2"; shift ;;
     --iterations) [ $# -ge 2 ] || die "--iterations needs a value"; number --iterations "$2"; iterations="$2"; shift ;;
+    --timesteps) [ $# -ge 2 ] || die "--timesteps needs a value"; number --timesteps "$2"; timesteps="$2"; shift ;;
     --eval-seed) [ $# -ge 2 ] || die "--eval-seed needs a value"; number --eval-seed "$2"; eval_seed="$2"; shift ;;
     --episodes) [ $# -ge 2 ] || die "--episodes needs a value"; number --episodes "$2"; episodes="$2"; shift ;;
     --targets) [ $# -ge 2 ] || die "--targets needs a value"; targets="$2"; shift ;;
@@ -114,6 +117,7 @@ if [ "$summary_only" -eq 0 ]; then
       [ "$mode" = dds ] && flags+=(--actors "$actors" --set transport.loopback_only=true)
       [ -n "$budget" ] && flags+=(--time-budget "$budget")
       [ -n "$iterations" ] && flags+=(--iterations "$iterations")
+      [ -n "$timesteps" ] && flags+=(--timesteps "$timesteps")
       if [ -f "$run/checkpoints/latest.ckpt" ]; then
         log "seed $s: resuming its training ($mode)"
         flags+=(--resume)

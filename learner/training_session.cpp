@@ -85,6 +85,7 @@ bool TrainingSession::done() const {
   const auto& t = config_.trainer();
   if (t.iterations() > 0 && iteration_ >= t.iterations()) return true;
   if (t.time_budget_s() > 0 && elapsed_s() >= t.time_budget_s()) return true;
+  if (t.timesteps_total() > 0 && timesteps_total_ >= t.timesteps_total()) return true;
   return false;
 }
 
@@ -216,6 +217,14 @@ MetricsRow TrainingSession::train_iteration(const std::vector<TrajectoryFragment
     if (t.time_budget_s() > 0) {
       const double budget_left = std::max(0.0, t.time_budget_s() - elapsed);
       left = left < 0 ? budget_left : std::min(left, budget_left);
+    }
+    if (t.timesteps_total() > 0 && timesteps_total_ > 0) {
+      // At the run's mean rate so far.
+      const double per_step = elapsed / static_cast<double>(timesteps_total_);
+      const double steps_left =
+          static_cast<double>(std::max<std::int64_t>(0, t.timesteps_total() - timesteps_total_));
+      const double timesteps_left = per_step * steps_left;
+      left = left < 0 ? timesteps_left : std::min(left, timesteps_left);
     }
     info.time_left_s = left;
     progress_->update(info);

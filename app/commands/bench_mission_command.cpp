@@ -110,6 +110,7 @@ void bench_swarm(const MissionBenchOptions& o, int num_uavs, const std::atomic<b
               settings.transport.loopback_only ? ", loopback only" : "");
 
   process::Supervisor uavs(process::self_executable());
+  const auto launched = std::chrono::steady_clock::now();
   launch_uavs({.config = per_size,
                .mission = mission,
                .checkpoint = checkpoint,
@@ -137,6 +138,13 @@ void bench_swarm(const MissionBenchOptions& o, int num_uavs, const std::atomic<b
   std::printf("%s_%d_inference_p99_ms: %.4f\n", prefix, num_uavs, percentile(inference, 0.99));
   std::printf("%s_%d_step_latency_p99_ms: %.3f\n", prefix, num_uavs, percentile(ms, 0.99));
   std::printf("%s_%d_step_latency_p50_ms: %.3f\n", prefix, num_uavs, percentile(ms, 0.5));
+  // From the launch of the first UAV process until every UAV had joined
+  // (discovery, matching, first health): how long a swarm of this size
+  // takes to stand up.
+  if (report.joined_at) {
+    std::printf("%s_%d_join_s: %.3f\n", prefix, num_uavs,
+                std::chrono::duration<double>(*report.joined_at - launched).count());
+  }
   std::fflush(stdout);
 }
 
@@ -150,7 +158,7 @@ Command add_bench_mission_command(CLI::App& bench) {
   CLI::App& app = *command.app;
   add_config_options(app, o->config, /*required=*/false);
   app.add_option("--uavs", o->uavs, "Swarm sizes to measure, one mission each (env.num_uavs)")
-      ->check(CLI::Range(1, 4))
+      ->check(CLI::Range(1, env::kMaxUavs))
       ->capture_default_str();
   add_ranged_option(app, "--episodes", o->episodes, "Episodes per swarm size", 1, 10000);
   app.add_option("--checkpoint", o->checkpoint,

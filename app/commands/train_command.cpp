@@ -40,6 +40,7 @@ struct TrainOptions {
   std::string runs_dir = "runs";
   int iterations = -1;
   double time_budget_s = -1;
+  std::int64_t timesteps = -1;
   long long seed = -1;
   bool resume = false;
   int actors = -1;                  // distributed: actor processes (actor.num_actors)
@@ -63,6 +64,7 @@ pb::Config resolved_config(const TrainOptions& o) {
   return resolve_config(o.config, [&o](pb::Config& config) {
     if (o.iterations >= 0) config.mutable_trainer()->set_iterations(o.iterations);
     if (o.time_budget_s >= 0) config.mutable_trainer()->set_time_budget_s(o.time_budget_s);
+    if (o.timesteps >= 0) config.mutable_trainer()->set_timesteps_total(o.timesteps);
     if (o.seed >= 0) config.mutable_trainer()->set_seed(static_cast<std::uint64_t>(o.seed));
     if (o.actors > 0) config.mutable_actor()->set_num_actors(o.actors);
   });
@@ -217,6 +219,9 @@ Command add_train_command(CLI::App& parent) {
   app.add_option("--run", options->run_name, "Run name: writes RUNS_DIR/NAME/ (default: CONFIG-STEM-TIMESTAMP)");
   app.add_option("--runs-dir", options->runs_dir, "Directory of run directories")->capture_default_str();
   app.add_option("--iterations", options->iterations, "Stop after N iterations (trainer.iterations; 0: no limit)")
+      ->check(CLI::NonNegativeNumber);
+  app.add_option("--timesteps", options->timesteps,
+                 "Stop after N agent-steps trained on (trainer.timesteps_total; 0: no limit)")
       ->check(CLI::NonNegativeNumber);
   app.add_option("--time-budget", options->time_budget_s,
                  "Stop after SEC seconds of training wall time (trainer.time_budget_s; 0: no limit)")

@@ -65,6 +65,7 @@ class Mission {
       finish();
       return report_;
     }
+    report_.joined_at = std::chrono::steady_clock::now();
     for (int k = 0; k < settings_.episodes && !stop_.load(); ++k) fly_episode(k);
     if (stop_.load()) report_.exit_code = 130;
     finish();

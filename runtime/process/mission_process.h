@@ -10,8 +10,10 @@
 #pragma once
 
 #include <atomic>
+#include <chrono>
 #include <cstdint>
 #include <functional>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -47,6 +49,9 @@ struct MissionReport {
   // state to the last command of it, for every step that every active UAV
   // answered in time (no deadline missed, no UAV lost).
   std::vector<double> step_latency_s;
+  // When every UAV had joined (health seen, state and command readers
+  // matched): the start of step 1; unset when they never did.
+  std::optional<std::chrono::steady_clock::time_point> joined_at;
 };
 
 MissionReport run_mission(const pb::Config& config, const MissionSettings& settings,

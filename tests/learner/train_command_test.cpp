@@ -231,6 +231,20 @@ TEST_F(TrainCommand, ReportDrawsTheFigures) {
   EXPECT_GT(iterations_with_cross, 0) << "no iteration counted a CROSS share";
 }
 
+// --timesteps N stops after the first iteration that brings the agent-steps
+// trained on to N or more, whatever the iteration limit and the wall time.
+TEST_F(TrainCommand, TimestepsBudgetStopsAtTheFirstIterationReachingIt) {
+  const Result r = run(train("--run steps --iterations 50 --timesteps 500"));
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const auto csv = swarmrl::testing::read_progress((root_ / "steps/progress.csv").string());
+  ASSERT_GE(csv.rows.size(), 2u);
+  ASSERT_LT(csv.rows.size(), 50u);
+  const std::size_t last = csv.rows.size() - 1;
+  EXPECT_GE(csv.at(last, "timesteps_total"), 500);
+  EXPECT_LT(csv.at(last - 1, "timesteps_total"), 500);
+  EXPECT_NE(slurp(root_ / "steps/config.pbtxt").find("timesteps_total: 500"), std::string::npos);
+}
+
 // A run recorded before progress.csv had crash_rate (and the CROSS shares
 // after it) still gets its report: the curve has a gap there, not an error.
 TEST_F(TrainCommand, ReportDrawsARunWithoutTheCrashRateColumn) {
