@@ -61,5 +61,7 @@ add_subdirectory(learner)
 add_subdirectory(actor)
 add_subdirectory(runtime)
 add_subdirectory(app)
+# After the libraries it links: it makes them position-independent.
+add_subdirectory(python)
 add_subdirectory(bench)
 add_subdirectory(tests)

@@ -18,8 +18,9 @@ packages=(
   # tests and benchmarks; iproute2 for the multi-host tests in network namespaces;
   # time (GNU time) for the CPU use in bench/sync_vs_async.sh
   libgtest-dev libgmock-dev libbenchmark-dev iproute2 time
-  # python3: the summaries of bench/seeds.sh
-  python3
+  # python3: the summaries of bench/seeds.sh; the swarmrl Python module
+  # (python/, tests/python) builds with its headers, NumPy and pybind11
+  python3 python3-dev python3-numpy pybind11-dev
 )
 
 # Only with --deploy: containers without a Docker engine (deploy/podman-setup.sh).
