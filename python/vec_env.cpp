@@ -78,12 +78,14 @@ class VecEnv {
     return py::make_tuple(obs, info);
   }
 
-  py::tuple step(const py::array& actions_in, const py::object& out) {
+  py::tuple step(const py::object& actions_in, const py::object& out) {
     const std::int32_t* actions = checked_actions(actions_in);
     {
       py::gil_scoped_release release;
       buffers_->batch.step(actions);
       update_mask();
+      const std::uint8_t* acted = buffers_->batch.acted();
+      for (int a = 0; a < num_agents(); ++a) agent_steps_ += acted[a];
     }
     fresh_ = false;
     py::dict info = step_info();
@@ -94,6 +96,7 @@ class VecEnv {
   }
 
   const Views& views() const { return views_; }
+  std::int64_t agent_steps() const { return agent_steps_; }
   std::uint64_t episode_seed(int env, std::uint64_t episode) const {
     check_env(env);
     return env::episode_seed(seed_, 0, static_cast<std::uint64_t>(env), episode);
@@ -148,7 +151,37 @@ class VecEnv {
   // The actions as int32, validated before the batch is touched, so a bad
   // entry never leaves some envs stepped and others not. Entries of agents
   // that are inactive are ignored, as EnvBatch ignores them.
-  const std::int32_t* checked_actions(const py::array& actions_in) {
+  const std::int32_t* checked_actions(const py::object& actions_in) {
+    const std::int32_t* actions = int32_vector(actions_in.ptr());
+    if (!actions) actions = converted_actions(actions_in);
+    const std::uint8_t* active = buffers_->batch.active();
+    for (int a = 0; a < num_agents(); ++a) {
+      if (active[a] && (actions[a] < 0 || actions[a] >= env::kNumActions)) {
+        throw std::invalid_argument(
+            "actions[" + std::to_string(a) + "] = " + std::to_string(actions[a]) + " (env " +
+            std::to_string(a / num_uavs()) + ", uav " + std::to_string(a % num_uavs()) +
+            "): expected 0 to 3 (N, E, S, W) for an active agent");
+      }
+    }
+    return actions;
+  }
+
+  // The data of a C-contiguous native int32 NumPy vector of num_agents()
+  // entries, else nullptr. Read off NumPy's structs: this runs every step and
+  // makes no Python object.
+  const std::int32_t* int32_vector(PyObject* obj) const {
+    if (!py::detail::npy_api::get().PyArray_Check_(obj)) return nullptr;
+    const auto* a = py::detail::array_proxy(obj);
+    const auto* d = py::detail::array_descriptor_proxy(a->descr);
+    const bool fits = d->type_num == py::detail::npy_api::NPY_INT32_ && d->byteorder != '>' &&
+                      a->nd == 1 && a->dimensions[0] == num_agents() &&
+                      (a->flags & py::detail::npy_api::NPY_ARRAY_C_CONTIGUOUS_);
+    return fits ? reinterpret_cast<const std::int32_t*>(a->data) : nullptr;
+  }
+
+  // Any other integer array (or sequence) of the right shape, converted.
+  const std::int32_t* converted_actions(const py::object& obj) {
+    const py::array actions_in = py::module_::import("numpy").attr("asarray")(obj);
     const py::dtype dtype = actions_in.dtype();
     if (dtype.kind() != 'i' && dtype.kind() != 'u') {
       throw std::invalid_argument("actions: dtype " + dtype.attr("name").cast<std::string>() +
@@ -165,46 +198,31 @@ class VecEnv {
                                   ",), one per agent (num_envs * num_uavs, agent = env * " +
                                   std::to_string(num_uavs()) + " + uav)");
     }
-    const std::int32_t* actions = nullptr;
-    if (dtype.is(py::dtype::of<std::int32_t>()) && (actions_in.flags() & py::array::c_style)) {
-      actions = static_cast<const std::int32_t*>(actions_in.data());
-    } else {
-      converted_ = py::array_t<std::int32_t, py::array::c_style | py::array::forcecast>(actions_in);
-      actions = converted_.data();
-    }
-    const std::uint8_t* active = buffers_->batch.active();
-    for (int a = 0; a < num_agents(); ++a) {
-      if (active[a] && (actions[a] < 0 || actions[a] >= env::kNumActions)) {
-        throw std::invalid_argument(
-            "actions[" + std::to_string(a) + "] = " + std::to_string(actions[a]) + " (env " +
-            std::to_string(a / num_uavs()) + ", uav " + std::to_string(a % num_uavs()) +
-            "): expected 0 to 3 (N, E, S, W) for an active agent");
-      }
-    }
-    return actions;
+    converted_ = py::array_t<std::int32_t, py::array::c_style | py::array::forcecast>(actions_in);
+    return converted_.data();
   }
 
   py::dict step_info() const {
     py::dict info;
-    info["action_mask"] = views_.mask;
-    info["acted"] = views_.acted;
-    info["active"] = views_.active;
-    info["final_obs"] = views_.final_obs;
+    info[keys_.action_mask] = views_.mask;
+    info[keys_.acted] = views_.acted;
+    info[keys_.active] = views_.active;
+    info[keys_.final_obs] = views_.final_obs;
     const auto& finished = buffers_->batch.finished();
     if (finished.empty()) return info;
     py::list episodes;
     for (const env::EpisodeSummary& s : finished) {
       py::dict e;
-      e["env"] = s.env;
-      e["seed"] = s.seed;
-      e["return"] = s.episode_return;
-      e["length"] = s.length;
-      e["coverage"] = s.coverage;
-      e["reason"] = env::end_reason_name(s.reason);
-      e["crashed_uavs"] = s.crashed_uavs;
-      episodes.append(e);
+      e[keys_.env] = s.env;
+      e[keys_.seed] = s.seed;
+      e[keys_.episode_return] = s.episode_return;
+      e[keys_.length] = s.length;
+      e[keys_.coverage] = s.coverage;
+      e[keys_.reason] = keys_.reasons[static_cast<int>(s.reason)];
+      e[keys_.crashed_uavs] = s.crashed_uavs;
+      episodes.append(std::move(e));
     }
-    info["episodes"] = episodes;
+    info[keys_.episodes] = episodes;
     return info;
   }
 
@@ -261,6 +279,22 @@ class VecEnv {
   std::shared_ptr<Buffers> buffers_;
   Views views_;
   py::array_t<std::int32_t> converted_;  // actions of another dtype, as int32
+  std::int64_t agent_steps_ = 0;         // agents that acted, over every step so far
+  // The info dicts' keys and the end reasons' names, made once rather than
+  // every step: with short episodes (random actions) the summaries are most
+  // of a step's Python work.
+  struct Keys {
+    py::str action_mask{"action_mask"}, acted{"acted"}, active{"active"}, final_obs{"final_obs"},
+        episodes{"episodes"}, env{"env"}, seed{"seed"}, episode_return{"return"}, length{"length"},
+        coverage{"coverage"}, reason{"reason"}, crashed_uavs{"crashed_uavs"};
+    std::vector<py::str> reasons;  // by EndReason
+    Keys() {
+      for (auto r : {env::EndReason::None, env::EndReason::Complete, env::EndReason::Inefficient,
+                     env::EndReason::AllCrashed, env::EndReason::MaxSteps}) {
+        reasons.emplace_back(env::end_reason_name(r));
+      }
+    }
+  } keys_;
 };
 
 }  // namespace
@@ -297,6 +331,8 @@ auto-reset; episode e of env k is seeded episode_seed(k, e).)doc")
       .def_property_readonly("obs_size", &VecEnv::obs_size)
       .def_property_readonly("num_actions", [](const VecEnv&) { return env::kNumActions; })
       .def_property_readonly("seed", &VecEnv::seed)
+      .def_property_readonly("agent_steps", &VecEnv::agent_steps,
+                             "Agents that acted (transitions), over every step so far.")
       .def_property_readonly("observations", [](const VecEnv& e) { return e.views().obs; })
       .def_property_readonly("action_mask", [](const VecEnv& e) { return e.views().mask; })
       .def_property_readonly("active", [](const VecEnv& e) { return e.views().active; })
