@@ -134,9 +134,12 @@ class VecEnv {
     if (mask_.mode() == learner::MaskMode::kNone) return;  // all ones since construction
     const env::EnvBatch& b = buffers_->batch;
     const float* obs = b.observations();
+    const std::uint8_t* active = b.active();
     std::uint8_t* out = buffers_->mask.data();
     for (int a = 0; a < b.num_agents(); ++a) {
-      const unsigned bits = mask_.allowed(obs + static_cast<std::size_t>(a) * b.obs_size());
+      // An inactive agent's row is stale and its action ignored: every move.
+      const unsigned bits =
+          active[a] ? mask_.allowed(obs + static_cast<std::size_t>(a) * b.obs_size()) : 0xFu;
       for (int j = 0; j < env::kNumActions; ++j) out[a * env::kNumActions + j] = (bits >> j) & 1u;
     }
   }

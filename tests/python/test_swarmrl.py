@@ -193,6 +193,8 @@ class Exactness(Fixture):
                         self.assertEqual(term[i], line["crashed"][i] or line["terminated"])
                         self.assertEqual(trunc[i], line["truncated"] and not line["crashed"][i])
                     self.assertEqual(bool(info["acted"][i]), line["actions"][i] >= 0)
+                # Rows of inactive agents (stale observations) allow every move.
+                self.assertTrue(info["action_mask"][~env.active].all())
                 mine = [s for s in info.get("episodes", []) if s["env"] == 0]
                 if line is steps[-1]:
                     self.assertEqual(len(mine), 1)
