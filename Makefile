@@ -4,7 +4,7 @@ PRESET ?= release
 BUILD := build/$(PRESET)
 SWARMRL := $(BUILD)/bin/swarmrl
 
-.PHONY: all bootstrap deploy-tools configure build build-cli train train-unmasked train-dynamic test test-asan clean
+.PHONY: all bootstrap deploy-tools configure build build-cli train train-unmasked train-dynamic bench-peer test test-asan clean
 
 all: build
 
@@ -55,6 +55,13 @@ train-unmasked: build-cli
 train-dynamic: RUN = dynamic
 train-dynamic: build-cli
 	$(call train_and_report,configs/dynamic_train.pbtxt,$(RUN),--time-budget 1200)
+
+# swarmrl's trainer beside a PyTorch PPO on swarmrl.VecEnv (bench/peer_ppo.py),
+# SECONDS of wall time each on the same cores, both evaluated on the same 100
+# missions; installs python3-torch if missing (bench/peer_bench.sh).
+SECONDS ?= 600
+bench-peer: configure
+	bash bench/peer_bench.sh $(SECONDS) $(BUILD)
 
 # The system tests (tests/system: network namespaces, containers) need podman
 # and a local debian:bookworm base image: deploy/podman-setup.sh.
