@@ -9,6 +9,13 @@ if(NOT SWARMRL_PYTHON)
   return()
 endif()
 
+# An ASan/UBSan module would need the sanitizer runtime preloaded into the
+# interpreter; the asan preset tests the C++ code alone.
+if(CMAKE_CXX_FLAGS MATCHES "-fsanitize")
+  message(STATUS "swarmrl: Python module off under the sanitizers")
+  return()
+endif()
+
 # Debian's interpreter is the one python3-numpy and pybind11-dev belong to; a
 # pyenv or venv python first on PATH has neither. -DPython3_EXECUTABLE=...
 # picks another.
@@ -29,8 +36,7 @@ message(STATUS "swarmrl: Python module on (${Python3_EXECUTABLE}, Python ${Pytho
 # The module is a shared object, so every static library it links must be
 # position-independent. -fno-semantic-interposition keeps GCC inlining
 # their functions as it does in the executables' PIE code.
-set(_swarmrl_py_libs swarmrl_proto swarmrl_config swarmrl_env swarmrl_learner swarmrl_actor
-  swarmrl_security)
+set(_swarmrl_py_libs swarmrl_proto swarmrl_config swarmrl_env swarmrl_learner swarmrl_security)
 set_target_properties(${_swarmrl_py_libs} PROPERTIES POSITION_INDEPENDENT_CODE ON)
 foreach(_lib IN LISTS _swarmrl_py_libs)
   target_compile_options(${_lib} PRIVATE $<$<CXX_COMPILER_ID:GNU>:-fno-semantic-interposition>)
@@ -52,8 +58,8 @@ pybind11_add_module(swarmrl_python MODULE
 set_target_properties(swarmrl_python PROPERTIES
   OUTPUT_NAME swarmrl
   LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/python)
-target_link_libraries(swarmrl_python PRIVATE swarmrl_include swarmrl_actor swarmrl_learner
-  swarmrl_env swarmrl_config swarmrl_security CLI11::CLI11 swarmrl_warnings)
+target_link_libraries(swarmrl_python PRIVATE swarmrl_include swarmrl_learner swarmrl_env
+  swarmrl_config swarmrl_security CLI11::CLI11 swarmrl_warnings)
 
 set(SWARMRL_PYTHON_MODULE_DIR ${CMAKE_BINARY_DIR}/python CACHE INTERNAL "")
 set(SWARMRL_PYTHON_EXECUTABLE ${Python3_EXECUTABLE} CACHE INTERNAL "")

@@ -122,6 +122,37 @@ class VecEnvShapes(Fixture):
         self.assertNotEqual(data_pointer(old), data_pointer(env.observations))
         self.assertEqual(float(old.sum()), float(np.array(old).sum()))
 
+    def test_no_array_data_is_allocated_per_step(self):
+        """NumPy traces its array data in tracemalloc domain 389047: steps with
+        out= buffers allocate none of it, steps that copy obs do."""
+        import tracemalloc
+        env = swarmrl.VecEnv(QUICKSTART, num_envs=16, seed=6)
+        n = env.num_agents
+        out = (np.empty((n, env.obs_size), np.float32), np.empty(n, np.float32),
+               np.empty(n, bool), np.empty(n, bool), np.empty((n, 4), bool))
+        env.reset(out=out[0])
+        actions = np.zeros((64, n), np.int32)
+        actions[:] = np.random.default_rng(1).integers(0, 4, actions.shape)
+
+        def numpy_bytes_allocated(copy):
+            tracemalloc.start()
+            try:
+                before = tracemalloc.take_snapshot()
+                kept = []
+                for a in actions:
+                    obs = env.step(a, out=out)[0]
+                    if copy:
+                        kept.append(np.array(obs))
+                after = tracemalloc.take_snapshot()
+            finally:
+                tracemalloc.stop()
+            domain = [tracemalloc.DomainFilter(True, 389047)]
+            diff = after.filter_traces(domain).compare_to(before.filter_traces(domain), "filename")
+            return sum(d.size_diff for d in diff)
+
+        self.assertEqual(numpy_bytes_allocated(copy=False), 0)
+        self.assertGreaterEqual(numpy_bytes_allocated(copy=True), 64 * out[0].nbytes)
+
     def test_bad_out_buffer(self):
         env = swarmrl.VecEnv(QUICKSTART, num_envs=1)
         env.reset()
