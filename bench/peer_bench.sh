@@ -41,6 +41,11 @@ export PYTHONPATH=$BUILD/python${PYTHONPATH:+:$PYTHONPATH}
 # training is skipped (trainer.eval_episodes=0): both are evaluated below.
 "$SWARMRL" train --config "$CONFIG" --local --time-budget "$SECONDS_BUDGET" \
   --runs-dir "$OUT" --run swarmrl --set trainer.eval_episodes=0 > "$OUT/swarmrl_train.log" 2>&1
+# libgomp's threads spin at their barriers; on 2 cores shared with anything
+# else that cost a [64, 64] minibatch update 3x its time (75 ms against 23
+# ms, measured 2026-12-22 under load), so the peer's threads wait passively
+# unless OMP_WAIT_POLICY says otherwise.
+OMP_WAIT_POLICY=${OMP_WAIT_POLICY:-PASSIVE} \
 "$PYTHON" bench/peer_ppo.py --config "$CONFIG" --seconds "$SECONDS_BUDGET" --threads 2 \
   --checkpoint "$OUT/peer.ckpt" --stats "$OUT/peer_stats.json" > "$OUT/peer_train.log" 2>&1
 
