@@ -10,6 +10,13 @@ pb::Config resolve(const std::optional<std::string>& config,
                    const std::vector<std::string>& overrides) {
   cli::ConfigOptions options;
   options.config_path = config.value_or("");
+  if (config) {
+    // The check `--config` makes on the command line (add_config_options),
+    // with its message, before the file is read.
+    std::string path = *config;
+    const std::string error = CLI::ExistingFile(path);
+    if (!error.empty()) throw std::invalid_argument("config: " + error);
+  }
   options.overrides = overrides;
   return cli::resolve_config(options);
 }

@@ -252,10 +252,20 @@ class BadInput(unittest.TestCase):
         return result.stderr
 
     def test_bad_config_path(self):
-        for face in (lambda: swarmrl.VecEnv("no/such.pbtxt"),
-                     lambda: swarmrl.ParallelEnv("no/such.pbtxt")):
-            with self.assertRaisesRegex(ValueError, "no/such.pbtxt"):
-                face()
+        cli = swarmrl_cli("rollout", "--config", "no/such.pbtxt", check=False).stderr
+        for face in (swarmrl.VecEnv, swarmrl.ParallelEnv, swarmrl.resolve_config):
+            with self.assertRaises(ValueError) as caught:
+                face("no/such.pbtxt")
+            self.assertEqual(str(caught.exception), "config: File does not exist: no/such.pbtxt")
+            self.assertIn("--" + str(caught.exception), cli)
+        with tempfile.TemporaryDirectory() as tmp:
+            bad = os.path.join(tmp, "bad.pbtxt")
+            with open(bad, "w") as f:
+                f.write("env { num_uavs: two }\n")
+            with self.assertRaises(ValueError) as caught:
+                swarmrl.VecEnv(bad)
+            self.assertIn("bad.pbtxt", str(caught.exception))
+            self.assertIn(str(caught.exception), self.cli_error("--config", bad))
 
     def test_bad_overrides_get_the_command_lines_messages(self):
         for override, named in (("env.num_uavz=3", "num_uavz"), ("env.num_uavs=99", "env.num_uavs"),
