@@ -3,6 +3,7 @@
 add_library(swarmrl_env STATIC
   baseline_policy.cpp
   coverage_env.cpp
+  observation.cpp
   env_batch.cpp
   episode_log.cpp
   eval_metrics.cpp

@@ -13,7 +13,8 @@ namespace swarmrl::env {
 
 // Names as the episode log and the reports spell them, in enum order.
 const char* end_reason_name(EndReason reason) {
-  static constexpr const char* kNames[] = {"NONE", "COMPLETE", "INEFFICIENT", "ALL_CRASHED", "MAX_STEPS"};
+  static constexpr const char* kNames[] = {"NONE", "COMPLETE", "INEFFICIENT", "ALL_CRASHED",
+                                           "MAX_STEPS"};
   return kNames[static_cast<int>(reason)];
 }
 
@@ -42,7 +43,49 @@ CoverageEnv::CoverageEnv(const Scenario& scenario)
       unvisited_slot_(cells_),
       all_x_(cells_),
       all_y_(cells_),
-      all_cells_(cells_) {
+      all_cells_(cells_),
+      x_(scenario.num_uavs),
+      y_(scenario.num_uavs),
+      start_(scenario.num_uavs),
+      active_(scenario.num_uavs),
+      condition_h_(scenario.num_uavs),
+      start_condition_h_(scenario.num_uavs),
+      step_start_condition_h_(scenario.num_uavs),
+      condition_f_(scenario.num_uavs),
+      history_(scenario.num_uavs),
+      threshold_h_(scenario.num_uavs),
+      failure_(scenario.num_uavs, FailureCause::None),
+      external_pending_(scenario.num_uavs),
+      acted_(scenario.num_uavs),
+      failed_(scenario.num_uavs),
+      crash_rule_(scenario.num_uavs, CrashRule::None),
+      move_energy_cost_(scenario.num_uavs),
+      move_load_class_(scenario.num_uavs, LoadClass::Tail),
+      last_action_(scenario.num_uavs, -1),
+      reward_(scenario.num_uavs),
+      uav_return_(scenario.num_uavs),
+      tx_(scenario.num_uavs),
+      ty_(scenario.num_uavs),
+      candidate_(scenario.num_uavs),
+      cell_owner_(cells_, -1),
+      layout_(ObsLayout::of(scenario)),
+      occupants_(cells_),
+      field_map_(cells_),
+      placed_cell_(scenario.num_uavs, -1),
+      neighbour_keys_(scenario.num_uavs) {
+  for (auto& h : history_) h.fill(-1);
+  if (scenario.observation == ObservationKind::Local) {
+    const int g = scenario.coarse_blocks;
+    block_of_.resize(cells_);
+    block_free_.resize(static_cast<std::size_t>(g) * g);
+    block_unvisited_.resize(block_free_.size());
+    coverage_map_.resize(block_free_.size());
+    for (int c = 0; c < cells_; ++c) {
+      const int bx = (c % scenario.width) * g / scenario.width;
+      const int by = (c / scenario.width) * g / scenario.height;
+      block_of_[c] = by * g + bx;
+    }
+  }
   for (int c = 0; c < cells_; ++c) {
     all_x_[c] = c % scenario_.width;
     all_y_[c] = c / scenario_.width;
@@ -52,8 +95,7 @@ CoverageEnv::CoverageEnv(const Scenario& scenario)
   map_value_.resize(mv + 1);
   for (int c = 0; c <= mv; ++c) map_value_[c] = static_cast<float>(static_cast<double>(c) / mv);
   const int w = scenario_.width, h = scenario_.height;
-  const ObsLayout layout = ObsLayout::of(scenario_);
-  const double dx = layout.x_divisor(), dy = layout.y_divisor();
+  const double dx = layout_.x_divisor(), dy = layout_.y_divisor();
   pos_x_.resize(w);
   pos_y_.resize(h);
   for (int x = 0; x < w; ++x) pos_x_[x] = static_cast<float>(x / dx);
@@ -62,7 +104,6 @@ CoverageEnv::CoverageEnv(const Scenario& scenario)
   off_y_.resize(2 * h - 1);
   for (int d = -(w - 1); d <= w - 1; ++d) off_x_[d + w - 1] = static_cast<float>(d / dx);
   for (int d = -(h - 1); d <= h - 1; ++d) off_y_[d + h - 1] = static_cast<float>(d / dy);
-  std::fill(last_action_.begin(), last_action_.end(), -1);
 }
 
 void CoverageEnv::reset(std::uint64_t seed, float* obs) {
@@ -109,7 +150,7 @@ std::array<double, 2> CoverageEnv::draw_wind() {
 // which step, the new wind, redrawn until it differs from the first).
 void CoverageEnv::draw_dynamics() {
   const Scenario& s = scenario_;
-  threshold_h_.fill(0);
+  std::fill(threshold_h_.begin(), threshold_h_.end(), 0);
   if (s.wearout_on()) {
     for (int i = 0; i < s.num_uavs; ++i) {
       const int hi = std::min(s.wearout_max, condition_h_[i]);
@@ -221,23 +262,24 @@ void CoverageEnv::begin_episode(float* obs) {
       remove_unvisited(c);
     }
   }
+  count_blocks();
   // 6. UAVs active, histories empty.
-  for (int i = 0; i < kMaxUavs; ++i) {
-    const bool exists = i < s.num_uavs;
-    active_[i] = exists;
+  for (int i = 0; i < s.num_uavs; ++i) {
+    active_[i] = 1;
     acted_[i] = failed_[i] = external_pending_[i] = 0;
     crash_rule_[i] = CrashRule::None;
     failure_[i] = FailureCause::None;
     last_action_[i] = -1;
     reward_[i] = uav_return_[i] = 0;
     history_[i].fill(-1);
-    if (!exists) continue;
     start_condition_h_[i] = step_start_condition_h_[i] = condition_h_[i];
     condition_f_[i] = static_cast<float>(condition(i));
     x_[i] = start_[i] % s.width;
     y_[i] = start_[i] / s.width;
     visit(start_[i]);
   }
+  rebuild_field_map();
+  refresh_swarm();
   episode_return_ = 0;
   steps_ = 0;
   reason_ = EndReason::None;
@@ -333,6 +375,9 @@ void CoverageEnv::restore_field(const FieldState& f) {
     }
   }
   set_wind(f.wind);
+  count_blocks();
+  rebuild_field_map();
+  refresh_swarm();
   steps_ = f.steps;
   reason_ = EndReason::None;
 }
@@ -340,7 +385,16 @@ void CoverageEnv::restore_field(const FieldState& f) {
 void CoverageEnv::visit(int cell) {
   const int count = ++count_[cell];
   base_map_[cell] = map_value_[std::min(count, scenario_.max_visits)];
-  if (count == 1) remove_unvisited(cell);
+  field_map_[cell] = occupants_[cell] ? 1.0f : base_map_[cell];
+  if (count == 1) {
+    remove_unvisited(cell);
+    if (!block_of_.empty()) {  // LOCAL's coverage map, one block per visit
+      const int b = block_of_[cell];
+      --block_unvisited_[b];
+      coverage_map_[b] =
+          static_cast<float>(static_cast<double>(block_unvisited_[b]) / block_free_[b]);
+    }
+  }
 }
 
 void CoverageEnv::remove_unvisited(int cell) {
@@ -371,7 +425,8 @@ StepResult CoverageEnv::step(const std::int32_t* actions, float* obs, float* rew
   apply_external_failures();
 
   // 1. Targets.
-  std::array<int, 4> tx{}, ty{};
+  std::vector<int>& tx = tx_;
+  std::vector<int>& ty = ty_;
   for (int i = 0; i < n; ++i) {
     acted_[i] = active_[i];
     crash_rule_[i] = CrashRule::None;
@@ -388,7 +443,7 @@ StepResult CoverageEnv::step(const std::int32_t* actions, float* obs, float* rew
   }
 
   // 2. Crashes.
-  resolve_crashes(tx, ty);
+  resolve_crashes();
 
   // 3. Survivors move and mark their target visited.
   bool over_visited = false;
@@ -431,6 +486,8 @@ StepResult CoverageEnv::step(const std::int32_t* actions, float* obs, float* rew
   // Dynamics "Wind shift": step T flew the old wind; the observation after it
   // and every later step see the new one.
   if (wind_shift_ && steps_ == wind_shift_->step) set_wind(wind_shift_->wind);
+  place_uavs();
+  refresh_swarm();
 
   if (rewards) {
     for (int i = 0; i < n; ++i) rewards[i] = static_cast<float>(reward_[i]);
@@ -521,36 +578,49 @@ int CoverageEnv::apply_failures() {
 // before the move. (a) outside the grid, (b) into an obstacle; then among the
 // UAVs not crashed by (a) or (b): (c) a shared target, (d) a swap. Crashes do
 // not cascade: (c) and (d) look only at the targets of the (a)/(b) survivors.
-void CoverageEnv::resolve_crashes(const std::array<int, 4>& tx, const std::array<int, 4>& ty) {
+void CoverageEnv::resolve_crashes() {
   const Scenario& s = scenario_;
   const int n = s.num_uavs;
-  std::array<bool, 4> candidate{};  // active and not crashed by (a) or (b)
   for (int i = 0; i < n; ++i) {
+    candidate_[i] = 0;  // active and not crashed by (a) or (b)
     if (!acted_[i]) continue;
-    const bool outside = tx[i] < 0 || tx[i] >= s.width || ty[i] < 0 || ty[i] >= s.height;
+    const bool outside = tx_[i] < 0 || tx_[i] >= s.width || ty_[i] < 0 || ty_[i] >= s.height;
     if (outside) {
       crash_rule_[i] = CrashRule::OutsideGrid;
-    } else if (obstacle_[ty[i] * s.width + tx[i]]) {
+    } else if (obstacle_[ty_[i] * s.width + tx_[i]]) {
       crash_rule_[i] = CrashRule::Obstacle;
     } else {
-      candidate[i] = true;
+      candidate_[i] = 1;
     }
   }
   // (c) before (d), so that a UAV fitting both is named by (c); the set of
-  // crashed UAVs does not depend on the order.
+  // crashed UAVs does not depend on the order. Each uses cell_owner_ once,
+  // O(num_uavs), and leaves it all -1 again.
   for (int i = 0; i < n; ++i) {
-    for (int j = i + 1; j < n; ++j) {
-      if (candidate[i] && candidate[j] && tx[i] == tx[j] && ty[i] == ty[j])
-        crash_rule_[i] = crash_rule_[j] = CrashRule::SameTarget;
+    if (!candidate_[i]) continue;
+    std::int32_t& owner = cell_owner_[ty_[i] * s.width + tx_[i]];
+    if (owner < 0) {
+      owner = i;  // the first UAV with this target
+    } else {
+      crash_rule_[i] = crash_rule_[owner] = CrashRule::SameTarget;
     }
   }
   for (int i = 0; i < n; ++i) {
-    for (int j = i + 1; j < n; ++j) {
-      const bool swap = tx[i] == x_[j] && ty[i] == y_[j] && tx[j] == x_[i] && ty[j] == y_[i];
-      if (!candidate[i] || !candidate[j] || !swap) continue;
-      if (crash_rule_[i] == CrashRule::None) crash_rule_[i] = CrashRule::Swap;
-      if (crash_rule_[j] == CrashRule::None) crash_rule_[j] = CrashRule::Swap;
-    }
+    if (candidate_[i]) cell_owner_[ty_[i] * s.width + tx_[i]] = -1;
+  }
+  // (d): the candidate standing on i's target, if it targets i's cell.
+  for (int j = 0; j < n; ++j) {
+    if (candidate_[j]) cell_owner_[y_[j] * s.width + x_[j]] = j;
+  }
+  for (int i = 0; i < n; ++i) {
+    if (!candidate_[i]) continue;
+    const int j = cell_owner_[ty_[i] * s.width + tx_[i]];
+    if (j < 0 || j == i || tx_[j] != x_[i] || ty_[j] != y_[i]) continue;
+    if (crash_rule_[i] == CrashRule::None) crash_rule_[i] = CrashRule::Swap;
+    if (crash_rule_[j] == CrashRule::None) crash_rule_[j] = CrashRule::Swap;
+  }
+  for (int j = 0; j < n; ++j) {
+    if (candidate_[j]) cell_owner_[y_[j] * s.width + x_[j]] = -1;
   }
 }
 
@@ -594,107 +664,6 @@ void CoverageEnv::assign_rewards(int unvisited, int num_flying, EndReason reason
     uav_return_[i] += r;
     episode_return_ += r;
   }
-}
-
-// Observation section 4: by Manhattan distance, ties to the lowest cell index.
-// Early in an episode most cells are unvisited: search rings of growing
-// distance around (x, y). Once a ring search would examine more cells than are
-// left unvisited, a branch-free minimum over the compact unvisited list
-// (vectorises) is cheaper.
-int CoverageEnv::closest_unvisited(int x, int y) const {
-  const int m = unvisited_size_;
-  if (m == 0) return -1;
-  const int w = scenario_.width, h = scenario_.height;
-  const std::int32_t* slot = unvisited_slot_.data();
-  int examined = 0;
-  for (int d = 1; examined + 4 * d <= m; ++d) {
-    int best = INT32_MAX;
-    // Cells at distance d: (x + dx, y +- (d - |dx|)).
-    for (int dx = -d; dx <= d; ++dx) {
-      const int cx = x + dx;
-      if (cx < 0 || cx >= w) continue;
-      const int dy = d - std::abs(dx);
-      const int low = y - dy, high = y + dy;
-      if (low >= 0) {
-        const int c = low * w + cx;
-        if (slot[c] >= 0) best = std::min(best, c);
-      }
-      if (dy != 0 && high < h) {
-        const int c = high * w + cx;
-        if (slot[c] >= 0) best = std::min(best, c);
-      }
-    }
-    if (best != INT32_MAX) return best;
-    examined += 4 * d;
-  }
-  const std::int32_t* ux = unvisited_x_.data();
-  const std::int32_t* uy = unvisited_y_.data();
-  const std::int32_t* uc = unvisited_cell_.data();
-  const std::int32_t cells = cells_;
-  std::int32_t best = INT32_MAX;
-  for (int k = 0; k < m; ++k) {
-    const std::int32_t key = (std::abs(ux[k] - x) + std::abs(uy[k] - y)) * cells + uc[k];
-    best = std::min(best, key);
-  }
-  return best % cells;
-}
-
-// Map value (observation section 1) of cell (x, y) as UAV `self` sees it.
-float CoverageEnv::map_value(int x, int y, int self) const {
-  const Scenario& s = scenario_;
-  if (x < 0 || x >= s.width || y < 0 || y >= s.height) return 1.0f;
-  for (int j = 0; j < s.num_uavs; ++j) {
-    if (j != self && active_[j] && x_[j] == x && y_[j] == y) return 1.0f;
-  }
-  return base_map_[y * s.width + x];
-}
-
-void CoverageEnv::write_observations(float* obs) const {
-  for (int i = 0; i < scenario_.num_uavs; ++i) write_observation(i, obs + i * obs_size_);
-}
-
-void CoverageEnv::write_observation(int i, float* o) const {
-  const Scenario& s = scenario_;
-  const int n = s.num_uavs, w = s.width, h = s.height;
-  const int xi = x_[i], yi = y_[i];
-  // 1. Map; cells holding another active UAV are 1.
-  std::memcpy(o, base_map_.data(), sizeof(float) * cells_);
-  for (int j = 0; j < n; ++j) {
-    if (j != i && active_[j]) o[y_[j] * w + x_[j]] = 1.0f;
-  }
-  o += cells_;
-  // 2. Own position.
-  *o++ = pos_x_[xi];
-  *o++ = pos_y_[yi];
-  // 3. Offsets to the other UAVs (0, 0 if inactive).
-  for (int j = 0; j < n; ++j) {
-    if (j == i) continue;
-    *o++ = active_[j] ? off_x_[x_[j] - xi + w - 1] : 0.0f;
-    *o++ = active_[j] ? off_y_[y_[j] - yi + h - 1] : 0.0f;
-  }
-  // 4. Offset to the closest unvisited free cell (0, 0 if none).
-  const int target = closest_unvisited(xi, yi);
-  *o++ = target < 0 ? 0.0f : off_x_[target % w - xi + w - 1];
-  *o++ = target < 0 ? 0.0f : off_y_[target / w - yi + h - 1];
-  // 5. Surroundings N, E, S, W.
-  for (int a = 0; a < kNumActions; ++a) *o++ = map_value(xi + kActionDx[a], yi + kActionDy[a], i);
-  // 6. Movement history, most recent first, one-hot N, E, S, W.
-  std::memset(o, 0, sizeof(float) * 4 * kHistoryLength);
-  for (int k = 0; k < kHistoryLength; ++k) {
-    if (history_[i][k] >= 0) o[4 * k + history_[i][k]] = 1.0f;
-  }
-  o += 4 * kHistoryLength;
-  // 7-9. Own condition, the others' conditions, the others' active flags.
-  *o++ = condition_f_[i];
-  for (int j = 0; j < n; ++j) {
-    if (j != i) *o++ = condition_f_[j];
-  }
-  for (int j = 0; j < n; ++j) {
-    if (j != i) *o++ = active_[j] ? 1.0f : 0.0f;
-  }
-  // 10. Wind.
-  *o++ = wind_f_[0];
-  *o++ = wind_f_[1];
 }
 
 double CoverageEnv::coverage() const {

@@ -15,6 +15,7 @@
 
 #include "env/field_state.h"
 #include "env/layout.h"
+#include "env/obs_layout.h"
 #include "env/rng.h"
 #include "env/scenario.h"
 
@@ -190,11 +191,21 @@ class CoverageEnv {
   int apply_failures();
   void visit(int cell);
   void remove_unvisited(int cell);
-  void resolve_crashes(const std::array<int, 4>& tx, const std::array<int, 4>& ty);
+  void resolve_crashes();  // from tx_, ty_
   EndReason decide_end(int unvisited, int num_active, bool over_visited) const;
   void assign_rewards(int unvisited, int num_flying, EndReason reason);
   int closest_unvisited(int x, int y) const;
-  float map_value(int x, int y, int self) const;
+  // Observation support (env/observation.cpp): the field map with the
+  // active UAVs (occupants_, field_map_) after the UAVs moved or left, the
+  // LOCAL coverage map's blocks, the swarm summary.
+  void place_uavs();
+  void rebuild_field_map();
+  void count_blocks();
+  void refresh_swarm();
+  float own_cell_value(int i) const;
+  float* write_part(ObsPart part, int i, float* o) const;
+  float* write_local_view(int i, float* o) const;
+  float* write_neighbours(int i, float* o) const;
 
   Scenario scenario_;
   bool observe_inactive_ = true;
@@ -213,34 +224,55 @@ class CoverageEnv {
   int unvisited_size_ = 0;
   std::vector<std::int32_t> all_x_, all_y_, all_cells_;  // every cell, for resets
 
-  // UAVs.
-  std::array<int, 4> x_{}, y_{}, start_{};
-  std::array<std::uint8_t, 4> active_{};
-  std::array<int, 4> condition_h_{}, start_condition_h_{}, step_start_condition_h_{};
-  std::array<float, 4> condition_f_{};
-  std::array<std::array<std::int8_t, kHistoryLength>, 4> history_{};
+  // UAVs: num_uavs entries each, sized in the constructor (step() allocates nothing).
+  std::vector<int> x_, y_, start_;
+  std::vector<std::uint8_t> active_;
+  std::vector<int> condition_h_, start_condition_h_, step_start_condition_h_;
+  std::vector<float> condition_f_;
+  std::vector<std::array<std::int8_t, kHistoryLength>> history_;
   std::array<double, 2> wind_{};
   std::array<float, 2> wind_f_{};
-  std::array<double, 4> energy_cost_{};
-  std::array<LoadClass, 4> load_class_{};
+  std::array<double, kNumActions> energy_cost_{};
+  std::array<LoadClass, kNumActions> load_class_{};
 
   // Dynamics of the mission: thresholds, schedules, failures so far.
-  std::array<int, 4> threshold_h_{};
+  std::vector<int> threshold_h_;
   std::optional<SuddenFailure> sudden_failure_;
   std::optional<WindShift> wind_shift_;
-  std::array<FailureCause, 4> failure_{};
-  std::array<std::uint8_t, 4> external_pending_{};
+  std::vector<FailureCause> failure_;
+  std::vector<std::uint8_t> external_pending_;
 
   // Last step and episode.
-  std::array<std::uint8_t, 4> acted_{}, failed_{};
-  std::array<CrashRule, 4> crash_rule_{};
-  std::array<double, 4> move_energy_cost_{};
-  std::array<LoadClass, 4> move_load_class_{};
-  std::array<int, 4> last_action_{};
-  std::array<double, 4> reward_{}, uav_return_{};
+  std::vector<std::uint8_t> acted_, failed_;
+  std::vector<CrashRule> crash_rule_;
+  std::vector<double> move_energy_cost_;
+  std::vector<LoadClass> move_load_class_;
+  std::vector<int> last_action_;
+  std::vector<double> reward_, uav_return_;
+  // Step scratch: targets, crash candidates, and per cell the UAV that
+  // targets it or stands on it (-1 between uses).
+  std::vector<int> tx_, ty_;
+  std::vector<std::uint8_t> candidate_;
+  std::vector<std::int32_t> cell_owner_;
   double episode_return_ = 0;
   int steps_ = 0;
   EndReason reason_ = EndReason::None;
+
+  // Observation: the layout of its parts; per cell the active UAVs on it and
+  // the map value with them (1.0 where one stands); the cells they were
+  // counted on.
+  ObsLayout layout_;
+  std::vector<std::uint8_t> occupants_;
+  std::vector<float> field_map_;
+  std::vector<int> placed_cell_;
+  // LOCAL: each cell's block, per block its free and unvisited cells and the
+  // coverage map's value (kept up to date by visit()); the swarm summary; a
+  // scratch buffer for the nearest-neighbour sort.
+  std::vector<std::int32_t> block_of_, block_free_, block_unvisited_;
+  std::vector<float> coverage_map_;
+  int active_count_ = 0;
+  int active_condition_sum_h_ = 0;
+  mutable std::vector<std::int32_t> neighbour_keys_;
 
   // Normalisation tables: map value per visit count, own position, offsets.
   std::vector<float> map_value_;

@@ -24,6 +24,10 @@ void write_scenario(JsonWriter& j, const Scenario& s) {
   j.field("sudden_failure_last_step", s.sudden_failure_last_step);
   j.field("wind_shift_prob", s.wind_shift_prob)
       .field("wind_shift_last_step", s.wind_shift_last_step);
+  j.field("observation", observation_kind_name(s.observation));
+  j.field("view_radius", s.view_radius)
+      .field("coarse_blocks", s.coarse_blocks)
+      .field("neighbours", s.neighbours);
   j.end_object();
 }
 

@@ -11,7 +11,10 @@ LayoutSampler::LayoutSampler(int width, int height, int num_uavs, int num_obstac
       num_obstacles_(num_obstacles),
       obstacle_(static_cast<std::size_t>(width) * height),
       queue_(obstacle_.size()),
-      seen_(obstacle_.size()) {
+      seen_(obstacle_.size()),
+      taken_(obstacle_.size()),
+      start_(static_cast<std::size_t>(std::max(num_uavs, 0))),
+      side_(start_.size()) {
   candidates_.reserve(static_cast<std::size_t>(std::max(width, height)));
   placed_.reserve(static_cast<std::size_t>(std::max(num_obstacles, 0)));
 }
@@ -80,35 +83,51 @@ bool LayoutSampler::free_space_connected() {
   return tail == free_cells;
 }
 
-// Rule 2: a random order of the sides N, E, S, W (UAV i gets the i-th); each
-// start cell uniform among its side's free cells not taken by an earlier UAV
-// (the same distribution as redrawing an obstacle or taken cell).
+// Rule 2: a random order of the sides N, E, S, W (UAV k gets side
+// order[k mod 4], so up to 4 UAVs draw exactly as when each had a side of its
+// own); each start cell uniform among its side's free cells not taken by an
+// earlier UAV (the same distribution as redrawing an obstacle or taken cell).
 bool LayoutSampler::draw_starts(Rng& rng) {
-  std::array<int, 4> sides = {kSideN, kSideE, kSideS, kSideW};
-  for (int i = 3; i > 0; --i) {
+  std::array<int, kSides> sides = {kSideN, kSideE, kSideS, kSideW};
+  for (int i = kSides - 1; i > 0; --i) {
     const auto j = static_cast<int>(rng.uniform_int(static_cast<std::uint64_t>(i) + 1));
     std::swap(sides[i], sides[j]);
   }
-  for (int u = 0; u < num_uavs_; ++u) {
-    side_[u] = sides[u];
+  bool drawn = true;
+  int u = 0;
+  for (; u < num_uavs_; ++u) {
+    const int side = sides[u % kSides];
+    side_[u] = side;
     candidates_.clear();
-    const int length = (sides[u] == kSideN || sides[u] == kSideS) ? width_ : height_;
+    const int length = (side == kSideN || side == kSideS) ? width_ : height_;
     for (int k = 0; k < length; ++k) {
       int c = 0;
-      switch (sides[u]) {
-        case kSideN: c = (height_ - 1) * width_ + k; break;
-        case kSideE: c = k * width_ + (width_ - 1); break;
-        case kSideS: c = k; break;
-        default: c = k * width_; break;
+      switch (side) {
+        case kSideN:
+          c = (height_ - 1) * width_ + k;
+          break;
+        case kSideE:
+          c = k * width_ + (width_ - 1);
+          break;
+        case kSideS:
+          c = k;
+          break;
+        default:
+          c = k * width_;
+          break;
       }
-      if (obstacle_[c]) continue;
-      if (std::find(start_.begin(), start_.begin() + u, c) != start_.begin() + u) continue;
+      if (obstacle_[c] || taken_[c]) continue;
       candidates_.push_back(c);
     }
-    if (candidates_.empty()) return false;
+    if (candidates_.empty()) {
+      drawn = false;
+      break;
+    }
     start_[u] = candidates_[rng.uniform_int(candidates_.size())];
+    taken_[start_[u]] = 1;
   }
-  return true;
+  for (int v = 0; v < u; ++v) taken_[start_[v]] = 0;  // clean for the next attempt
+  return drawn;
 }
 
 }  // namespace swarmrl::env

@@ -1,5 +1,5 @@
 // Reset rules 1 and 2 of docs/environment.md: obstacles whose free cells form one
-// 4-connected region, and start cells on distinct, randomly ordered sides.
+// 4-connected region, and start cells on randomly ordered sides taken in turn.
 // Used by CoverageEnv::reset and by Scenario validation (a layout must exist).
 #pragma once
 
@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "env/rng.h"
+#include "env/scenario.h"
 
 namespace swarmrl::env {
 
@@ -32,8 +33,8 @@ class LayoutSampler {
   bool draw(Rng& rng, int max_attempts);
 
   const std::vector<std::uint8_t>& obstacle() const { return obstacle_; }
-  const std::array<int, 4>& start() const { return start_; }  // cell index per UAV
-  const std::array<int, 4>& side() const { return side_; }    // Side per UAV
+  const std::vector<int>& start() const { return start_; }  // cell index per UAV
+  const std::vector<int>& side() const { return side_; }    // Side per UAV
 
  private:
   bool draw_obstacles(Rng& rng);
@@ -47,9 +48,10 @@ class LayoutSampler {
   std::vector<int> queue_;
   std::vector<std::uint8_t> seen_;
   std::vector<int> candidates_;
-  std::vector<int> placed_;  // obstacle cells in drawing order
-  std::array<int, 4> start_{};
-  std::array<int, 4> side_{};
+  std::vector<int> placed_;          // obstacle cells in drawing order
+  std::vector<std::uint8_t> taken_;  // start cells of the UAVs drawn so far
+  std::vector<int> start_;
+  std::vector<int> side_;
 };
 
 }  // namespace swarmrl::env

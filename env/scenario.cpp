@@ -5,6 +5,7 @@
 #include <sstream>
 
 #include "env/layout.h"
+#include "env/obs_layout.h"
 
 namespace swarmrl::env {
 namespace {
@@ -57,6 +58,12 @@ const char* wind_mode_name(WindMode mode) {
   return mode == WindMode::Cardinal ? "CARDINAL" : "CONTINUOUS";
 }
 
+const char* observation_kind_name(ObservationKind kind) {
+  return kind == ObservationKind::Paper ? "PAPER" : "LOCAL";
+}
+
+int Scenario::obs_size() const { return ObsLayout::of(*this).size(); }
+
 Scenario Scenario::from_config(const pb::EnvConfig& config) {
   Scenario s;
   require_int("width", config.width(), 1, kMaxSide);
@@ -70,6 +77,16 @@ Scenario Scenario::from_config(const pb::EnvConfig& config) {
     throw ScenarioError(field_value("num_uavs", s.num_uavs) + ": a " + std::to_string(s.width) +
                         "x" + std::to_string(s.height) + " grid has only " + std::to_string(cells) +
                         " cells; expected at most one UAV per cell");
+  }
+  // Reset rule 2: UAV k starts on side order[k mod 4], so each side holds up
+  // to ceil(num_uavs / 4) UAVs and must be at least that long.
+  const int share = (s.num_uavs + kSides - 1) / kSides;
+  if (s.width < share || s.height < share) {
+    throw ScenarioError(
+        field_value("width", s.width) + ", " + field_value("height", s.height) + " with " +
+        field_value("num_uavs", s.num_uavs) +
+        ": each side of the grid holds up to ceil(num_uavs/4) = " + std::to_string(share) +
+        " start cells; expected width and height of at least " + std::to_string(share));
   }
   require_int("num_obstacles", config.num_obstacles(), 0, cells - s.num_uavs);
   s.num_obstacles = config.num_obstacles();
@@ -159,16 +176,41 @@ Scenario Scenario::from_config(const pb::EnvConfig& config) {
   s.wind_shift_last_step =
       config.wind_shift_last_step() == 0 ? default_last_step : config.wind_shift_last_step();
 
+  switch (config.observation()) {
+    case pb::PAPER:
+      s.observation = ObservationKind::Paper;
+      break;
+    case pb::LOCAL:
+      s.observation = ObservationKind::Local;
+      break;
+    default:
+      throw ScenarioError(field_value("observation", static_cast<int>(config.observation())) +
+                          ": expected PAPER or LOCAL");
+  }
+  require_int("view_radius", config.view_radius(), 1, kMaxViewRadius);
+  require_int("coarse_blocks", config.coarse_blocks(), 1, kMaxCoarseBlocks);
+  require_int("neighbours", config.neighbours(), 0, kMaxNeighbours);
+  s.view_radius = config.view_radius();
+  s.coarse_blocks = config.coarse_blocks();
+  s.neighbours = config.neighbours();
+
   // A layout must exist: try a bounded number of draws with a fixed seed.
   LayoutSampler sampler(s.width, s.height, s.num_uavs, s.num_obstacles);
   Rng rng(0x5eed);
   if (!sampler.draw(rng, layout_probe_attempts(cells))) {
+    if (s.num_obstacles == 0) {
+      // The sides share their corner cells: too many UAVs for distinct starts.
+      throw ScenarioError(field_value("num_uavs", s.num_uavs) + ": the sides of a " +
+                          std::to_string(s.width) + "x" + std::to_string(s.height) +
+                          " grid (sharing their corners) have no distinct start cell for every "
+                          "UAV; expected fewer UAVs or a larger grid");
+    }
     throw ScenarioError(field_value("num_obstacles", s.num_obstacles) + ": on a " +
                         std::to_string(s.width) + "x" + std::to_string(s.height) + " grid with " +
                         std::to_string(s.num_uavs) +
                         " UAVs no layout was found whose free cells form one connected region "
-                        "with a free start cell on a distinct side for every UAV; expected fewer "
-                        "obstacles");
+                        "with a distinct free start cell on its side for every UAV; expected "
+                        "fewer obstacles");
   }
   return s;
 }

@@ -11,10 +11,21 @@ namespace swarmrl::env {
 
 // Actions: 0 = N (0,+1), 1 = E (+1,0), 2 = S (0,-1), 3 = W (-1,0).
 constexpr int kNumActions = 4;
-constexpr int kMaxUavs = 4;
+// The largest swarm (docs/environment.md "Parameters"): every check of
+// num_uavs cites this constant.
+constexpr int kMaxUavs = 64;
 constexpr int kHistoryLength = 5;
+// Start sides (N, E, S, W): UAV k starts on side order[k mod kSides].
+constexpr int kSides = 4;
+
+// Ranges of the LOCAL observation's sizes (docs/environment.md "Local observation").
+constexpr int kMaxViewRadius = 15;
+constexpr int kMaxCoarseBlocks = 16;
+constexpr int kMaxNeighbours = kMaxUavs - 1;
 
 enum class WindMode { Cardinal, Continuous };
+// docs/environment.md "Observation of UAV i" (Paper) and "Local observation" (Local).
+enum class ObservationKind { Paper, Local };
 
 // A config value outside its valid range; the message names the field
 // (env.<name>=<value>) and what was expected.
@@ -54,6 +65,12 @@ struct Scenario {
   double wind_shift_prob = 0;
   int wind_shift_last_step = 50;  // resolved: never 0 here
 
+  // What each UAV observes; the last three size LOCAL's parts only.
+  ObservationKind observation = ObservationKind::Paper;
+  int view_radius = 5;
+  int coarse_blocks = 8;
+  int neighbours = 3;
+
   // Parts of the dynamics that are on (each draws at reset only if on).
   bool wear_on() const { return wear_head > 0 || wear_cross > 0 || wear_tail > 0; }
   bool wearout_on() const { return wearout_max > 0; }
@@ -72,9 +89,11 @@ struct Scenario {
   static Scenario paper();
 
   int num_cells() const { return width * height; }
-  int obs_size() const { return width * height + 31 + 4 * (num_uavs - 1); }
+  // Floats per UAV observation: the sum of its parts (ObsLayout, env/obs_layout.h).
+  int obs_size() const;
 };
 
-const char* wind_mode_name(WindMode mode);  // "CARDINAL" | "CONTINUOUS"
+const char* wind_mode_name(WindMode mode);                // "CARDINAL" | "CONTINUOUS"
+const char* observation_kind_name(ObservationKind kind);  // "PAPER" | "LOCAL"
 
 }  // namespace swarmrl::env

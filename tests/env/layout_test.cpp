@@ -3,6 +3,8 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <array>
 #include <cmath>
 #include <set>
 #include <vector>
@@ -15,10 +17,14 @@ namespace {
 
 bool on_side(int side, int x, int y, const Scenario& s) {
   switch (side) {
-    case kSideN: return y == s.height - 1;
-    case kSideE: return x == s.width - 1;
-    case kSideS: return y == 0;
-    default: return x == 0;
+    case kSideN:
+      return y == s.height - 1;
+    case kSideE:
+      return x == s.width - 1;
+    case kSideS:
+      return y == 0;
+    default:
+      return x == 0;
   }
 }
 
@@ -27,7 +33,8 @@ int connected_free_cells(const CoverageEnv& env) {
   int first_free = 0;
   while (first_free < s.num_cells() && env.obstacle(first_free)) ++first_free;
   if (first_free == s.num_cells()) return 0;
-  return testing::reachable_cells(s.width, s.height, first_free, [&](int c) { return !env.obstacle(c); });
+  return testing::reachable_cells(s.width, s.height, first_free,
+                                  [&](int c) { return !env.obstacle(c); });
 }
 
 void check_invariants(const Scenario& s, int seeds) {
@@ -65,7 +72,18 @@ void check_invariants(const Scenario& s, int seeds) {
       ASSERT_LE(c, s.condition_max + 0.005);
       ASSERT_NEAR(c * 100.0, std::round(c * 100.0), 1e-9) << "not 2 decimals: " << c;
     }
-    ASSERT_EQ(static_cast<int>(sides.size()), s.num_uavs) << "sides not distinct, seed " << seed;
+    // Reset rule 2: UAV k on side order[k mod 4]: up to 4 UAVs on distinct
+    // sides, more take turns, so a side holds at most ceil(num_uavs/4).
+    ASSERT_EQ(static_cast<int>(sides.size()), std::min(s.num_uavs, kSides))
+        << "sides not distinct, seed " << seed;
+    std::array<int, kSides> per_side{};
+    for (int i = 0; i < s.num_uavs; ++i) {
+      ASSERT_EQ(sampler.side()[i], sampler.side()[i % kSides]) << "UAV " << i << " seed " << seed;
+      ++per_side[sampler.side()[i]];
+    }
+    for (int side = 0; side < kSides; ++side) {
+      ASSERT_LE(per_side[side], (s.num_uavs + kSides - 1) / kSides) << "seed " << seed;
+    }
     ASSERT_EQ(static_cast<int>(starts.size()), s.num_uavs) << "starts not distinct";
     int visited = 0;
     for (int c = 0; c < s.num_cells(); ++c) visited += env.visits(c);
@@ -96,6 +114,44 @@ TEST(ResetInvariants, FourUavsContinuousWindDenseObstacles) {
   c.set_condition_min(0.123);
   c.set_condition_max(0.877);
   check_invariants(Scenario::from_config(c), 3000);
+}
+
+TEST(ResetInvariants, NineUavsTakeTheSidesInTurn) {
+  pb::EnvConfig c;
+  c.set_num_uavs(9);  // sides hold 3, 2, 2, 2
+  c.set_num_obstacles(6);
+  check_invariants(Scenario::from_config(c), 2000);
+  LayoutSampler sampler(10, 10, 9, 6);
+  std::set<int> crowded;  // the side holding 3: order[0], so any side
+  for (int seed = 0; seed < 200; ++seed) {
+    Rng rng(static_cast<std::uint64_t>(seed));
+    ASSERT_TRUE(sampler.draw(rng, 100));
+    std::array<int, kSides> per_side{};
+    for (int i = 0; i < 9; ++i) ++per_side[sampler.side()[i]];
+    EXPECT_EQ(per_side[sampler.side()[0]], 3);
+    crowded.insert(sampler.side()[0]);
+  }
+  EXPECT_EQ(crowded.size(), 4u);
+}
+
+TEST(ResetInvariants, SixtyFourUavsOn64x64) {
+  pb::EnvConfig c;
+  c.set_width(64);
+  c.set_height(64);
+  c.set_num_uavs(64);
+  c.set_num_obstacles(300);
+  check_invariants(Scenario::from_config(c), 200);
+}
+
+// The tightest grid the rule accepts: 16 UAVs, 4 a side, on 4x9 sides
+// whose corners N and S may take from E and W.
+TEST(ResetInvariants, SidesExactlyLongEnough) {
+  pb::EnvConfig c;
+  c.set_width(4);
+  c.set_height(9);
+  c.set_num_uavs(16);
+  c.set_num_obstacles(0);
+  check_invariants(Scenario::from_config(c), 500);
 }
 
 TEST(ResetInvariants, SameSeedSameEpisodeStart) {

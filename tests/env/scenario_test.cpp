@@ -38,6 +38,11 @@ const Field kFields[] = {
     {"r_usage_bad_cross: 4", SCENARIO_MEMBER(r_usage_bad_cross), 5, 4},
     {"r_fail_base: -50", SCENARIO_MEMBER(r_fail_base), -100, -50},
     {"r_complete: 10", SCENARIO_MEMBER(r_complete), 0, 10},
+    {"observation: LOCAL", SCENARIO_MEMBER(observation), double(ObservationKind::Paper),
+     double(ObservationKind::Local)},
+    {"view_radius: 2", SCENARIO_MEMBER(view_radius), 5, 2},
+    {"coarse_blocks: 4", SCENARIO_MEMBER(coarse_blocks), 8, 4},
+    {"neighbours: 0", SCENARIO_MEMBER(neighbours), 3, 0},
 };
 #undef SCENARIO_MEMBER
 
@@ -57,7 +62,7 @@ TEST(Scenario, ReadsEveryField) {
     EXPECT_NE(f.set, f.paper) << f.setting << " would not show that it was read";
     EXPECT_DOUBLE_EQ(f.read(s), f.set) << f.setting;
   }
-  EXPECT_EQ(s.obs_size(), 35 + 31 + 12);
+  EXPECT_EQ(s.obs_size(), 5 * 5 + 4 * 4 + 4 * 0 + 30);  // LOCAL: r = 2, G = 4, k = 0
 }
 
 TEST(Scenario, DynamicsFieldsOffByDefaultAndRead) {
@@ -105,6 +110,64 @@ TEST(Scenario, SmallestGridsAreValid) {
   EXPECT_NO_THROW(Scenario::from_config(c));
 }
 
+TEST(Scenario, SwarmSizeUpToKMaxUavs) {
+  pb::EnvConfig c;
+  c.set_width(64);
+  c.set_height(64);
+  c.set_num_uavs(kMaxUavs);
+  EXPECT_EQ(Scenario::from_config(c).num_uavs, 64);
+  c.set_num_uavs(kMaxUavs + 1);
+  try {
+    Scenario::from_config(c);
+    FAIL() << "accepted 65 UAVs";
+  } catch (const ScenarioError& e) {
+    EXPECT_STREQ(e.what(), "env.num_uavs=65: expected an integer from 1 to 64");
+  }
+}
+
+// Reset rule 2: each side must hold ceil(num_uavs/4) start cells; exactly
+// that long is enough, one shorter is refused naming both fields.
+TEST(Scenario, SidesMustHoldTheirShareOfStarts) {
+  pb::EnvConfig c;
+  c.set_num_obstacles(0);
+  c.set_width(3);
+  c.set_height(30);
+  c.set_num_uavs(12);  // ceil(12/4) = 3
+  EXPECT_NO_THROW(Scenario::from_config(c));
+  c.set_num_uavs(13);  // ceil(13/4) = 4 > 3
+  try {
+    Scenario::from_config(c);
+    FAIL() << "accepted 13 UAVs on a 3-wide grid";
+  } catch (const ScenarioError& e) {
+    const std::string message = e.what();
+    EXPECT_NE(message.find("env.width=3"), std::string::npos) << message;
+    EXPECT_NE(message.find("env.height=30"), std::string::npos) << message;
+    EXPECT_NE(message.find("env.num_uavs=13"), std::string::npos) << message;
+    EXPECT_NE(message.find("expected width and height of at least 4"), std::string::npos)
+        << message;
+  }
+  c.set_width(4);
+  EXPECT_NO_THROW(Scenario::from_config(c));
+}
+
+// docs/environment.md "Local observation": (2r+1)^2 + G^2 + 4k + 30, 227 by
+// default; the same for every grid and swarm.
+TEST(Scenario, LocalObservationSize) {
+  pb::EnvConfig c;
+  c.set_observation(pb::LOCAL);
+  EXPECT_EQ(Scenario::from_config(c).obs_size(), 227);
+  c.set_width(64);
+  c.set_height(40);
+  c.set_num_uavs(33);
+  EXPECT_EQ(Scenario::from_config(c).obs_size(), 227);
+  c.set_view_radius(2);
+  c.set_coarse_blocks(3);
+  c.set_neighbours(0);
+  EXPECT_EQ(Scenario::from_config(c).obs_size(), 25 + 9 + 0 + 30);
+  c.set_neighbours(63);
+  EXPECT_EQ(Scenario::from_config(c).obs_size(), 25 + 9 + 4 * 63 + 30);
+}
+
 struct Invalid {
   const char* name;
   const char* settings;  // text format of pb::EnvConfig
@@ -134,7 +197,16 @@ INSTANTIATE_TEST_SUITE_P(
     EveryField, ScenarioRejects,
     ::testing::Values(
         Invalid{"num_uavs_0", "num_uavs: 0", "num_uavs"},
-        Invalid{"num_uavs_5", "num_uavs: 5", "num_uavs"}, Invalid{"width_0", "width: 0", "width"},
+        Invalid{"num_uavs_65", "num_uavs: 65", "num_uavs"}, Invalid{"width_0", "width: 0", "width"},
+        // Reset rule 2: 13 UAVs put up to 4 on a side; a 3-wide grid's N side is too short.
+        Invalid{"side_too_short_width", "width: 3 height: 20 num_uavs: 13", "width"},
+        Invalid{"side_too_short_height", "width: 20 height: 3 num_uavs: 13", "height"},
+        Invalid{"view_radius_0", "view_radius: 0", "view_radius"},
+        Invalid{"view_radius_16", "view_radius: 16", "view_radius"},
+        Invalid{"coarse_blocks_0", "coarse_blocks: 0", "coarse_blocks"},
+        Invalid{"coarse_blocks_17", "coarse_blocks: 17", "coarse_blocks"},
+        Invalid{"neighbours_negative", "neighbours: -1", "neighbours"},
+        Invalid{"neighbours_64", "neighbours: 64", "neighbours"},
         Invalid{"width_negative", "width: -3", "width"},
         Invalid{"width_huge", "width: 100000", "width"}, Invalid{"height_0", "height: 0", "height"},
         Invalid{"more_uavs_than_cells", "width: 1 height: 1 num_obstacles: 0", "num_uavs"},
@@ -164,7 +236,8 @@ INSTANTIATE_TEST_SUITE_P(
         Invalid{"sudden_failure_last_step_negative", "sudden_failure_last_step: -1",
                 "sudden_failure_last_step"},
         Invalid{"wind_shift_prob_above_1", "wind_shift_prob: 1.5", "wind_shift_prob"},
-        Invalid{"wind_shift_last_step_negative", "wind_shift_last_step: -2", "wind_shift_last_step"}),
+        Invalid{"wind_shift_last_step_negative", "wind_shift_last_step: -2",
+                "wind_shift_last_step"}),
     [](const ::testing::TestParamInfo<Invalid>& info) { return std::string(info.param.name); });
 
 // Every real-valued field refuses NaN.

@@ -4,6 +4,7 @@
 // before the dynamics existed, is regenerated and compared byte for byte once
 // the keys the dynamics added are removed; those keys must hold their "off"
 // values (no thresholds, schedules or failures; conditions never change).
+// Likewise the observation's keys, added later, must hold their defaults.
 #include <gtest/gtest.h>
 
 #include <fstream>
@@ -52,6 +53,15 @@ const char* const kNewScenarioKeys[] = {"wear_head",
                                         "wind_shift_prob",
                                         "wind_shift_last_step"};
 
+// The observation's keys (issue 27), also added after the logs were written:
+// their defaults, the paper's observation.
+struct DefaultKey {
+  const char* key;
+  Json value;
+};
+const DefaultKey kObservationKeys[] = {
+    {"observation", "PAPER"}, {"view_radius", 5}, {"coarse_blocks", 8}, {"neighbours", 3}};
+
 // Checks the dynamics' keys of one line of a static mission and removes them.
 void check_and_strip(std::string& line, std::vector<double>& conditions) {
   const Json j = Json::parse(line);
@@ -72,6 +82,10 @@ void check_and_strip(std::string& line, std::vector<double>& conditions) {
       const bool is_last_step = key.ends_with("_last_step");
       EXPECT_EQ(sc[key].get<double>(), is_last_step ? last_step : 0.0) << key;
       ASSERT_TRUE(strip_key(line, key)) << key;
+    }
+    for (const DefaultKey& k : kObservationKeys) {
+      EXPECT_EQ(sc[k.key], k.value) << k.key;
+      ASSERT_TRUE(strip_key(line, k.key)) << k.key;
     }
     conditions = j["conditions"].get<std::vector<double>>();
     ASSERT_EQ(j["thresholds"].size(), conditions.size());
