@@ -1,8 +1,10 @@
 // Invalid-action masking of the policy (model.action_mask): moves a UAV may
 // not choose, decided from its own observation alone, so the actors, the
 // learner's loss and evaluation all mask the same way without extra data on
-// the wire. A masked move gets a logit of kMaskedLogit: probability 0, and,
-// being a constant, no gradient.
+// the wire. Both observation kinds: PAPER's surroundings and offsets, or
+// LOCAL's view and nearest-neighbour slots (action_mask.cpp says where LOCAL
+// cannot see every UAV and how the mask then errs on the safe side). A masked move gets a logit of
+// kMaskedLogit: probability 0, and, being a constant, no gradient.
 #pragma once
 
 #include "env/obs_layout.h"
@@ -32,6 +34,11 @@ class ActionMask {
   void apply(const float* obs, int n, float* logits) const;
 
  private:
+  float neighbour_value(const float* obs, int a) const;
+  static unsigned next_to(int dx, int dy);
+  unsigned unsafe_paper(const float* obs) const;
+  unsigned unsafe_local(const float* obs) const;
+
   MaskMode mode_ = MaskMode::kNone;
   env::ObsLayout layout_;
 };

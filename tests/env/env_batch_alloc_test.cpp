@@ -48,6 +48,37 @@ TEST(EnvBatchAllocation, StepAndAutoResetAllocateNothing) {
   }
 }
 
+// LOCAL observations (the coverage map's blocks, the nearest-neighbour sort,
+// the swarm summary) and swarms up to 64 UAVs allocate nothing either.
+TEST(EnvBatchAllocation, LocalObservationAndLargeSwarmsAllocateNothing) {
+  struct Case {
+    int width, height, uavs;
+    pb::ObservationKind kind;
+  };
+  for (const Case& k : {Case{10, 10, 2, pb::LOCAL}, Case{7, 9, 16, pb::LOCAL},
+                        Case{32, 32, 64, pb::LOCAL}, Case{32, 32, 64, pb::PAPER}}) {
+    pb::EnvConfig c;
+    c.set_width(k.width);
+    c.set_height(k.height);
+    c.set_num_uavs(k.uavs);
+    c.set_observation(k.kind);
+    c.set_neighbours(5);
+    EnvBatch batch(Scenario::from_config(c), 4, 3);
+    std::vector<std::int32_t> actions(batch.num_agents());
+    Rng rng(1);
+    const long before = g_allocations.load();
+    long finished = 0;
+    for (int t = 0; t < 1500; ++t) {
+      for (auto& a : actions) a = static_cast<std::int32_t>(rng.uniform_int(4));
+      batch.step(actions.data());
+      finished += static_cast<long>(batch.finished().size());
+    }
+    EXPECT_EQ(g_allocations.load() - before, 0)
+        << k.uavs << " UAVs " << pb::ObservationKind_Name(k.kind);
+    EXPECT_GT(finished, 20);  // auto-resets ran
+  }
+}
+
 // With every dynamic (wear, wear-out, sudden failures, wind shifts) on, a step
 // still allocates nothing, failures and wind shifts included.
 TEST(EnvBatchAllocation, DynamicScenarioAllocatesNothing) {

@@ -172,57 +172,123 @@ TEST(ActionMask, ApplySetsMaskedLogitsOnly) {
 // A random policy over the SHIELD-allowed moves, on many missions of 2 to 4
 // UAVs with obstacles: no crash of any kind and no INEFFICIENT end unless a
 // fallback left an unsafe move (counted and checked to be rare).
-TEST(ActionMask, RandomShieldedPolicyNeverCrashes) {
+struct ShieldCase {
+  int width, height, uavs, obstacles;
+  env::ObservationKind kind;
+  int neighbours;
+};
+
+// A random policy over the SHIELD-allowed moves. A UAV whose allowed moves
+// were all safe (not outside, not into an obstacle or a full cell, not next
+// to another active UAV) cannot crash: no other UAV can enter its target. A
+// fallback (no safe move left, the weaker rule applied) excuses that UAV.
+struct ShieldCounts {
+  long decisions = 0, fallbacks = 0, crashes_without_fallback = 0, inefficient_without_fallback = 0;
+};
+
+ShieldCounts shielded_random_missions(const ShieldCase& k, int episodes) {
   std::mt19937 rng(7);
-  int fallbacks = 0, crashes_without_fallback = 0, inefficient_without_fallback = 0, steps = 0;
-  for (int uavs = 2; uavs <= 4; ++uavs) {
-    const env::Scenario s = scenario(10, 10, uavs, 3);
-    const ActionMask shield(MaskMode::kShield, env::ObsLayout::of(s));
-    env::CoverageEnv e(s);
-    std::vector<float> obs(static_cast<std::size_t>(uavs * s.obs_size()));
-    for (int episode = 0; episode < 100; ++episode) {
-      e.reset(1000 + static_cast<std::uint64_t>(episode), obs.data());
-      while (!e.done()) {
-        std::int32_t actions[env::kMaxUavs] = {};
-        bool fell_back = false;  // the shield let an unsafe move through: no safe one was left
-        for (int i = 0; i < uavs; ++i) {
-          if (!e.active(i)) continue;
-          const float* o = obs.data() + i * s.obs_size();
-          const unsigned ok = shield.allowed(o);
-          const auto [x, y] = e.position(i);
-          std::vector<int> choices;
-          for (int a = 0; a < env::kNumActions; ++a) {
-            if (!(ok >> a & 1u)) continue;
-            choices.push_back(a);
-            const int tx = x + env::kActionDx[a], ty = y + env::kActionDy[a];
-            if (tx < 0 || ty < 0 || tx >= s.width || ty >= s.height)
-              fell_back = true;
-            else if (e.obstacle(ty * s.width + tx) || e.visits(ty * s.width + tx) >= s.max_visits)
-              fell_back = true;
-            for (int j = 0; j < uavs; ++j) {
-              if (j == i || !e.active(j)) continue;
-              const auto [xj, yj] = e.position(j);
-              if (std::abs(tx - xj) + std::abs(ty - yj) <= 1) fell_back = true;
-            }
+  ShieldCounts n;
+  env::Scenario s = scenario(k.width, k.height, k.uavs, k.obstacles);
+  s.observation = k.kind;
+  s.neighbours = k.neighbours;
+  const ActionMask shield(MaskMode::kShield, env::ObsLayout::of(s));
+  env::CoverageEnv e(s);
+  std::vector<float> obs(static_cast<std::size_t>(k.uavs * s.obs_size()));
+  std::vector<std::int32_t> actions(k.uavs);
+  std::vector<bool> fell_back(k.uavs);
+  for (int episode = 0; episode < episodes; ++episode) {
+    e.reset(1000 + static_cast<std::uint64_t>(episode), obs.data());
+    while (!e.done()) {
+      bool any_fell_back = false;
+      for (int i = 0; i < k.uavs; ++i) {
+        fell_back[i] = false;
+        if (!e.active(i)) continue;
+        const unsigned ok = shield.allowed(obs.data() + i * s.obs_size());
+        const auto [x, y] = e.position(i);
+        std::vector<int> choices;
+        for (int a = 0; a < env::kNumActions; ++a) {
+          if (!(ok >> a & 1u)) continue;
+          choices.push_back(a);
+          const int tx = x + env::kActionDx[a], ty = y + env::kActionDy[a];
+          if (tx < 0 || ty < 0 || tx >= s.width || ty >= s.height)
+            fell_back[i] = true;
+          else if (e.obstacle(ty * s.width + tx) || e.visits(ty * s.width + tx) >= s.max_visits)
+            fell_back[i] = true;
+          for (int j = 0; j < k.uavs; ++j) {
+            if (j == i || !e.active(j)) continue;
+            const auto [xj, yj] = e.position(j);
+            if (std::abs(tx - xj) + std::abs(ty - yj) <= 1) fell_back[i] = true;
           }
-          actions[i] =
-              choices[std::uniform_int_distribution<std::size_t>(0, choices.size() - 1)(rng)];
         }
-        fallbacks += fell_back;
-        e.step(actions, obs.data(), nullptr);
-        ++steps;
-        bool crashed = false;
-        for (int i = 0; i < uavs; ++i) crashed |= e.crashed_last_step(i);
-        if (!fell_back) {
-          crashes_without_fallback += crashed;
-          inefficient_without_fallback += e.end_reason() == env::EndReason::Inefficient;
-        }
+        actions[i] =
+            choices[std::uniform_int_distribution<std::size_t>(0, choices.size() - 1)(rng)];
+        ++n.decisions;
+        n.fallbacks += fell_back[i];
+        any_fell_back = any_fell_back || fell_back[i];
       }
+      e.step(actions.data(), obs.data(), nullptr);
+      for (int i = 0; i < k.uavs; ++i) {
+        if (e.crashed_last_step(i) && !fell_back[i]) ++n.crashes_without_fallback;
+      }
+      if (!any_fell_back)
+        n.inefficient_without_fallback += e.end_reason() == env::EndReason::Inefficient;
     }
   }
-  EXPECT_EQ(crashes_without_fallback, 0);
-  EXPECT_EQ(inefficient_without_fallback, 0);
-  EXPECT_LT(fallbacks, steps / 100) << fallbacks << " fallbacks in " << steps << " steps";
+  EXPECT_EQ(n.crashes_without_fallback, 0);
+  EXPECT_EQ(n.inefficient_without_fallback, 0);
+  EXPECT_GT(n.decisions, 1000);
+  return n;
+}
+
+TEST(ActionMask, RandomShieldedPolicyNeverCrashes) {
+  for (const env::ObservationKind kind :
+       {env::ObservationKind::Paper, env::ObservationKind::Local}) {
+    SCOPED_TRACE(env::observation_kind_name(kind));
+    long decisions = 0, fallbacks = 0;
+    for (int uavs = 2; uavs <= 4; ++uavs) {
+      const ShieldCounts n = shielded_random_missions({10, 10, uavs, 3, kind, 3}, 100);
+      decisions += n.decisions;
+      fallbacks += n.fallbacks;
+    }
+    EXPECT_LT(fallbacks, decisions / 200) << fallbacks << " fallbacks in " << decisions;
+  }
+}
+
+// LOCAL with swarms: the slots (3 by default, or none) do not always hold
+// every UAV within distance 2; the view's 1.0 cells then count as UAVs.
+TEST(ActionMask, RandomShieldedPolicyNeverCrashesLocalSwarms) {
+  for (const int neighbours : {0, 1, 3}) {
+    SCOPED_TRACE(std::to_string(neighbours) + " neighbour slots");
+    const ShieldCounts n =
+        shielded_random_missions({20, 20, 16, 10, env::ObservationKind::Local, neighbours}, 30);
+    EXPECT_LT(n.fallbacks, n.decisions / 20) << n.fallbacks << " fallbacks in " << n.decisions;
+  }
+  const ShieldCounts n =
+      shielded_random_missions({32, 32, 64, 20, env::ObservationKind::Local, 3}, 10);
+  EXPECT_LT(n.fallbacks, n.decisions / 20) << n.fallbacks << " fallbacks in " << n.decisions;
+}
+
+// Where LOCAL's slots hold every UAV within distance 2, LOCAL's SHIELD
+// masks exactly as PAPER's; with no slot it also masks moves next to an
+// obstacle at distance 2 (it cannot tell it from a UAV).
+TEST(ActionMask, LocalShieldMatchesPaperWhenTheSlotsSeeEveryNearUav) {
+  env::Scenario paper = scenario(6, 6, 3, 1);
+  env::Scenario local = paper;
+  local.observation = env::ObservationKind::Local;
+  // UAV 0 at (2,2); UAV 1 at (4,2) (distance 2, east); UAV 2 at (2,5) (far);
+  // obstacle at (2,0) (distance 2, south).
+  const env::EpisodeSetup st = setup({{2, 2}, {4, 2}, {2, 5}}, {{2, 0}});
+  const unsigned p = allowed_in(paper, st, 0, MaskMode::kShield);
+  EXPECT_EQ(p, kN | kS | kW);                                 // E's target (3,2) is next to UAV 1
+  EXPECT_EQ(allowed_in(local, st, 0, MaskMode::kShield), p);  // slot 2 (UAV 2) is farther
+  EXPECT_EQ(allowed_in(local, st, 0, MaskMode::kBlockedCells),
+            allowed_in(paper, st, 0, MaskMode::kBlockedCells));
+  for (const int slots : {0, 1}) {  // every slot near: UAV 2 could be unseen
+    local.neighbours = slots;
+    EXPECT_EQ(allowed_in(local, st, 0, MaskMode::kShield), kN | kW)
+        << slots << " slots: the obstacle at (2,0) counts as a UAV";
+  }
 }
 
 TEST(ActionMask, ModelSpecFromConfigAndInferenceModelApplyIt) {
