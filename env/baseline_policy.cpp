@@ -21,7 +21,8 @@ void BaselinePolicy::begin_episode(const CoverageEnv& env) {
   regions_ = partition_regions(s.width, s.height, obstacle, starts);
 
   const auto wind = env.wind();
-  const LaneAxis wind_axis = std::abs(wind[0]) >= std::abs(wind[1]) ? LaneAxis::AlongX : LaneAxis::AlongY;
+  const LaneAxis wind_axis =
+      std::abs(wind[0]) >= std::abs(wind[1]) ? LaneAxis::AlongX : LaneAxis::AlongY;
   const LaneAxis cross_axis = wind_axis == LaneAxis::AlongX ? LaneAxis::AlongY : LaneAxis::AlongX;
   walks_.assign(n, {});
   axes_.assign(n, LaneAxis::AlongX);
@@ -32,6 +33,7 @@ void BaselinePolicy::begin_episode(const CoverageEnv& env) {
     walks_[i] = plan_lanes(s.width, s.height, in_region, starts[i], axes_[i]);
   }
   targets_.assign(n, -1);
+  patrol_.assign(n, 0);
   t_ = 0;
 }
 
@@ -61,7 +63,18 @@ void BaselinePolicy::act(const CoverageEnv& env, const float* /*obs*/, std::int3
         if (kActionDx[a] == dx && kActionDy[a] == dy) planned = a;
       }
     }
-    actions[i] = planned >= 0 && safe(env, i, planned) ? planned : fallback(env, i, planned);
+    // Done with its walk, and flying it back would end the mission
+    // INEFFICIENT (a cell already visited max_visits times: a small region,
+    // or a cell the walk crosses often): patrol the region instead.
+    const int last = static_cast<int>(walks_[i].size()) - 1;
+    if (planned >= 0 && t_ >= last && env.visits(targets_[i]) >= env.scenario().max_visits) {
+      patrol_[i] = 1;
+    }
+    if (patrol_[i]) {
+      actions[i] = patrol(env, i);
+    } else {
+      actions[i] = planned >= 0 && safe(env, i, planned) ? planned : fallback(env, i, planned);
+    }
     targets_[i] = (y + kActionDy[actions[i]]) * width + x + kActionDx[actions[i]];
   }
   ++t_;
@@ -83,6 +96,24 @@ bool BaselinePolicy::safe(const CoverageEnv& env, int i, int a) const {
     if (targets_[j] == target || (yj * s.width + xj == target && targets_[j] == here)) return false;
   }
   return true;
+}
+
+// A patrolling UAV (done, its walk worn out) flies to its least visited
+// neighbour in its own region (ties: the lowest action), where no other UAV
+// plans to go; if its region offers none below max_visits, it leaves it as
+// fallback() does.
+int BaselinePolicy::patrol(const CoverageEnv& env, int i) const {
+  const Scenario& s = env.scenario();
+  const auto [x, y] = env.position(i);
+  int best = -1, best_visits = 0;
+  for (int a = 0; a < kNumActions; ++a) {
+    const int tx = x + kActionDx[a], ty = y + kActionDy[a];
+    if (tx < 0 || ty < 0 || tx >= s.width || ty >= s.height) continue;
+    const int c = ty * s.width + tx;
+    if (regions_[c] != i || !safe(env, i, a)) continue;
+    if (best < 0 || env.visits(c) < best_visits) best = a, best_visits = env.visits(c);
+  }
+  return best >= 0 && best_visits < s.max_visits ? best : fallback(env, i, best);
 }
 
 // A UAV whose walk gives it no move (its region is its start cell alone,

@@ -2,7 +2,9 @@
 // are split into one contiguous region per UAV (region_partition.h) and each
 // UAV covers its own region in boustrophedon lanes (lane_planner.h). Paths
 // never leave the own region, so UAVs never collide; a UAV that is done flies
-// its walk back and forth (every UAV must move every step). A UAV whose
+// its walk back and forth (every UAV must move every step) until that would
+// enter a cell visited max_visits times (the mission would end INEFFICIENT);
+// from then on it patrols its region's least visited cells. A UAV whose
 // region is its start cell alone has no walk to fly: it leaves it for its
 // least visited neighbour that no other UAV enters, and so on (fallback()).
 //   Fixed: lanes east-west for every UAV (blind to condition and wind).
@@ -10,6 +12,7 @@
 //          lanes across it (crosswind legs).
 #pragma once
 
+#include <cstdint>
 #include <vector>
 
 #include "env/lane_planner.h"
@@ -34,6 +37,7 @@ class BaselinePolicy final : public Policy {
   int planned_cell(int uav, int t) const;
   bool safe(const CoverageEnv& env, int uav, int action) const;
   int fallback(const CoverageEnv& env, int uav, int planned) const;
+  int patrol(const CoverageEnv& env, int uav) const;
 
   Variant variant_;
   std::vector<int> regions_;
@@ -42,6 +46,7 @@ class BaselinePolicy final : public Policy {
   // act()'s per-UAV scratch, sized by begin_episode(): the cell each UAV
   // will enter (chosen, or planned for those not yet chosen).
   std::vector<int> targets_;
+  std::vector<std::uint8_t> patrol_;  // per UAV: patrolling its region (patrol())
   int t_ = 0;
 };
 

@@ -2,7 +2,10 @@
 // holding that UAV's start cell, of near-equal load (the pre-divided baseline's
 // first step, and the re-planner's from the UAVs' current cells). Balanced
 // breadth-first growth from the start cells, then boundary cells move from
-// heavier to lighter neighbouring regions while the donor stays connected.
+// heavier to lighter neighbouring regions while the donor stays connected,
+// then (three or more regions) chains of such moves through intermediate
+// regions where no direct move is left (thin regions grown from start cells
+// close together).
 #pragma once
 
 #include <cstdint>

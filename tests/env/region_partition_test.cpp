@@ -59,7 +59,9 @@ std::vector<int> check_partition(const Grid& g) {
   }
   for (int r = 0; r < k; ++r) {
     EXPECT_EQ(region[g.starts[r]], r) << "start of region " << r;
-    EXPECT_EQ(testing::reachable_cells(g.width, g.height, g.starts[r], [&](int c) { return region[c] == r; }), sizes[r])
+    EXPECT_EQ(testing::reachable_cells(g.width, g.height, g.starts[r],
+                                       [&](int c) { return region[c] == r; }),
+              sizes[r])
         << "region " << r << " is not connected";
   }
   return sizes;
@@ -90,6 +92,16 @@ TEST(RegionPartition, StartsSideBySideStillBalance) {
   // Both starts in one corner: growth alone favours neither, balancing
   // must still end within one cell.
   const Grid g = draw({"......", "..XX..", "..X...", "01...."});
+  expect_balanced(check_partition(g));
+}
+
+// Five starts crowded along one side, as swarms of many UAVs often start
+// (round-robin sides, random cells): greedy growth walls some in and no
+// single boundary move frees them (sizes 14 apart before chains of moves and
+// the alternative growths existed).
+TEST(RegionPartition, StartsCrowdedOnOneSideStillBalance) {
+  const Grid g =
+      draw({"3.40....", "1...2...", "..X....X", "........", "........", ".....X..", "........"});
   expect_balanced(check_partition(g));
 }
 
