@@ -68,10 +68,18 @@ CoverageEnv::CoverageEnv(const Scenario& scenario)
       ty_(scenario.num_uavs),
       candidate_(scenario.num_uavs),
       cell_owner_(cells_, -1),
+      flying_(scenario.num_uavs),
+      touched_(scenario.num_uavs),
+      changed_(scenario.num_uavs),
       layout_(ObsLayout::of(scenario)),
       occupants_(cells_),
-      field_map_(cells_),
+      field_pad_(scenario.observation == ObservationKind::Local ? scenario.view_radius : 0),
+      field_stride_(scenario.width + 2 * field_pad_),
+      field_map_(static_cast<std::size_t>(scenario.height + 2 * field_pad_) * field_stride_, 1.0f),
       placed_cell_(scenario.num_uavs, -1),
+      swarm_x_(scenario.num_uavs),
+      swarm_y_(scenario.num_uavs),
+      swarm_id_(scenario.num_uavs),
       neighbour_keys_(scenario.num_uavs) {
   for (auto& h : history_) h.fill(-1);
   if (scenario.observation == ObservationKind::Local) {
@@ -85,6 +93,12 @@ CoverageEnv::CoverageEnv(const Scenario& scenario)
       const int by = (c / scenario.width) * g / scenario.height;
       block_of_[c] = by * g + bx;
     }
+  }
+  others_share_.resize(scenario.num_uavs);
+  for (int a = 0; a < scenario.num_uavs; ++a) {
+    others_share_[a] = scenario.num_uavs > 1
+                           ? static_cast<float>(static_cast<double>(a) / (scenario.num_uavs - 1))
+                           : 0.0f;
   }
   for (int c = 0; c < cells_; ++c) {
     all_x_[c] = c % scenario_.width;
@@ -278,8 +292,9 @@ void CoverageEnv::begin_episode(float* obs) {
     y_[i] = start_[i] / s.width;
     visit(start_[i]);
   }
+  touch_all();
   rebuild_field_map();
-  refresh_swarm();
+  refresh_swarm(touched_.data(), num_touched_);
   episode_return_ = 0;
   steps_ = 0;
   reason_ = EndReason::None;
@@ -376,8 +391,9 @@ void CoverageEnv::restore_field(const FieldState& f) {
   }
   set_wind(f.wind);
   count_blocks();
+  touch_all();
   rebuild_field_map();
-  refresh_swarm();
+  refresh_swarm(touched_.data(), num_touched_);
   steps_ = f.steps;
   reason_ = EndReason::None;
 }
@@ -385,7 +401,7 @@ void CoverageEnv::restore_field(const FieldState& f) {
 void CoverageEnv::visit(int cell) {
   const int count = ++count_[cell];
   base_map_[cell] = map_value_[std::min(count, scenario_.max_visits)];
-  field_map_[cell] = occupants_[cell] ? 1.0f : base_map_[cell];
+  field_map_[field_index(cell)] = occupants_[cell] ? 1.0f : base_map_[cell];
   if (count == 1) {
     remove_unvisited(cell);
     if (!block_of_.empty()) {  // LOCAL's coverage map, one block per visit
@@ -414,7 +430,11 @@ StepResult CoverageEnv::step(const std::int32_t* actions, float* obs, float* rew
   }
   const Scenario& s = scenario_;
   const int n = s.num_uavs;
-  for (int i = 0; i < n; ++i) {
+  // Every UAV active now is in touched_ (it acted in the last step, or the
+  // episode just began); loops below visit those, not the whole swarm, so a
+  // step costs in proportion to the UAVs still flying.
+  for (int k = 0; k < num_touched_; ++k) {
+    const int i = touched_[k];
     if (!active_[i] || external_pending_[i]) continue;  // their entries are ignored, not read
     const std::int32_t a = actions[i];
     if (a < 0 || a >= kNumActions) {
@@ -422,18 +442,14 @@ StepResult CoverageEnv::step(const std::int32_t* actions, float* obs, float* rew
                                   std::to_string(i) + ": expected 0 (N), 1 (E), 2 (S) or 3 (W)");
     }
   }
-  apply_external_failures();
+  begin_step();  // clears the last step's flags, applies external failures
 
   // 1. Targets.
   std::vector<int>& tx = tx_;
   std::vector<int>& ty = ty_;
-  for (int i = 0; i < n; ++i) {
-    acted_[i] = active_[i];
-    crash_rule_[i] = CrashRule::None;
-    reward_[i] = 0;
-    last_action_[i] = -1;
-    step_start_condition_h_[i] = condition_h_[i];
-    if (!active_[i]) continue;
+  for (int k = 0; k < num_flying_; ++k) {
+    const int i = flying_[k];
+    acted_[i] = 1;
     const std::int32_t a = actions[i];
     last_action_[i] = a;
     move_energy_cost_[i] = energy_cost_[a];
@@ -448,8 +464,8 @@ StepResult CoverageEnv::step(const std::int32_t* actions, float* obs, float* rew
   // 3. Survivors move and mark their target visited.
   bool over_visited = false;
   int num_active = 0;
-  for (int i = 0; i < n; ++i) {
-    if (!acted_[i]) continue;
+  for (int k = 0; k < num_flying_; ++k) {
+    const int i = flying_[k];
     if (crashed_last_step(i)) {
       active_[i] = 0;
       continue;
@@ -476,25 +492,30 @@ StepResult CoverageEnv::step(const std::int32_t* actions, float* obs, float* rew
 
   // 6. Movement histories of the survivors of the crash rule (a UAV that
   // failed after its move flew that move).
-  for (int i = 0; i < n; ++i) {
-    if (!acted_[i] || crashed_last_step(i)) continue;
+  for (int k = 0; k < num_flying_; ++k) {
+    const int i = flying_[k];
+    if (crashed_last_step(i)) continue;
     auto& h = history_[i];
-    for (int k = kHistoryLength - 1; k > 0; --k) h[k] = h[k - 1];
+    for (int m = kHistoryLength - 1; m > 0; --m) h[m] = h[m - 1];
     h[0] = static_cast<std::int8_t>(last_action_[i]);
   }
 
   // Dynamics "Wind shift": step T flew the old wind; the observation after it
   // and every later step see the new one.
   if (wind_shift_ && steps_ == wind_shift_->step) set_wind(wind_shift_->wind);
-  place_uavs();
-  refresh_swarm();
+  place_uavs(touched_.data(), num_touched_);
+  refresh_swarm(touched_.data(), num_touched_);
 
   if (rewards) {
     for (int i = 0; i < n; ++i) rewards[i] = static_cast<float>(reward_[i]);
   }
   if (obs) {
-    for (int i = 0; i < n; ++i) {
-      if (observe_inactive_ || acted_[i]) write_observation(i, obs + i * obs_size_);
+    if (observe_inactive_) {
+      for (int i = 0; i < n; ++i) write_observation(i, obs + i * obs_size_);
+    } else {
+      for (int k = 0; k < num_flying_; ++k) {
+        write_observation(flying_[k], obs + flying_[k] * obs_size_);
+      }
     }
   }
 
@@ -504,6 +525,38 @@ StepResult CoverageEnv::step(const std::int32_t* actions, float* obs, float* rew
                       reason_ == EndReason::AllCrashed;
   result.truncated = reason_ == EndReason::MaxSteps;
   return result;
+}
+
+// The start of a step: the last step's per-UAV flags are cleared (only the
+// UAVs it touched have any set), pending external failures take effect
+// (ENV_SPEC.md "Dynamics", "External failures": before rule 1 the UAV becomes
+// inactive for the whole step), and the lists of this step are made:
+// flying_ (active at the start, in index order) and touched_ (those and the
+// externally failed), both subsequences of the last step's touched_.
+void CoverageEnv::begin_step() {
+  int touched = 0;
+  num_flying_ = 0;
+  num_changed_ = num_touched_;
+  for (int k = 0; k < num_touched_; ++k) {
+    const int i = touched_[k];
+    changed_[k] = i;
+    acted_[i] = failed_[i] = 0;
+    crash_rule_[i] = CrashRule::None;
+    reward_[i] = 0;
+    last_action_[i] = -1;
+    step_start_condition_h_[i] = condition_h_[i];
+    if (!active_[i]) continue;
+    touched_[touched++] = i;
+    if (external_pending_[i]) {
+      external_pending_[i] = 0;
+      active_[i] = 0;
+      failed_[i] = 1;
+      failure_[i] = FailureCause::External;
+      continue;
+    }
+    flying_[num_flying_++] = i;
+  }
+  num_touched_ = touched;
 }
 
 void CoverageEnv::fail_externally(int uav) {
@@ -520,27 +573,15 @@ void CoverageEnv::fail_externally(int uav) {
   external_pending_[uav] = 1;
 }
 
-// ENV_SPEC.md "Dynamics", "External failures": at the start of the step,
-// before rule 1, the UAV becomes inactive for the whole step.
-void CoverageEnv::apply_external_failures() {
-  for (int i = 0; i < scenario_.num_uavs; ++i) {
-    failed_[i] = 0;
-    if (!external_pending_[i]) continue;
-    external_pending_[i] = 0;
-    active_[i] = 0;
-    failed_[i] = 1;
-    failure_[i] = FailureCause::External;
-  }
-}
-
 // ENV_SPEC.md "Dynamics", "Wear": after the move (rule 3), each UAV that
 // moved loses wear_<class> hundredths for the load class of its move, never
 // going below 0.
 void CoverageEnv::apply_wear() {
   const Scenario& s = scenario_;
   if (!s.wear_on()) return;
-  for (int i = 0; i < s.num_uavs; ++i) {
-    if (!acted_[i] || crashed_last_step(i)) continue;
+  for (int k = 0; k < num_flying_; ++k) {
+    const int i = flying_[k];
+    if (crashed_last_step(i)) continue;
     const LoadClass load = move_load_class_[i];
     const int wear = load == LoadClass::Head
                          ? s.wear_head
@@ -555,7 +596,6 @@ void CoverageEnv::apply_wear() {
 // its threshold; the scheduled UAV fails in step T if it is still active and
 // moved. A failed UAV becomes inactive at once. Returns how many failed.
 int CoverageEnv::apply_failures() {
-  const int n = scenario_.num_uavs;
   int count = 0;
   const auto fail = [&](int i, FailureCause cause) {
     active_[i] = 0;
@@ -563,9 +603,12 @@ int CoverageEnv::apply_failures() {
     failure_[i] = cause;
     ++count;
   };
-  for (int i = 0; i < n; ++i) {
-    if (acted_[i] && !crashed_last_step(i) && condition_h_[i] < threshold_h_[i])
-      fail(i, FailureCause::Wearout);
+  if (scenario_.wearout_on()) {
+    for (int k = 0; k < num_flying_; ++k) {
+      const int i = flying_[k];
+      if (!crashed_last_step(i) && condition_h_[i] < threshold_h_[i])
+        fail(i, FailureCause::Wearout);
+    }
   }
   if (sudden_failure_ && steps_ == sudden_failure_->step) {
     const int i = sudden_failure_->uav;
@@ -580,10 +623,11 @@ int CoverageEnv::apply_failures() {
 // not cascade: (c) and (d) look only at the targets of the (a)/(b) survivors.
 void CoverageEnv::resolve_crashes() {
   const Scenario& s = scenario_;
-  const int n = s.num_uavs;
-  for (int i = 0; i < n; ++i) {
+  const int* flying = flying_.data();
+  const int m = num_flying_;
+  for (int k = 0; k < m; ++k) {
+    const int i = flying[k];
     candidate_[i] = 0;  // active and not crashed by (a) or (b)
-    if (!acted_[i]) continue;
     const bool outside = tx_[i] < 0 || tx_[i] >= s.width || ty_[i] < 0 || ty_[i] >= s.height;
     if (outside) {
       crash_rule_[i] = CrashRule::OutsideGrid;
@@ -595,8 +639,9 @@ void CoverageEnv::resolve_crashes() {
   }
   // (c) before (d), so that a UAV fitting both is named by (c); the set of
   // crashed UAVs does not depend on the order. Each uses cell_owner_ once,
-  // O(num_uavs), and leaves it all -1 again.
-  for (int i = 0; i < n; ++i) {
+  // O(UAVs flying), and leaves it all -1 again.
+  for (int k = 0; k < m; ++k) {
+    const int i = flying[k];
     if (!candidate_[i]) continue;
     std::int32_t& owner = cell_owner_[ty_[i] * s.width + tx_[i]];
     if (owner < 0) {
@@ -605,21 +650,25 @@ void CoverageEnv::resolve_crashes() {
       crash_rule_[i] = crash_rule_[owner] = CrashRule::SameTarget;
     }
   }
-  for (int i = 0; i < n; ++i) {
+  for (int k = 0; k < m; ++k) {
+    const int i = flying[k];
     if (candidate_[i]) cell_owner_[ty_[i] * s.width + tx_[i]] = -1;
   }
   // (d): the candidate standing on i's target, if it targets i's cell.
-  for (int j = 0; j < n; ++j) {
+  for (int k = 0; k < m; ++k) {
+    const int j = flying[k];
     if (candidate_[j]) cell_owner_[y_[j] * s.width + x_[j]] = j;
   }
-  for (int i = 0; i < n; ++i) {
+  for (int k = 0; k < m; ++k) {
+    const int i = flying[k];
     if (!candidate_[i]) continue;
     const int j = cell_owner_[ty_[i] * s.width + tx_[i]];
     if (j < 0 || j == i || tx_[j] != x_[i] || ty_[j] != y_[i]) continue;
     if (crash_rule_[i] == CrashRule::None) crash_rule_[i] = CrashRule::Swap;
     if (crash_rule_[j] == CrashRule::None) crash_rule_[j] = CrashRule::Swap;
   }
-  for (int j = 0; j < n; ++j) {
+  for (int k = 0; k < m; ++k) {
+    const int j = flying[k];
     if (candidate_[j]) cell_owner_[y_[j] * s.width + x_[j]] = -1;
   }
 }
@@ -642,8 +691,8 @@ EndReason CoverageEnv::decide_end(int unvisited, int num_active, bool over_visit
 void CoverageEnv::assign_rewards(int unvisited, int num_flying, EndReason reason) {
   const Scenario& s = scenario_;
   const double fail = s.r_fail_base - unvisited;
-  for (int i = 0; i < s.num_uavs; ++i) {
-    if (!acted_[i]) continue;
+  for (int k = 0; k < num_flying_; ++k) {
+    const int i = flying_[k];
     double r;
     if (crashed_last_step(i)) {
       r = fail;

@@ -3,7 +3,7 @@
 // home: reset rules in reset() and LayoutSampler, crashes in
 // resolve_crashes(), end reasons in decide_end(), rewards in
 // assign_rewards(), observations in write_observation(); the "Dynamics" in
-// draw_dynamics() (reset 7), apply_external_failures(), apply_wear(),
+// draw_dynamics() (reset 7), begin_step() (external failures), apply_wear(),
 // apply_failures() and the wind shift at the end of step().
 #pragma once
 
@@ -153,6 +153,12 @@ class CoverageEnv {
   // Action history of UAV i, most recent first; -1 marks an empty slot.
   const std::array<std::int8_t, kHistoryLength>& history(int i) const { return history_[i]; }
 
+  // The UAVs whose last-step flags (acted, crashed, failed) or activity may
+  // differ from those of the step before, in index order: every other UAV
+  // was inactive through both steps. EnvBatch updates only these.
+  const int* changed_uavs() const { return changed_.data(); }
+  int num_changed_uavs() const { return num_changed_; }
+
   // About the last step:
   bool acted_last_step(int i) const { return acted_[i] != 0; }  // active at its start
   bool crashed_last_step(int i) const { return crash_rule_[i] != CrashRule::None; }
@@ -186,7 +192,6 @@ class CoverageEnv {
   std::array<double, 2> draw_wind();
   void set_wind(std::array<double, 2> wind);
   void draw_dynamics();
-  void apply_external_failures();
   void apply_wear();
   int apply_failures();
   void visit(int cell);
@@ -198,12 +203,17 @@ class CoverageEnv {
   // Observation support (env/observation.cpp): the field map with the
   // active UAVs (occupants_, field_map_) after the UAVs moved or left, the
   // LOCAL coverage map's blocks, the swarm summary.
-  void place_uavs();
+  void place_uavs(const int* uavs, int count);
   void rebuild_field_map();
   void count_blocks();
-  void refresh_swarm();
+  void refresh_swarm(const int* uavs, int count);
+  void touch_all();
+  void begin_step();
   float own_cell_value(int i) const;
-  float* write_part(ObsPart part, int i, float* o) const;
+  template <const auto& kParts, std::size_t... I>
+  void write_parts(int i, float* o, std::index_sequence<I...>) const;
+  template <ObsPart kPart>
+  float* write_part(int i, float* o) const;
   float* write_local_view(int i, float* o) const;
   float* write_neighbours(int i, float* o) const;
 
@@ -254,6 +264,15 @@ class CoverageEnv {
   std::vector<int> tx_, ty_;
   std::vector<std::uint8_t> candidate_;
   std::vector<std::int32_t> cell_owner_;
+  // This step's UAVs, in index order: those active at its start (flying_),
+  // and those plus the ones that failed externally at its start (touched_):
+  // only they have per-step flags set or stand on a cell.
+  std::vector<int> flying_, touched_;
+  int num_flying_ = 0, num_touched_ = 0;
+  // The UAVs whose flags or activity the last step may have changed: the
+  // touched_ of the step before it (all after a reset).
+  std::vector<int> changed_;
+  int num_changed_ = 0;
   double episode_return_ = 0;
   int steps_ = 0;
   EndReason reason_ = EndReason::None;
@@ -263,7 +282,14 @@ class CoverageEnv {
   // counted on.
   ObsLayout layout_;
   std::vector<std::uint8_t> occupants_;
+  // The field map has a border of field_pad_ cells of 1.0 (outside the
+  // grid) on every side: view_radius for LOCAL, none for PAPER.
+  int field_pad_ = 0, field_stride_ = 0;
   std::vector<float> field_map_;
+  int field_index(int cell) const {
+    const int w = scenario_.width;
+    return (cell / w + field_pad_) * field_stride_ + cell % w + field_pad_;
+  }
   std::vector<int> placed_cell_;
   // LOCAL: each cell's block, per block its free and unvisited cells and the
   // coverage map's value (kept up to date by visit()); the swarm summary; a
@@ -272,7 +298,11 @@ class CoverageEnv {
   std::vector<float> coverage_map_;
   int active_count_ = 0;
   int active_condition_sum_h_ = 0;
-  mutable std::vector<std::int32_t> neighbour_keys_;
+  float unvisited_share_ = 1.0f;
+  std::vector<float> others_share_;     // [a]: a / (num_uavs - 1), 0 for one UAV
+  std::vector<int> swarm_x_, swarm_y_;  // the active UAVs' cells, index order
+  std::vector<std::uint32_t> swarm_id_;
+  mutable std::vector<std::uint32_t> neighbour_keys_;
 
   // Normalisation tables: map value per visit count, own position, offsets.
   std::vector<float> map_value_;

@@ -56,7 +56,11 @@ void EnvBatch::step(const std::int32_t* actions) {
     const int base = k * num_uavs_;
     float* obs = obs_.data() + static_cast<std::size_t>(base) * row;
     const StepResult result = env.step(actions + base, obs, rewards_.data() + base);
-    for (int u = 0; u < num_uavs_; ++u) {
+    // Only the UAVs this step may have changed: the others were inactive
+    // before and stay so, their flags already 0.
+    const int* changed = env.changed_uavs();
+    for (int c = 0; c < env.num_changed_uavs(); ++c) {
+      const int u = changed[c];
       const int a = base + u;
       const bool acted = env.acted_last_step(u);
       crashes_[k] += env.crashed_last_step(u) ? 1 : 0;

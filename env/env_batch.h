@@ -21,7 +21,7 @@ struct EpisodeSummary {
   double episode_return = 0;  // sum over UAVs of all their rewards
   int length = 0;             // steps
   EndReason reason = EndReason::None;
-  double coverage = 0;  // visited free cells / free cells
+  double coverage = 0;   // visited free cells / free cells
   int crashed_uavs = 0;  // UAVs that crashed in the episode (failures are not crashes)
 };
 

@@ -6,40 +6,56 @@
 // to date by the step (place_uavs, visit, refresh_swarm), and the
 // nearest-neighbour sort uses a scratch buffer sized in the constructor.
 #include <algorithm>
+#include <cstdint>
 #include <cstdlib>
 #include <cstring>
+#include <iterator>
+#include <utility>
 
 #include "env/coverage_env.h"
 
 namespace swarmrl::env {
 
 // The field map: per cell the active UAVs on it, and the map value as every
-// UAV sees a cell it does not stand on (1.0 where another UAV stands). O(num_uavs):
-// only the cells the UAVs were counted on and now stand on change.
-void CoverageEnv::place_uavs() {
-  for (int i = 0; i < scenario_.num_uavs; ++i) {
+// UAV sees a cell it does not stand on (1.0 where another UAV stands), for
+// `uavs` (every UAV counted on a cell and every active one must be among
+// them). Only the cells they were counted on and now stand on change.
+void CoverageEnv::place_uavs(const int* uavs, int count) {
+  for (int k = 0; k < count; ++k) {
+    const int i = uavs[k];
     const int c = placed_cell_[i];
     if (c < 0) continue;
     --occupants_[c];
-    field_map_[c] = occupants_[c] ? 1.0f : base_map_[c];
+    field_map_[field_index(c)] = occupants_[c] ? 1.0f : base_map_[c];
     placed_cell_[i] = -1;
   }
-  for (int i = 0; i < scenario_.num_uavs; ++i) {
+  for (int k = 0; k < count; ++k) {
+    const int i = uavs[k];
     if (!active_[i]) continue;
     const int c = y_[i] * scenario_.width + x_[i];
     ++occupants_[c];
-    field_map_[c] = 1.0f;
+    field_map_[field_index(c)] = 1.0f;
     placed_cell_[i] = c;
   }
+}
+
+// Every UAV in touched_ (an episode start, a restored field).
+void CoverageEnv::touch_all() {
+  for (int i = 0; i < scenario_.num_uavs; ++i) touched_[i] = changed_[i] = i;
+  num_touched_ = num_changed_ = scenario_.num_uavs;
+  num_flying_ = 0;
 }
 
 // The field map from scratch, after the grid was set (an episode start, a
 // restored field).
 void CoverageEnv::rebuild_field_map() {
-  std::copy(base_map_.begin(), base_map_.end(), field_map_.begin());
+  const int w = scenario_.width;
+  for (int y = 0; y < scenario_.height; ++y) {  // the border (outside the grid) stays 1.0
+    std::copy_n(base_map_.begin() + y * w, w, field_map_.begin() + field_index(y * w));
+  }
   std::fill(occupants_.begin(), occupants_.end(), 0);
   std::fill(placed_cell_.begin(), placed_cell_.end(), -1);
-  place_uavs();
+  place_uavs(touched_.data(), num_touched_);
 }
 
 // LOCAL part 2 from scratch (at an episode start or a restored field): each
@@ -61,12 +77,18 @@ void CoverageEnv::count_blocks() {
   }
 }
 
-// LOCAL part 8's sums over the active UAVs, once per step (O(num_uavs)).
-void CoverageEnv::refresh_swarm() {
+// LOCAL part 8's sums over the active UAVs (all among `uavs`), once per
+// step, and their positions in index order for part 5.
+void CoverageEnv::refresh_swarm(const int* uavs, int count) {
+  unvisited_share_ = static_cast<float>(static_cast<double>(unvisited_size_) / free_cells_);
   active_count_ = 0;
   active_condition_sum_h_ = 0;
-  for (int i = 0; i < scenario_.num_uavs; ++i) {
+  for (int k = 0; k < count; ++k) {
+    const int i = uavs[k];
     if (!active_[i]) continue;
+    swarm_x_[active_count_] = x_[i];
+    swarm_y_[active_count_] = y_[i];
+    swarm_id_[active_count_] = static_cast<std::uint32_t>(i);
     ++active_count_;
     active_condition_sum_h_ += condition_h_[i];
   }
@@ -128,129 +150,141 @@ void CoverageEnv::write_observations(float* obs) const {
 }
 
 void CoverageEnv::write_observation(int i, float* o) const {
-  for (const ObsPartSpec& spec : kind_parts(scenario_.observation)) o = write_part(spec.part, i, o);
+  // The kind's parts in the order of its table, each writer inlined.
+  if (scenario_.observation == ObservationKind::Local) {
+    write_parts<kLocalParts>(i, o, std::make_index_sequence<std::size(kLocalParts)>{});
+  } else {
+    write_parts<kPaperParts>(i, o, std::make_index_sequence<std::size(kPaperParts)>{});
+  }
+}
+
+template <const auto& kParts, std::size_t... I>
+void CoverageEnv::write_parts(int i, float* o, std::index_sequence<I...>) const {
+  ((o = write_part<kParts[I].part>(i, o)), ...);
 }
 
 // One part of UAV i's observation at o; returns the end of what it wrote.
-float* CoverageEnv::write_part(ObsPart part, int i, float* o) const {
+template <ObsPart kPart>
+float* CoverageEnv::write_part(int i, float* o) const {
   const Scenario& s = scenario_;
   const int n = s.num_uavs, w = s.width, h = s.height;
   const int xi = x_[i], yi = y_[i];
-  switch (part) {
-    case ObsPart::Map:  // cells holding another active UAV are 1
-      std::memcpy(o, field_map_.data(), sizeof(float) * cells_);
-      o[yi * w + xi] = own_cell_value(i);
-      return o + cells_;
-    case ObsPart::OwnPosition:
-      *o++ = pos_x_[xi];
-      *o++ = pos_y_[yi];
-      return o;
-    case ObsPart::OtherOffsets:  // (0, 0) if inactive
-      for (int j = 0; j < n; ++j) {
-        if (j == i) continue;
-        *o++ = active_[j] ? off_x_[x_[j] - xi + w - 1] : 0.0f;
-        *o++ = active_[j] ? off_y_[y_[j] - yi + h - 1] : 0.0f;
-      }
-      return o;
-    case ObsPart::ClosestUnvisited: {  // (0, 0) if none
-      const int target = closest_unvisited(xi, yi);
-      *o++ = target < 0 ? 0.0f : off_x_[target % w - xi + w - 1];
-      *o++ = target < 0 ? 0.0f : off_y_[target / w - yi + h - 1];
-      return o;
+  if constexpr (kPart == ObsPart::Map) {  // cells holding another active UAV are 1
+    // PAPER's field map has no border: its layout is the map's.
+    std::memcpy(o, field_map_.data(), sizeof(float) * cells_);
+    o[yi * w + xi] = own_cell_value(i);
+    return o + cells_;
+  } else if constexpr (kPart == ObsPart::OwnPosition) {
+    o[0] = pos_x_[xi];
+    o[1] = pos_y_[yi];
+    return o + 2;
+  } else if constexpr (kPart == ObsPart::OtherOffsets) {  // (0, 0) if inactive
+    for (int j = 0; j < n; ++j) {
+      if (j == i) continue;
+      *o++ = active_[j] ? off_x_[x_[j] - xi + w - 1] : 0.0f;
+      *o++ = active_[j] ? off_y_[y_[j] - yi + h - 1] : 0.0f;
     }
-    case ObsPart::Surroundings:  // N, E, S, W; 1.0 outside the grid
-      for (int a = 0; a < kNumActions; ++a) {
-        const int x = xi + kActionDx[a], y = yi + kActionDy[a];
-        *o++ = (x < 0 || x >= w || y < 0 || y >= h) ? 1.0f : field_map_[y * w + x];
-      }
-      return o;
-    case ObsPart::History:  // most recent first, one-hot N, E, S, W
-      std::memset(o, 0, sizeof(float) * kNumActions * kHistoryLength);
-      for (int k = 0; k < kHistoryLength; ++k) {
-        if (history_[i][k] >= 0) o[kNumActions * k + history_[i][k]] = 1.0f;
-      }
-      return o + kNumActions * kHistoryLength;
-    case ObsPart::OwnCondition:
-      *o++ = condition_f_[i];
-      return o;
-    case ObsPart::OtherConditions:
-      for (int j = 0; j < n; ++j) {
-        if (j != i) *o++ = condition_f_[j];
-      }
-      return o;
-    case ObsPart::OtherActive:
-      for (int j = 0; j < n; ++j) {
-        if (j != i) *o++ = active_[j] ? 1.0f : 0.0f;
-      }
-      return o;
-    case ObsPart::Wind:
-      *o++ = wind_f_[0];
-      *o++ = wind_f_[1];
-      return o;
-    case ObsPart::LocalView:
-      return write_local_view(i, o);
-    case ObsPart::CoverageMap:
-      std::memcpy(o, coverage_map_.data(), sizeof(float) * coverage_map_.size());
-      return o + coverage_map_.size();
-    case ObsPart::Neighbours:
-      return write_neighbours(i, o);
-    case ObsPart::Swarm: {
-      const int others = active_count_ - (active_[i] ? 1 : 0);
-      const int others_h = active_condition_sum_h_ - (active_[i] ? condition_h_[i] : 0);
-      *o++ = n > 1 ? static_cast<float>(static_cast<double>(others) / (n - 1)) : 0.0f;
-      *o++ = others > 0 ? static_cast<float>(others_h / (100.0 * others)) : 0.0f;
-      *o++ = static_cast<float>(static_cast<double>(unvisited_size_) / free_cells_);
-      return o;
+    return o;
+  } else if constexpr (kPart == ObsPart::ClosestUnvisited) {  // (0, 0) if none
+    const int target = closest_unvisited(xi, yi);
+    o[0] = target < 0 ? 0.0f : off_x_[target % w - xi + w - 1];
+    o[1] = target < 0 ? 0.0f : off_y_[target / w - yi + h - 1];
+    return o + 2;
+  } else if constexpr (kPart == ObsPart::Surroundings) {  // N, E, S, W; 1.0 outside
+    for (int a = 0; a < kNumActions; ++a) {
+      const int x = xi + kActionDx[a], y = yi + kActionDy[a];
+      o[a] = (x < 0 || x >= w || y < 0 || y >= h) ? 1.0f : field_map_[field_index(y * w + x)];
     }
+    return o + kNumActions;
+  } else if constexpr (kPart == ObsPart::History) {  // most recent first, one-hot N, E, S, W
+    std::memset(o, 0, sizeof(float) * kNumActions * kHistoryLength);
+    for (int k = 0; k < kHistoryLength; ++k) {
+      if (history_[i][k] >= 0) o[kNumActions * k + history_[i][k]] = 1.0f;
+    }
+    return o + kNumActions * kHistoryLength;
+  } else if constexpr (kPart == ObsPart::OwnCondition) {
+    *o = condition_f_[i];
+    return o + 1;
+  } else if constexpr (kPart == ObsPart::OtherConditions) {
+    for (int j = 0; j < n; ++j) {
+      if (j != i) *o++ = condition_f_[j];
+    }
+    return o;
+  } else if constexpr (kPart == ObsPart::OtherActive) {
+    for (int j = 0; j < n; ++j) {
+      if (j != i) *o++ = active_[j] ? 1.0f : 0.0f;
+    }
+    return o;
+  } else if constexpr (kPart == ObsPart::Wind) {
+    o[0] = wind_f_[0];
+    o[1] = wind_f_[1];
+    return o + 2;
+  } else if constexpr (kPart == ObsPart::LocalView) {
+    return write_local_view(i, o);
+  } else if constexpr (kPart == ObsPart::CoverageMap) {
+    std::memcpy(o, coverage_map_.data(), sizeof(float) * coverage_map_.size());
+    return o + coverage_map_.size();
+  } else if constexpr (kPart == ObsPart::Neighbours) {
+    return write_neighbours(i, o);
+  } else {
+    static_assert(kPart == ObsPart::Swarm);
+    const int others = active_count_ - (active_[i] ? 1 : 0);
+    const int others_h = active_condition_sum_h_ - (active_[i] ? condition_h_[i] : 0);
+    o[0] = others_share_[others];
+    o[1] = others > 0 ? static_cast<float>(others_h / (100.0 * others)) : 0.0f;
+    o[2] = unvisited_share_;
+    return o + 3;
   }
-  return o;
 }
 
 // LOCAL part 1: rows dy = -r..r (south first), in each dx = -r..r (west
-// first); 1.0 outside the grid; the centre is the UAV's own cell.
+// first); 1.0 outside the grid; the centre is the UAV's own cell. The field
+// map has a border of r cells of 1.0 around the grid for LOCAL, so every row
+// of the view is one copy.
 float* CoverageEnv::write_local_view(int i, float* o) const {
-  const int w = scenario_.width, h = scenario_.height, r = scenario_.view_radius;
+  const int r = scenario_.view_radius;
   const int side = 2 * r + 1;
-  const int xi = x_[i], yi = y_[i];
-  const int x_lo = std::max(0, xi - r), x_hi = std::min(w - 1, xi + r);
-  const int west = x_lo - (xi - r), east = (xi + r) - x_hi, inside = x_hi - x_lo + 1;
-  float* const view = o;
-  for (int dy = -r; dy <= r; ++dy) {
-    const int y = yi + dy;
-    if (y < 0 || y >= h) {
-      std::fill_n(o, side, 1.0f);
-    } else {
-      std::fill_n(o, west, 1.0f);
-      std::memcpy(o + west, field_map_.data() + y * w + x_lo, sizeof(float) * inside);
-      std::fill_n(o + west + inside, east, 1.0f);
-    }
-    o += side;
+  // Row yi - r, column xi - r of the grid: (yi - r + pad, xi - r + pad) with pad = r.
+  const float* row = field_map_.data() + static_cast<std::size_t>(y_[i]) * field_stride_ + x_[i];
+  for (int dy = 0; dy < side; ++dy, row += field_stride_, o += side) {
+    for (int dx = 0; dx < side; ++dx) o[dx] = row[dx];
   }
-  view[r * side + r] = own_cell_value(i);
+  (o - side * side)[r * side + r] = own_cell_value(i);
   return o;
 }
 
 // LOCAL part 5: the other active UAVs by (Manhattan distance, index), the
-// first k as (dx, dy, condition, 1); empty slots all zeros. A partial sort of
-// keys distance * kMaxUavs + index in the scratch buffer.
+// first k as (dx, dy, condition, 1); empty slots all zeros. Keys distance *
+// kMaxUavs + index in the scratch buffer, the k smallest taken in order (a
+// partial selection sort: k is small, the swarm at most 64).
 float* CoverageEnv::write_neighbours(int i, float* o) const {
-  const int n = scenario_.num_uavs, w = scenario_.width, h = scenario_.height;
+  const int w = scenario_.width, h = scenario_.height;
   const int k = scenario_.neighbours;
   const int xi = x_[i], yi = y_[i];
-  std::int32_t* keys = neighbour_keys_.data();
-  int m = 0;
-  for (int j = 0; j < n; ++j) {
-    if (j == i || !active_[j]) continue;
-    keys[m++] = (std::abs(x_[j] - xi) + std::abs(y_[j] - yi)) * kMaxUavs + j;
+  // Keys of every active UAV, in index order (refresh_swarm's arrays):
+  // branch-free, so the compiler vectorises it.
+  std::uint32_t* keys = neighbour_keys_.data();
+  const int m = active_count_;
+  for (int q = 0; q < m; ++q) {
+    const auto d =
+        static_cast<std::uint32_t>(std::abs(swarm_x_[q] - xi) + std::abs(swarm_y_[q] - yi));
+    keys[q] = d * kMaxUavs + swarm_id_[q];
   }
-  const int filled = std::min(k, m);
-  std::partial_sort(keys, keys + filled, keys + m);
-  for (int slot = 0; slot < filled; ++slot) {
-    const int j = keys[slot] % kMaxUavs;
-    *o++ = off_x_[x_[j] - xi + w - 1];
-    *o++ = off_y_[y_[j] - yi + h - 1];
-    *o++ = condition_f_[j];
-    *o++ = 1.0f;
+  // An active UAV's own key is the smallest (distance 0, no other active
+  // UAV on its cell): take one more and drop it.
+  const int self = active_[i] ? 1 : 0;
+  const int filled = std::min(k, m - self);
+  for (int slot = -self; slot < filled; ++slot) {
+    std::uint32_t smallest = UINT32_MAX;  // the smallest key left, then removed
+    for (int q = 0; q < m; ++q) smallest = std::min(smallest, keys[q]);
+    for (int q = 0; q < m; ++q) keys[q] = keys[q] == smallest ? UINT32_MAX : keys[q];
+    if (slot < 0) continue;
+    const int j = static_cast<int>(smallest % kMaxUavs);
+    o[0] = off_x_[x_[j] - xi + w - 1];
+    o[1] = off_y_[y_[j] - yi + h - 1];
+    o[2] = condition_f_[j];
+    o[3] = 1.0f;
+    o += 4;
   }
   std::fill_n(o, 4 * (k - filled), 0.0f);
   return o + 4 * (k - filled);

@@ -53,7 +53,8 @@ TEST(EpisodeLog, LineStructureAndKeyOrder) {
           "\"r_usage_bad_cross\":5,\"r_fail_base\":-100,\"r_complete\":0,\"wear_head\":0,"
           "\"wear_cross\":0,\"wear_tail\":0,\"wearout_max\":0,\"r_wearout\":0,"
           "\"sudden_failure_prob\":0,\"sudden_failure_last_step\":50,\"wind_shift_prob\":0,"
-          "\"wind_shift_last_step\":50}"),
+          "\"wind_shift_last_step\":50,\"observation\":\"PAPER\",\"view_radius\":5,"
+          "\"coarse_blocks\":8,\"neighbours\":3}"),
       std::string::npos);
   EXPECT_EQ(text.find("\"obs\""), std::string::npos);  // only with --log-obs
   const auto js = lines(text);
@@ -202,6 +203,28 @@ TEST(EpisodeLog, DynamicMissionLogReplaysExactly) {
   }
   EXPECT_GT(failures, 5);
   EXPECT_GT(shifts, 10);
+}
+
+// --log-obs with LOCAL observations and a swarm: the rows are LOCAL's size,
+// the scenario object names the observation, and the log replays.
+TEST(EpisodeLog, LocalObservationSwarmReplaysExactly) {
+  pb::EnvConfig c;
+  c.set_num_uavs(9);
+  c.set_width(12);
+  c.set_height(11);
+  c.set_observation(pb::LOCAL);
+  c.set_view_radius(2);
+  c.set_neighbours(4);
+  const Scenario s = Scenario::from_config(c);
+  BaselinePolicy policy(BaselinePolicy::Variant::Wind);
+  const std::string text = log_of(s, policy, 3, 5, true);
+  const Json first = lines(text).front();
+  EXPECT_EQ(first["scenario"]["observation"], "LOCAL");
+  EXPECT_EQ(first["scenario"]["view_radius"], 2);
+  EXPECT_EQ(first["scenario"]["neighbours"], 4);
+  ASSERT_EQ(first["obs"].size(), 9u);
+  EXPECT_EQ(first["obs"][0].size(), static_cast<std::size_t>(25 + 64 + 16 + 30));
+  replay(s, text);
 }
 
 }  // namespace
