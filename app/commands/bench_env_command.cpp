@@ -7,6 +7,9 @@
 // "Dynamics") is measured beside itself with the dynamics off, in alternating
 // chunks: `static_env_agent_steps_per_s` and `dynamic_over_static` (both
 // --seconds long, so twice the time). Last line: `env_agent_steps_per_s: N`.
+// The observation kind and sizes come from the config like every scenario
+// field (--set env.observation=LOCAL --set env.view_radius=3 ...);
+// bench/env_scaling.sh sweeps swarm sizes and grids with it.
 #include <chrono>
 #include <cstdio>
 #include <ctime>
@@ -75,7 +78,8 @@ Command add_bench_env_command(CLI::App& bench) {
     int envs = 64;
   };
   auto options = std::make_shared<Options>();
-  Command command = make_command(bench, "env", "Env agent-steps per second on one core (random actions)");
+  Command command =
+      make_command(bench, "env", "Env agent-steps per second on one core (random actions)");
   CLI::App& app = *command.app;
   add_config_options(app, *options, /*required=*/false);
   add_ranged_option(app, "--seconds", options->seconds, "Measuring time", 0.01, 3600.0);
@@ -99,8 +103,9 @@ Command add_bench_env_command(CLI::App& bench) {
       for (auto& run : runs) run->chunk();
     }
     const BenchRun& r = *runs.front();
-    std::printf("scenario: %dx%d, %d UAVs, %d obstacles, obs_size %d%s\n", scenario.width,
-                scenario.height, scenario.num_uavs, scenario.num_obstacles, scenario.obs_size(),
+    std::printf("scenario: %dx%d, %d UAVs, %d obstacles, observation %s, obs_size %d%s\n",
+                scenario.width, scenario.height, scenario.num_uavs, scenario.num_obstacles,
+                env::observation_kind_name(scenario.observation), scenario.obs_size(),
                 dynamic ? ", dynamics on" : "");
     std::printf(
         "envs: %d (one thread)\nbatch_steps: %lld\nepisodes: %lld\nwall_seconds: "

@@ -9,6 +9,9 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 #include <stdexcept>
+#include <string>
+
+#include "env/scenario.h"
 
 namespace swarmrl::cli {
 namespace {
@@ -16,6 +19,24 @@ namespace {
 using Json = nlohmann::json;
 
 constexpr const char* kUavColours[4] = {"#1f4fd0", "#c000c0", "#ff8c00", "#101010"};
+
+// UAV i's colour: the four above for the first four (renders of small swarms
+// as before), then hues around the colour wheel (golden-angle steps, so
+// neighbours in index order differ), darkened to read on the light map.
+std::string uav_colour(int i) {
+  if (i < 4) return kUavColours[i];
+  const double hue = std::fmod(i * 137.508, 360.0) / 60.0;
+  const double x = 1.0 - std::abs(std::fmod(hue, 2.0) - 1.0);
+  double rgb[3] = {0, 0, 0};
+  const int sector = static_cast<int>(hue);
+  const int major[6] = {0, 1, 1, 2, 2, 0}, minor[6] = {1, 0, 2, 1, 0, 2};
+  rgb[major[sector % 6]] = 1.0;
+  rgb[minor[sector % 6]] = x;
+  char out[8];
+  std::snprintf(out, sizeof(out), "#%02x%02x%02x", static_cast<int>(rgb[0] * 170),
+                static_cast<int>(rgb[1] * 170), static_cast<int>(rgb[2] * 170));
+  return out;
+}
 constexpr const char* kWindColour = "#2060a0";
 constexpr const char* kNewWindColour = "#00a090";  // after a wind shift: no UAV's colour
 
@@ -103,7 +124,7 @@ std::string frame_commands(const EpisodeTrace& t, int frame) {
     const auto& p = t.steps[failed_at[i] - 1].positions[i];
     g << "set label \"UAV " << i << " failed, step " << failed_at[i] << " ("
       << t.failure_cause(i, failed_at[i]) << ")\" at " << p.first << "," << p.second - 0.62
-      << " center front boxed font \",9\" tc rgb '" << kUavColours[i] << "' noenhanced\n";
+      << " center front boxed font \",9\" tc rgb '" << uav_colour(i) << "' noenhanced\n";
   }
   g << "plot '-' using 1:2:3 with image notitle";
   for (int i = 0; i < t.num_uavs; ++i) {
@@ -111,11 +132,11 @@ std::string frame_commands(const EpisodeTrace& t, int frame) {
     std::string cond = two_decimals(t.conditions[i]);
     if (condition_at(t, i, frame) != t.conditions[i])
       cond += " -> " + two_decimals(condition_at(t, i, frame));
-    g << ", '-' using 1:2 with linespoints lw 3 pt 7 ps 0.6 lc rgb '" << kUavColours[i]
+    g << ", '-' using 1:2 with linespoints lw 3 pt 7 ps 0.6 lc rgb '" << uav_colour(i)
       << "' title 'UAV " << i << " (condition " << cond << (good ? ", good" : ", bad") << ")'";
-    g << ", '-' using 1:2 with points pt 6 ps 3 lw 3 lc rgb '" << kUavColours[i] << "' notitle";
-    g << ", '-' using 1:2 with points pt 2 ps 3.5 lw 4 lc rgb '" << kUavColours[i] << "' notitle";
-    g << ", '-' using 1:2 with points pt 12 ps 4 lw 4 lc rgb '" << kUavColours[i] << "' notitle";
+    g << ", '-' using 1:2 with points pt 6 ps 3 lw 3 lc rgb '" << uav_colour(i) << "' notitle";
+    g << ", '-' using 1:2 with points pt 2 ps 3.5 lw 4 lc rgb '" << uav_colour(i) << "' notitle";
+    g << ", '-' using 1:2 with points pt 12 ps 4 lw 4 lc rgb '" << uav_colour(i) << "' notitle";
   }
   const std::string shift_step = t.wind_shift ? std::to_string(t.wind_shift->step) : "";
   g << ", '-' using 1:2:3:4 with vectors head filled size 0.25,25 lw 2 lc rgb '" << kWindColour
@@ -234,7 +255,7 @@ std::vector<EpisodeTrace> read_traces(std::istream& in, const std::string& sourc
         for (const auto& o : j.at("starts")) t->starts.push_back(xy(o));
         t->conditions = j.at("conditions").get<std::vector<double>>();
         t->wind = {j.at("wind").at(0).get<double>(), j.at("wind").at(1).get<double>()};
-        if (t->width < 1 || t->height < 1 || t->num_uavs < 1 || t->num_uavs > 4 ||
+        if (t->width < 1 || t->height < 1 || t->num_uavs < 1 || t->num_uavs > env::kMaxUavs ||
             static_cast<int>(t->starts.size()) != t->num_uavs ||
             static_cast<int>(t->conditions.size()) != t->num_uavs) {
           throw std::runtime_error("inconsistent episode line");

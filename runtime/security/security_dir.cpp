@@ -36,7 +36,7 @@ std::string random_hex(int bytes) {
   return out;
 }
 
-// More than any mission flies (env::kMaxUavs), few enough to be a typo guard.
+// As many as the largest mission flies (env::kMaxUavs), few enough to be a typo guard.
 constexpr int kMaxUavIdentities = 64;
 
 // The settings a later `add-actor` must reuse, in DIR/swarm.conf.

@@ -211,7 +211,7 @@ INSTANTIATE_TEST_SUITE_P(
         BadValue{"security_dir_without_governance",
                  {"transport.security_dir=\"/tmp\""},
                  {"transport.security_dir='/tmp'", "identity_ca.pem: missing"}},
-        BadValue{"env_num_uavs_5", {"env.num_uavs=5"}, {"env.num_uavs=5", "expected"}}),
+        BadValue{"env_num_uavs_65", {"env.num_uavs=65"}, {"env.num_uavs=65", "expected"}}),
     [](const ::testing::TestParamInfo<BadValue>& info) { return std::string(info.param.name); });
 
 }  // namespace

@@ -58,9 +58,9 @@ TEST_F(EnvCommands, BadInputExitsNonzeroNamingTheProblem) {
   EXPECT_NE(r.output.find("unknown policy 'nonsense'"), std::string::npos) << r.output;
   EXPECT_NE(r.output.find("random, baseline, baseline-wind, baseline-replan"), std::string::npos)
       << r.output;
-  r = run("rollout --set env.num_uavs=5 --log " + path("a.jsonl"));
+  r = run("rollout --set env.num_uavs=65 --log " + path("a.jsonl"));
   EXPECT_EQ(r.exit_code, 1);
-  EXPECT_NE(r.output.find("env.num_uavs=5"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("env.num_uavs=65"), std::string::npos) << r.output;
   r = run("eval --set env.max_visits=0 --out " + path("ev"));
   EXPECT_EQ(r.exit_code, 1);
   EXPECT_NE(r.output.find("env.max_visits"), std::string::npos) << r.output;

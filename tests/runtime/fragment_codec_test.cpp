@@ -4,6 +4,7 @@
 
 #include <cmath>
 
+#include "env/scenario.h"
 #include "tests/common/fragment_builder.h"
 
 namespace swarmrl::process {
@@ -83,7 +84,7 @@ TEST(FragmentCodecTest, ValidatorNamesEachFault) {
   crashes.episode_crashed_uavs.push_back(0);
   EXPECT_EQ(v.check(crashes), FragmentFault::bad_shape);
   auto too_many = m;
-  too_many.episode_crashed_uavs[0] = 5;  // a mission has at most 4 UAVs
+  too_many.episode_crashed_uavs[0] = env::kMaxUavs + 1;  // a mission has at most kMaxUavs
   EXPECT_EQ(v.check(too_many), FragmentFault::bad_shape);
   auto empty = m;
   empty.actions.clear();
