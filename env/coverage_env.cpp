@@ -77,6 +77,7 @@ CoverageEnv::CoverageEnv(const Scenario& scenario)
       field_stride_(scenario.width + 2 * field_pad_),
       field_map_(static_cast<std::size_t>(scenario.height + 2 * field_pad_) * field_stride_, 1.0f),
       placed_cell_(scenario.num_uavs, -1),
+      placed_field_(scenario.num_uavs, 0),
       swarm_x_(scenario.num_uavs),
       swarm_y_(scenario.num_uavs),
       swarm_id_(scenario.num_uavs),
@@ -621,6 +622,10 @@ int CoverageEnv::apply_failures() {
 // before the move. (a) outside the grid, (b) into an obstacle; then among the
 // UAVs not crashed by (a) or (b): (c) a shared target, (d) a swap. Crashes do
 // not cascade: (c) and (d) look only at the targets of the (a)/(b) survivors.
+// Up to this many UAVs flying, crash rules c and d compare all pairs (cheaper
+// than the per-cell table for a few).
+constexpr int kPairwiseCrashCheck = 6;
+
 void CoverageEnv::resolve_crashes() {
   const Scenario& s = scenario_;
   const int* flying = flying_.data();
@@ -638,8 +643,29 @@ void CoverageEnv::resolve_crashes() {
     }
   }
   // (c) before (d), so that a UAV fitting both is named by (c); the set of
-  // crashed UAVs does not depend on the order. Each uses cell_owner_ once,
-  // O(UAVs flying), and leaves it all -1 again.
+  // crashed UAVs does not depend on the order. A few UAVs: all pairs; more:
+  // cell_owner_, O(UAVs flying), left all -1 again.
+  if (m <= kPairwiseCrashCheck) {
+    for (int a = 0; a < m; ++a) {
+      const int i = flying[a];
+      for (int b = a + 1; b < m; ++b) {
+        const int j = flying[b];
+        if (candidate_[i] && candidate_[j] && tx_[i] == tx_[j] && ty_[i] == ty_[j])
+          crash_rule_[i] = crash_rule_[j] = CrashRule::SameTarget;
+      }
+    }
+    for (int a = 0; a < m; ++a) {
+      const int i = flying[a];
+      for (int b = a + 1; b < m; ++b) {
+        const int j = flying[b];
+        const bool swap = tx_[i] == x_[j] && ty_[i] == y_[j] && tx_[j] == x_[i] && ty_[j] == y_[i];
+        if (!candidate_[i] || !candidate_[j] || !swap) continue;
+        if (crash_rule_[i] == CrashRule::None) crash_rule_[i] = CrashRule::Swap;
+        if (crash_rule_[j] == CrashRule::None) crash_rule_[j] = CrashRule::Swap;
+      }
+    }
+    return;
+  }
   for (int k = 0; k < m; ++k) {
     const int i = flying[k];
     if (!candidate_[i]) continue;

@@ -290,7 +290,7 @@ class CoverageEnv {
     const int w = scenario_.width;
     return (cell / w + field_pad_) * field_stride_ + cell % w + field_pad_;
   }
-  std::vector<int> placed_cell_;
+  std::vector<int> placed_cell_, placed_field_;  // cell and field_map_ index per UAV
   // LOCAL: each cell's block, per block its free and unvisited cells and the
   // coverage map's value (kept up to date by visit()); the swarm summary; a
   // scratch buffer for the nearest-neighbour sort.

@@ -21,21 +21,24 @@ namespace swarmrl::env {
 // `uavs` (every UAV counted on a cell and every active one must be among
 // them). Only the cells they were counted on and now stand on change.
 void CoverageEnv::place_uavs(const int* uavs, int count) {
+  const int w = scenario_.width;
   for (int k = 0; k < count; ++k) {
     const int i = uavs[k];
     const int c = placed_cell_[i];
     if (c < 0) continue;
     --occupants_[c];
-    field_map_[field_index(c)] = occupants_[c] ? 1.0f : base_map_[c];
+    field_map_[placed_field_[i]] = occupants_[c] ? 1.0f : base_map_[c];
     placed_cell_[i] = -1;
   }
   for (int k = 0; k < count; ++k) {
     const int i = uavs[k];
     if (!active_[i]) continue;
-    const int c = y_[i] * scenario_.width + x_[i];
+    const int c = y_[i] * w + x_[i];
+    const int f = (y_[i] + field_pad_) * field_stride_ + x_[i] + field_pad_;
     ++occupants_[c];
-    field_map_[field_index(c)] = 1.0f;
+    field_map_[f] = 1.0f;
     placed_cell_[i] = c;
+    placed_field_[i] = f;
   }
 }
 
@@ -80,6 +83,7 @@ void CoverageEnv::count_blocks() {
 // LOCAL part 8's sums over the active UAVs (all among `uavs`), once per
 // step, and their positions in index order for part 5.
 void CoverageEnv::refresh_swarm(const int* uavs, int count) {
+  if (scenario_.observation != ObservationKind::Local) return;  // PAPER reads none of it
   unvisited_share_ = static_cast<float>(static_cast<double>(unvisited_size_) / free_cells_);
   active_count_ = 0;
   active_condition_sum_h_ = 0;

@@ -64,6 +64,19 @@ TEST(FieldState, RestoredEnvWritesTheSameObservationsDynamicFourUavs) {
   expect_restored_observations_equal(dynamic_scenario(4), 23);
 }
 
+// A fielded mission of a swarm with LOCAL observations: the coverage map's
+// blocks and the swarm summary are rebuilt from the field.
+TEST(FieldState, RestoredEnvWritesTheSameObservationsLocalSwarm) {
+  pb::EnvConfig c;
+  c.set_num_uavs(12);
+  c.set_width(20);
+  c.set_height(14);
+  c.set_num_obstacles(15);
+  c.set_observation(pb::LOCAL);
+  c.set_neighbours(5);
+  expect_restored_observations_equal(Scenario::from_config(c), 31);
+}
+
 TEST(FieldState, CarriesObstaclesHistoriesAndConditions) {
   const Scenario s = dynamic_scenario(2);
   CoverageEnv env(s);
