@@ -3,7 +3,7 @@
 // home: reset rules in reset() and LayoutSampler, crashes in
 // resolve_crashes(), end reasons in decide_end(), rewards in
 // assign_rewards(), observations in write_observation(); the "Dynamics" in
-// draw_dynamics() (reset 7), apply_external_failures(), apply_wear(),
+// draw_dynamics() (reset 7), begin_step() (external failures), apply_wear(),
 // apply_failures() and the wind shift at the end of step().
 #pragma once
 
@@ -15,6 +15,7 @@
 
 #include "env/field_state.h"
 #include "env/layout.h"
+#include "env/obs_layout.h"
 #include "env/rng.h"
 #include "env/scenario.h"
 
@@ -152,6 +153,12 @@ class CoverageEnv {
   // Action history of UAV i, most recent first; -1 marks an empty slot.
   const std::array<std::int8_t, kHistoryLength>& history(int i) const { return history_[i]; }
 
+  // The UAVs whose last-step flags (acted, crashed, failed) or activity may
+  // differ from those of the step before, in index order: every other UAV
+  // was inactive through both steps. EnvBatch updates only these.
+  const int* changed_uavs() const { return changed_.data(); }
+  int num_changed_uavs() const { return num_changed_; }
+
   // About the last step:
   bool acted_last_step(int i) const { return acted_[i] != 0; }  // active at its start
   bool crashed_last_step(int i) const { return crash_rule_[i] != CrashRule::None; }
@@ -185,16 +192,30 @@ class CoverageEnv {
   std::array<double, 2> draw_wind();
   void set_wind(std::array<double, 2> wind);
   void draw_dynamics();
-  void apply_external_failures();
   void apply_wear();
   int apply_failures();
   void visit(int cell);
   void remove_unvisited(int cell);
-  void resolve_crashes(const std::array<int, 4>& tx, const std::array<int, 4>& ty);
+  void resolve_crashes();  // from tx_, ty_
   EndReason decide_end(int unvisited, int num_active, bool over_visited) const;
   void assign_rewards(int unvisited, int num_flying, EndReason reason);
   int closest_unvisited(int x, int y) const;
-  float map_value(int x, int y, int self) const;
+  // Observation support (env/observation.cpp): the field map with the
+  // active UAVs (occupants_, field_map_) after the UAVs moved or left, the
+  // LOCAL coverage map's blocks, the swarm summary.
+  void place_uavs(const int* uavs, int count);
+  void rebuild_field_map();
+  void count_blocks();
+  void refresh_swarm(const int* uavs, int count);
+  void touch_all();
+  void begin_step();
+  float own_cell_value(int i) const;
+  template <const auto& kParts, std::size_t... I>
+  void write_parts(int i, float* o, std::index_sequence<I...>) const;
+  template <ObsPart kPart>
+  float* write_part(int i, float* o) const;
+  float* write_local_view(int i, float* o) const;
+  float* write_neighbours(int i, float* o) const;
 
   Scenario scenario_;
   bool observe_inactive_ = true;
@@ -213,34 +234,75 @@ class CoverageEnv {
   int unvisited_size_ = 0;
   std::vector<std::int32_t> all_x_, all_y_, all_cells_;  // every cell, for resets
 
-  // UAVs.
-  std::array<int, 4> x_{}, y_{}, start_{};
-  std::array<std::uint8_t, 4> active_{};
-  std::array<int, 4> condition_h_{}, start_condition_h_{}, step_start_condition_h_{};
-  std::array<float, 4> condition_f_{};
-  std::array<std::array<std::int8_t, kHistoryLength>, 4> history_{};
+  // UAVs: num_uavs entries each, sized in the constructor (step() allocates nothing).
+  std::vector<int> x_, y_, start_;
+  std::vector<std::uint8_t> active_;
+  std::vector<int> condition_h_, start_condition_h_, step_start_condition_h_;
+  std::vector<float> condition_f_;
+  std::vector<std::array<std::int8_t, kHistoryLength>> history_;
   std::array<double, 2> wind_{};
   std::array<float, 2> wind_f_{};
-  std::array<double, 4> energy_cost_{};
-  std::array<LoadClass, 4> load_class_{};
+  std::array<double, kNumActions> energy_cost_{};
+  std::array<LoadClass, kNumActions> load_class_{};
 
   // Dynamics of the mission: thresholds, schedules, failures so far.
-  std::array<int, 4> threshold_h_{};
+  std::vector<int> threshold_h_;
   std::optional<SuddenFailure> sudden_failure_;
   std::optional<WindShift> wind_shift_;
-  std::array<FailureCause, 4> failure_{};
-  std::array<std::uint8_t, 4> external_pending_{};
+  std::vector<FailureCause> failure_;
+  std::vector<std::uint8_t> external_pending_;
 
   // Last step and episode.
-  std::array<std::uint8_t, 4> acted_{}, failed_{};
-  std::array<CrashRule, 4> crash_rule_{};
-  std::array<double, 4> move_energy_cost_{};
-  std::array<LoadClass, 4> move_load_class_{};
-  std::array<int, 4> last_action_{};
-  std::array<double, 4> reward_{}, uav_return_{};
+  std::vector<std::uint8_t> acted_, failed_;
+  std::vector<CrashRule> crash_rule_;
+  std::vector<double> move_energy_cost_;
+  std::vector<LoadClass> move_load_class_;
+  std::vector<int> last_action_;
+  std::vector<double> reward_, uav_return_;
+  // Step scratch: targets, crash candidates, and per cell the UAV that
+  // targets it or stands on it (-1 between uses).
+  std::vector<int> tx_, ty_;
+  std::vector<std::uint8_t> candidate_;
+  std::vector<std::int32_t> cell_owner_;
+  // This step's UAVs, in index order: those active at its start (flying_),
+  // and those plus the ones that failed externally at its start (touched_):
+  // only they have per-step flags set or stand on a cell.
+  std::vector<int> flying_, touched_;
+  int num_flying_ = 0, num_touched_ = 0;
+  // The UAVs whose flags or activity the last step may have changed: the
+  // touched_ of the step before it (all after a reset).
+  std::vector<int> changed_;
+  int num_changed_ = 0;
   double episode_return_ = 0;
   int steps_ = 0;
   EndReason reason_ = EndReason::None;
+
+  // Observation: the layout of its parts; per cell the active UAVs on it and
+  // the map value with them (1.0 where one stands); the cells they were
+  // counted on.
+  ObsLayout layout_;
+  std::vector<std::uint8_t> occupants_;
+  // The field map has a border of field_pad_ cells of 1.0 (outside the
+  // grid) on every side: view_radius for LOCAL, none for PAPER.
+  int field_pad_ = 0, field_stride_ = 0;
+  std::vector<float> field_map_;
+  int field_index(int cell) const {
+    const int w = scenario_.width;
+    return (cell / w + field_pad_) * field_stride_ + cell % w + field_pad_;
+  }
+  std::vector<int> placed_cell_, placed_field_;  // cell and field_map_ index per UAV
+  // LOCAL: each cell's block, per block its free and unvisited cells and the
+  // coverage map's value (kept up to date by visit()); the swarm summary; a
+  // scratch buffer for the nearest-neighbour sort.
+  std::vector<std::int32_t> block_of_, block_free_, block_unvisited_;
+  std::vector<float> coverage_map_;
+  int active_count_ = 0;
+  int active_condition_sum_h_ = 0;
+  float unvisited_share_ = 1.0f;
+  std::vector<float> others_share_;     // [a]: a / (num_uavs - 1), 0 for one UAV
+  std::vector<int> swarm_x_, swarm_y_;  // the active UAVs' cells, index order
+  std::vector<std::uint32_t> swarm_id_;
+  mutable std::vector<std::uint32_t> neighbour_keys_;
 
   // Normalisation tables: map value per visit count, own position, offsets.
   std::vector<float> map_value_;
