@@ -13,6 +13,7 @@
 #include "app/episode_options.h"
 #include "app/transport_flags.h"
 #include "app/uav_launch.h"
+#include "env/scenario.h"
 #include "runtime/process/distributed_train.h"
 #include "runtime/process/mission_process.h"
 #include "runtime/process/stop_signals.h"
@@ -137,7 +138,7 @@ Command add_mission_command(CLI::App& parent) {
                  "DDS vendor of the launched UAVs (default: the mission's)")
       ->check(CLI::IsMember({"fastdds", "cyclonedds"}));
   app.add_option("--kill-uav", o->kill_uav, "With --launch: SIGKILL this UAV's process ...")
-      ->check(CLI::Range(0, 3));
+      ->check(CLI::Range(0, env::kMaxUavs - 1));
   app.add_option("--at-step", o->kill_at_step, "... before step T of the first episode")
       ->check(CLI::Range(1, 1 << 30));
   add_transport_flags(app, o->transport);

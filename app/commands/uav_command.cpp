@@ -6,6 +6,7 @@
 #include "app/commands.h"
 #include "app/config_options.h"
 #include "app/transport_flags.h"
+#include "env/scenario.h"
 #include "runtime/process/uav_process.h"
 
 namespace swarmrl::cli {
@@ -28,7 +29,7 @@ Command add_uav_command(CLI::App& parent) {
   app.add_option("--mission", o->run, "Mission name: the DDS partition")->capture_default_str();
   app.add_option("--id", o->id, "This UAV's index (0 .. env.num_uavs-1)")
       ->required()
-      ->check(CLI::Range(0, 3));
+      ->check(CLI::Range(0, env::kMaxUavs - 1));
   auto* checkpoint = app.add_option("--checkpoint", o->checkpoint, "Trained policy to fly")
                          ->check(CLI::ExistingFile);
   auto* follow =

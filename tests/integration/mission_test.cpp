@@ -2,7 +2,7 @@
 // mission --launch` starts one `swarmrl uav` process per UAV. Each vendor and
 // both mixed pairings ("MISSION+UAVS"); domains 192..195 (exactness), 216..219
 // and 93..94 (DDS-Security), 73..74 (following a training), 78..79 (bad
-// commands),
+// commands), 197..198 (8 UAV processes),
 // 224..225 (a killed UAV) and 64..65 (a killed mission), each test its own
 // partition.
 #include <gtest/gtest.h>
@@ -83,15 +83,21 @@ class MissionTest : public ::testing::TestWithParam<std::string> {
 
   // Flies `episodes` greedy episodes of seed 5 with `extra` flags and expects
   // the log of `swarmrl rollout --deterministic`, byte for byte, no UAV lost.
+  // `sets` (--set f=v) go to both, `checkpoint` (default: the suite's) too.
   void expect_rollouts_log(int base, const std::string& name, int episodes,
-                           const std::vector<std::string>& extra) const {
+                           const std::vector<std::string>& extra,
+                           const std::vector<std::string>& sets = {},
+                           std::string checkpoint = {}) const {
+    if (checkpoint.empty()) checkpoint = checkpoint_;
     testing::ScratchDir dir("mission_" + name, /*keep_on_failure=*/true);
     const std::string rollout_log = dir.file("rollout.jsonl"),
                       mission_log = dir.file("mission.jsonl");
     const std::string n = std::to_string(episodes);
-    const auto r =
-        testing::run_swarmrl("rollout --config " + kTiny + " --policy checkpoint:" + checkpoint_ +
-                             " --deterministic --episodes " + n + " --seed 5 --log " + rollout_log);
+    std::string set_flags;
+    for (const auto& s : sets) set_flags += " --set " + s;
+    const auto r = testing::run_swarmrl(
+        "rollout --config " + kTiny + set_flags + " --policy checkpoint:" + checkpoint +
+        " --deterministic --episodes " + n + " --seed 5 --log " + rollout_log);
     ASSERT_EQ(r.exit_code, 0) << r.output;
     // No UAV may be lost on a loaded machine: long lease, no miss limit that matters.
     std::vector<std::string> flags{"--deterministic",
@@ -104,7 +110,13 @@ class MissionTest : public ::testing::TestWithParam<std::string> {
                                    "--set",
                                    "mission.lost_after_missed=1000"};
     flags.insert(flags.end(), extra.begin(), extra.end());
-    ChildProcess mission(mission_args(base, name, mission_log, flags), dir.file("mission.out"));
+    for (const auto& s : sets) {
+      flags.push_back("--set");
+      flags.push_back(s);
+    }
+    auto args = mission_args(base, name, mission_log, flags);
+    args[4] = checkpoint;  // "--checkpoint" is args[3]
+    ChildProcess mission(args, dir.file("mission.out"));
     ASSERT_TRUE(testing::exits_cleanly(mission, 120s)) << mission.log();
 
     const std::string expected = testing::slurp(rollout_log);
@@ -125,6 +137,26 @@ class MissionTest : public ::testing::TestWithParam<std::string> {
 // byte, over several episodes.
 TEST_P(MissionTest, DeterministicMissionLogEqualsRollout) {
   expect_rollouts_log(192, "exact", 3, {});
+}
+
+// A swarm of 8 UAV processes (domains 197..198): the same exactness, each UAV
+// its own participant, on a grid whose sides hold two starts each.
+class SwarmMissionTest : public MissionTest {};
+
+TEST_P(SwarmMissionTest, EightUavProcessesGiveTheRolloutsLog) {
+  const std::vector<std::string> sets{"env.num_uavs=8", "env.width=8", "env.height=8",
+                                      "env.num_obstacles=3"};
+  const fs::path runs = fs::temp_directory_path() /
+                        ("swarmrl_mission_swarm_" + std::to_string(::getpid()) + GetParam());
+  std::string flags;
+  for (const auto& s : sets) flags += " --set " + s;
+  const auto r = testing::run_swarmrl("train --local --config " + kTiny + flags + " --runs-dir " +
+                                      runs.string() +
+                                      " --run swarm --iterations 1 --set trainer.eval_episodes=0");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  expect_rollouts_log(197, "swarm8", 2, {}, sets,
+                      (runs / "swarm/checkpoints/latest.ckpt").string());
+  fs::remove_all(runs);
 }
 
 // --kill-uav 1 --at-step T: UAV 1's process is SIGKILLed before step T; the
@@ -302,13 +334,14 @@ TEST_P(BenchMissionTest, PrintsStepLatencyAndInferenceOfEachSwarmSize) {
     EXPECT_GT(p50, 0) << size << "\n" << r.output;
     EXPECT_GE(p99, p50) << size << "\n" << r.output;
     EXPECT_GT(inference, 0) << size << "\n" << r.output;
+    EXPECT_GT(bench_value(r.output, size + "_join_s"), 0) << size << "\n" << r.output;
   }
   EXPECT_NE(r.output.find("swarm: 2 UAV process(es) over " + GetParam()), std::string::npos)
       << r.output;
 }
 
 TEST(BenchMission, RefusesASwarmSizeTheEnvDoesNotHave) {
-  const auto r = testing::run_swarmrl("bench mission --uavs 5");
+  const auto r = testing::run_swarmrl("bench mission --uavs 65");  // env::kMaxUavs is 64
   EXPECT_EQ(r.exit_code, 2) << r.output;
   EXPECT_NE(r.output.find("--uavs"), std::string::npos) << r.output;
 }
@@ -531,6 +564,8 @@ INSTANTIATE_TEST_SUITE_P(Pairings, MissionTest, ::testing::ValuesIn(testing::pai
 INSTANTIATE_TEST_SUITE_P(Vendors, MissionKillTest, ::testing::ValuesIn(testing::vendors()),
                          [](const auto& info) { return info.param; });
 INSTANTIATE_TEST_SUITE_P(Vendors, MissionGoneTest, ::testing::ValuesIn(testing::vendors()),
+                         [](const auto& info) { return info.param; });
+INSTANTIATE_TEST_SUITE_P(Vendors, SwarmMissionTest, ::testing::ValuesIn(testing::vendors()),
                          [](const auto& info) { return info.param; });
 INSTANTIATE_TEST_SUITE_P(Vendors, BenchMissionTest, ::testing::ValuesIn(testing::vendors()),
                          [](const auto& info) { return info.param; });
