@@ -6,7 +6,7 @@
 # (keys made by `swarmrl security init`). Prints bench mission's lines
 # (step latency p50/p99, UAVs lost, join time) under one heading per setup.
 #
-#   bench/mission_scaling.sh [EPISODES] [SWARMRL_BINARY]   (default 2 episodes a size)
+#   [VENDORS="fastdds cyclonedds"] bench/mission_scaling.sh [EPISODES] [SWARMRL_BINARY]   (default 2 episodes a size)
 set -euo pipefail
 
 episodes=${1:-2}
@@ -21,7 +21,7 @@ trap 'rm -rf "$keys"' EXIT
 
 sizes=(2 4 8 16 32)
 domain=60
-for vendor in fastdds cyclonedds; do
+for vendor in ${VENDORS:-fastdds cyclonedds}; do
   for secure in no yes; do
     echo "== $vendor, security $secure"
     flags=()
@@ -29,8 +29,16 @@ for vendor in fastdds cyclonedds; do
     "$bin" bench mission --config "$root/configs/quickstart.pbtxt" --uavs "${sizes[@]}" \
       --episodes "$episodes" --transport "$vendor" --domain "$domain" "${flags[@]}" \
       --set env.observation=LOCAL --set env.width=32 --set env.height=32 \
-      --set env.num_obstacles=30 --set env.max_steps=200 --set mission.join_timeout_s=60 2>&1 |
-      grep -E '^(swarm:|uavs?_[0-9]+_)'
+      --set env.num_obstacles=30 --set env.max_steps=200 --set mission.join_timeout_s=60 \
+      > "$keys/out.txt" 2>&1 || status=$?
+    grep -E '^(swarm:|uavs?_[0-9]+_)' "$keys/out.txt" || true
+    # A size that fails (UAVs that never joined, say) ends that setup's
+    # sizes; say why and go on with the next setup.
+    if [ "${status:-0}" -ne 0 ]; then
+      grep -E 'did not join|error' "$keys/out.txt" | grep -v DDS-Security | head -3
+      echo "($vendor, security $secure: stopped at the size above, exit ${status})"
+    fi
+    unset status
     domain=$((domain + 1))
   done
 done
