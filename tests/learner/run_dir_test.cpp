@@ -143,9 +143,9 @@ TEST_F(RunDirTest, SessionResumesWhereItStopped) {
   EXPECT_THROW(TrainingSession(config, toy_spec(), opts), CheckpointError);
 }
 
-// full_coverage_rate and crash_rate over the last 100 episodes, by hand: a
-// mission with one or two crashed UAVs counts once, as in eval's crash_rate.
-TEST_F(RunDirTest, SessionCountsCrashedMissionsOverTheLast100Episodes) {
+// A session of a 4-unit network, three iterations of one epoch, writing
+// RUN_DIR/<name>: for the tests of its per-iteration statistics.
+TrainingSession three_iteration_session(const fs::path& root, const std::string& name) {
   pb::Config config;
   config::resolve_defaults(config);
   config.mutable_model()->clear_hidden_sizes();
@@ -154,9 +154,15 @@ TEST_F(RunDirTest, SessionCountsCrashedMissionsOverTheLast100Episodes) {
   config.mutable_ppo()->set_minibatch_size(2);
   config.mutable_ppo()->set_num_epochs(1);
   SessionOptions opts;
-  opts.run_dir = (root_ / "c").string();
+  opts.run_dir = (root / name).string();
   opts.progress = false;
-  TrainingSession s(config, toy_spec(), opts);
+  return TrainingSession(config, toy_spec(), opts);
+}
+
+// full_coverage_rate and crash_rate over the last 100 episodes, by hand: a
+// mission with one or two crashed UAVs counts once, as in eval's crash_rate.
+TEST_F(RunDirTest, SessionCountsCrashedMissionsOverTheLast100Episodes) {
+  TrainingSession s = three_iteration_session(root_, "c");
   // Iteration 1: 4 episodes, 1 complete, 2 with crashes (one of them both UAVs).
   const std::vector<EpisodeStats> first{{1.0, 5, true, 1.0, 0},
                                         {1.0, 5, false, 0.5, 1},
@@ -181,17 +187,7 @@ TEST_F(RunDirTest, SessionCountsCrashedMissionsOverTheLast100Episodes) {
 // The CROSS shares are of the episodes that ended in the iteration (not the
 // 100-episode window): moves pooled over them, NaN when none counted.
 TEST_F(RunDirTest, SessionRecordsTheCrossSharesOfEachIteration) {
-  pb::Config config;
-  config::resolve_defaults(config);
-  config.mutable_model()->clear_hidden_sizes();
-  config.mutable_model()->add_hidden_sizes(4);
-  config.mutable_trainer()->set_iterations(3);
-  config.mutable_ppo()->set_minibatch_size(2);
-  config.mutable_ppo()->set_num_epochs(1);
-  SessionOptions opts;
-  opts.run_dir = (root_ / "x").string();
-  opts.progress = false;
-  TrainingSession s(config, toy_spec(), opts);
+  TrainingSession s = three_iteration_session(root_, "x");
   const auto episode = [](int moves_bad, int cross_bad, int moves_good, int cross_good) {
     EpisodeStats e{1.0, 5, true, 1.0, 0};
     e.moves_bad = moves_bad;
