@@ -19,10 +19,16 @@ std::string builtin_config_xml(const transport::TransportOptions& options) {
   std::ostringstream xml;
   xml << "<CycloneDDS><Domain id=\"any\">"
       << "<General>";
-  if (!options.udp || options.loopback_only) xml << "<Interfaces><NetworkInterface name=\"lo\"/></Interfaces>";
+  if (!options.udp || options.loopback_only)
+    xml << "<Interfaces><NetworkInterface name=\"lo\"/></Interfaces>";
   xml << "<MaxMessageSize>" << kMaxMessageBytes << "B</MaxMessageSize>"
       << "<FragmentSize>" << kFragmentBytes << "B</FragmentSize></General>"
-      << "<Discovery><LeaseDuration>" << lease_ms << "ms</LeaseDuration></Discovery>"
+      << "<Discovery>";
+  if (!options.udp || options.loopback_only) {
+    xml << "<ParticipantIndex>auto</ParticipantIndex><MaxAutoParticipantIndex>"
+        << kMaxLoopbackParticipants << "</MaxAutoParticipantIndex>";
+  }
+  xml << "<LeaseDuration>" << lease_ms << "ms</LeaseDuration></Discovery>"
       << "<Internal>"
       << "<SocketReceiveBufferSize min=\"default\" max=\"" << kSocketBufferBytes << "B\"/>"
       << "<SocketSendBufferSize min=\"default\" max=\"" << kSocketBufferBytes << "B\"/>"
@@ -34,14 +40,16 @@ std::string builtin_config_xml(const transport::TransportOptions& options) {
 
 std::string domain_config(const transport::TransportOptions& options, const char* env_uri) {
   if (!options.shared_memory && !options.udp) {
-    throw TransportError("cyclonedds: shared_memory and udp both off; expected at least one transport");
+    throw TransportError(
+        "cyclonedds: shared_memory and udp both off; expected at least one transport");
   }
   std::string config = builtin_config_xml(options);
   if (!options.profile_file.empty()) {
     std::ifstream probe(options.profile_file);
     if (!probe) {
-      throw TransportError("cyclonedds: cannot read profile file '" + options.profile_file +
-                           "'; expected a Cyclone DDS XML configuration (see deploy/cyclonedds.xml)");
+      throw TransportError(
+          "cyclonedds: cannot read profile file '" + options.profile_file +
+          "'; expected a Cyclone DDS XML configuration (see deploy/cyclonedds.xml)");
     }
     config += ",file://" + std::filesystem::absolute(options.profile_file).string();
   } else if (env_uri != nullptr && env_uri[0] != '\0') {

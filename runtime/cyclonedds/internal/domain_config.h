@@ -36,5 +36,11 @@ std::string domain_config(const transport::TransportOptions& options, const char
 inline constexpr long long kSocketBufferBytes = 4LL * 1024 * 1024;
 inline constexpr long long kMaxMessageBytes = 65500;
 inline constexpr long long kFragmentBytes = 62000;
+// Participants one host may hold on one domain over loopback: a fielded
+// swarm of env::kMaxUavs UAV processes with its mission, monitors and a
+// training beside it. Loopback has no multicast, so Cyclone numbers the
+// participants (ParticipantIndex auto) and stops at MaxAutoParticipantIndex,
+// by default 9: the tenth UAV process of a mission failed to start.
+inline constexpr int kMaxLoopbackParticipants = 100;
 
 }  // namespace swarmrl::cyclonedds

@@ -23,7 +23,8 @@ TEST(CycloneDomainConfig, BuiltinSetsLargeSampleSettings) {
   const std::string xml = builtin_config_xml(options());
   EXPECT_NE(xml.find("<MaxMessageSize>65500B</MaxMessageSize>"), std::string::npos) << xml;
   EXPECT_NE(xml.find("<FragmentSize>62000B</FragmentSize>"), std::string::npos) << xml;
-  EXPECT_NE(xml.find("SocketReceiveBufferSize min=\"default\" max=\"4194304B\""), std::string::npos) << xml;
+  EXPECT_NE(xml.find("SocketReceiveBufferSize min=\"default\" max=\"4194304B\""), std::string::npos)
+      << xml;
   // The writer history holds at least two 8 MB samples.
   EXPECT_NE(xml.find("<WhcHigh>33554432B</WhcHigh>"), std::string::npos) << xml;
   // Cyclone splits its configuration list on commas.
@@ -35,6 +36,19 @@ TEST(CycloneDomainConfig, LoopbackOnlyPinsTheLoopbackInterface) {
   EXPECT_EQ(builtin_config_xml(o).find("<NetworkInterface name=\"lo\"/>"), std::string::npos);
   o.loopback_only = true;
   EXPECT_NE(builtin_config_xml(o).find("<NetworkInterface name=\"lo\"/>"), std::string::npos);
+}
+
+// Over loopback (no multicast) Cyclone numbers a host's participants and by
+// default stops at 9: a swarm of UAV processes needs room for kMaxUavs.
+TEST(CycloneDomainConfig, LoopbackLeavesRoomForAWholeSwarmOfParticipants) {
+  auto o = options();
+  o.loopback_only = false;
+  EXPECT_EQ(builtin_config_xml(o).find("MaxAutoParticipantIndex"), std::string::npos);
+  o.loopback_only = true;
+  const std::string xml = builtin_config_xml(o);
+  EXPECT_NE(xml.find("<ParticipantIndex>auto</ParticipantIndex><MaxAutoParticipantIndex>100<"),
+            std::string::npos)
+      << xml;
 }
 
 TEST(CycloneDomainConfig, LeaseIsTwiceTheLivelinessLease) {
