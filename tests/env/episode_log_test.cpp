@@ -2,16 +2,28 @@
 // every logged step under the rules (CoverageEnv from the logged setup).
 #include "env/episode_log.h"
 
+#include <google/protobuf/text_format.h>
 #include <gtest/gtest.h>
 
 #include <nlohmann/json.hpp>
 #include <sstream>
+#include <stdexcept>
+#include <string>
 
 #include "env/baseline_policy.h"
 #include "env/random_policy.h"
 
 namespace swarmrl::env {
 namespace {
+
+// The scenario of an EnvConfig in protobuf text format ("num_uavs: 4 ...").
+Scenario scenario_of(const std::string& text) {
+  pb::EnvConfig c;
+  if (!google::protobuf::TextFormat::ParseFromString(text, &c)) {
+    throw std::invalid_argument("not an EnvConfig: " + text);
+  }
+  return Scenario::from_config(c);
+}
 
 using Json = nlohmann::json;
 
@@ -163,12 +175,7 @@ TEST(EpisodeLog, RandomPolicyLogReplaysExactly) {
 }
 
 TEST(EpisodeLog, BaselineContinuousWindFourUavsReplaysExactly) {
-  pb::EnvConfig c;
-  c.set_num_uavs(4);
-  c.set_wind(pb::CONTINUOUS);
-  c.set_width(7);
-  c.set_height(6);
-  const Scenario s = Scenario::from_config(c);
+  const Scenario s = scenario_of("num_uavs: 4 wind: CONTINUOUS width: 7 height: 6");
   BaselinePolicy policy(BaselinePolicy::Variant::Wind);
   replay(s, log_of(s, policy, 5, 3, true));
 }
@@ -182,15 +189,9 @@ namespace {
 // Dynamics on (wear, wear-out, sudden failures, wind shifts): the log holds
 // the hidden schedule, and replaying from it reproduces every step.
 TEST(EpisodeLog, DynamicMissionLogReplaysExactly) {
-  pb::EnvConfig c;
-  c.set_wear_head(6);
-  c.set_wear_cross(2);
-  c.set_wear_tail(4);
-  c.set_wearout_max(0.6);
-  c.set_r_wearout(-50);
-  c.set_sudden_failure_prob(0.7);
-  c.set_wind_shift_prob(0.7);
-  const Scenario s = Scenario::from_config(c);
+  const Scenario s = scenario_of(
+      "wear_head: 6 wear_cross: 2 wear_tail: 4 wearout_max: 0.6 r_wearout: -50 "
+      "sudden_failure_prob: 0.7 wind_shift_prob: 0.7");
   BaselinePolicy policy(BaselinePolicy::Variant::Wind);
   const std::string text = log_of(s, policy, 40, 3, true);
   replay(s, text);
@@ -208,14 +209,8 @@ TEST(EpisodeLog, DynamicMissionLogReplaysExactly) {
 // --log-obs with LOCAL observations and a swarm: the rows are LOCAL's size,
 // the scenario object names the observation, and the log replays.
 TEST(EpisodeLog, LocalObservationSwarmReplaysExactly) {
-  pb::EnvConfig c;
-  c.set_num_uavs(9);
-  c.set_width(12);
-  c.set_height(11);
-  c.set_observation(pb::LOCAL);
-  c.set_view_radius(2);
-  c.set_neighbours(4);
-  const Scenario s = Scenario::from_config(c);
+  const Scenario s = scenario_of(
+      "num_uavs: 9 width: 12 height: 11 observation: LOCAL view_radius: 2 neighbours: 4");
   BaselinePolicy policy(BaselinePolicy::Variant::Wind);
   const std::string text = log_of(s, policy, 3, 5, true);
   const Json first = lines(text).front();

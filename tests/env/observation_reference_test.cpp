@@ -18,21 +18,27 @@
 namespace swarmrl::env {
 namespace {
 
+// The map value of cell (x, y) as UAV i sees it: 1.0 outside the grid, on
+// an obstacle or under another active UAV, else min(count, max_visits) /
+// max_visits (part 1 of both observations).
+float map_value(const CoverageEnv& env, int i, int x, int y) {
+  const Scenario& s = env.scenario();
+  if (x < 0 || y < 0 || x >= s.width || y >= s.height) return 1.0f;
+  const int c = y * s.width + x;
+  if (env.obstacle(c)) return 1.0f;
+  for (int j = 0; j < s.num_uavs; ++j) {
+    if (j != i && env.active(j) && env.position(j) == std::make_pair(x, y)) return 1.0f;
+  }
+  return static_cast<float>(static_cast<double>(std::min(env.visits(c), s.max_visits)) /
+                            s.max_visits);
+}
+
 std::vector<float> paper_reference(const CoverageEnv& env, int i) {
   const Scenario& s = env.scenario();
   const int w = s.width, h = s.height, n = s.num_uavs;
   const double dx = std::max(w - 1, 1), dy = std::max(h - 1, 1);
   const auto [xi, yi] = env.position(i);
-  const auto value = [&](int x, int y) -> float {
-    if (x < 0 || y < 0 || x >= w || y >= h) return 1.0f;
-    const int c = y * w + x;
-    if (env.obstacle(c)) return 1.0f;
-    for (int j = 0; j < n; ++j) {
-      if (j != i && env.active(j) && env.position(j) == std::make_pair(x, y)) return 1.0f;
-    }
-    return static_cast<float>(static_cast<double>(std::min(env.visits(c), s.max_visits)) /
-                              s.max_visits);
-  };
+  const auto value = [&](int x, int y) { return map_value(env, i, x, y); };
   std::vector<float> o;
   for (int c = 0; c < w * h; ++c) o.push_back(value(c % w, c / w));
   o.push_back(static_cast<float>(xi / dx));
@@ -76,16 +82,7 @@ std::vector<float> local_reference(const CoverageEnv& env, int i) {
   const int r = s.view_radius, g = s.coarse_blocks, k = s.neighbours;
   const double dx = std::max(w - 1, 1), dy = std::max(h - 1, 1);
   const auto [xi, yi] = env.position(i);
-  const auto v = [&](int x, int y) -> float {
-    if (x < 0 || y < 0 || x >= w || y >= h) return 1.0f;
-    const int c = y * w + x;
-    if (env.obstacle(c)) return 1.0f;
-    for (int j = 0; j < n; ++j) {
-      if (j != i && env.active(j) && env.position(j) == std::make_pair(x, y)) return 1.0f;
-    }
-    return static_cast<float>(static_cast<double>(std::min(env.visits(c), s.max_visits)) /
-                              s.max_visits);
-  };
+  const auto v = [&](int x, int y) { return map_value(env, i, x, y); };
   std::vector<float> o;
   // 1. Local view: dy outer (south first), dx inner (west first).
   for (int oy = -r; oy <= r; ++oy) {

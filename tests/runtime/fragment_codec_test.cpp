@@ -59,61 +59,43 @@ TEST(FragmentCodecTest, ValidatorAcceptsAGoodFragment) {
 
 TEST(FragmentCodecTest, ValidatorNamesEachFault) {
   const FragmentValidator v(kRun, kLearner, 3, 4);
-  auto m = message_of(sample());
-  auto foreign = m;
-  foreign.run_id = "other";
-  EXPECT_EQ(v.check(foreign), FragmentFault::foreign_run);
-  auto hash = m;
-  hash.config_hash = 1;
-  EXPECT_EQ(v.check(hash), FragmentFault::config_hash);
-  auto second_learner = m;
-  second_learner.learner_id = kLearner + 1;
-  EXPECT_EQ(v.check(second_learner), FragmentFault::other_learner);
-  auto no_learner = m;  // sampled before any weights: never sent by an actor
-  no_learner.learner_id = 0;
-  EXPECT_EQ(v.check(no_learner), FragmentFault::other_learner);
-  auto obs = m;
-  obs.obs.pop_back();
-  EXPECT_EQ(v.check(obs), FragmentFault::bad_shape);
-  auto action = m;
-  action.actions[0] = 4;
-  EXPECT_EQ(v.check(action), FragmentFault::bad_shape);
-  auto negative = m;
-  negative.actions[1] = -1;
-  EXPECT_EQ(v.check(negative), FragmentFault::bad_shape);
-  auto open_end = m;
-  open_end.truncated.back() = 0;
-  EXPECT_EQ(v.check(open_end), FragmentFault::bad_shape);
-  auto crashes = m;  // one count per finished episode
-  crashes.episode_crashed_uavs.push_back(0);
-  EXPECT_EQ(v.check(crashes), FragmentFault::bad_shape);
-  auto too_many = m;
-  too_many.episode_crashed_uavs[0] = env::kMaxUavs + 1;  // a mission has at most kMaxUavs
-  EXPECT_EQ(v.check(too_many), FragmentFault::bad_shape);
-  auto moves = m;  // one count of moves per finished episode
-  moves.episode_moves_good.push_back(0);
-  EXPECT_EQ(v.check(moves), FragmentFault::bad_shape);
-  auto more_cross = m;  // more crosswind moves than moves
-  more_cross.episode_cross_bad[0] = 21;
-  EXPECT_EQ(v.check(more_cross), FragmentFault::bad_shape);
-  auto negative_cross = m;
-  negative_cross.episode_cross_good[0] = -1;
-  EXPECT_EQ(v.check(negative_cross), FragmentFault::bad_shape);
-  auto empty = m;
-  empty.actions.clear();
-  EXPECT_EQ(v.check(empty), FragmentFault::bad_shape);
-  auto nan = m;
-  nan.values[0] = std::nanf("");
-  EXPECT_EQ(v.check(nan), FragmentFault::non_finite);
-  auto inf = m;
-  inf.obs[1] = INFINITY;
-  EXPECT_EQ(v.check(inf), FragmentFault::non_finite);
-  auto reward = m;
-  reward.rewards[1] = -INFINITY;
-  EXPECT_EQ(v.check(reward), FragmentFault::non_finite);
-  auto logp = m;
-  logp.logp[0] = std::nanf("");
-  EXPECT_EQ(v.check(logp), FragmentFault::non_finite);
+  // Each case breaks one thing of a good fragment and names the fault.
+  struct Case {
+    const char* what;
+    void (*breaks)(transport::TrajectoryFragment&);
+    FragmentFault fault;
+  };
+  using M = transport::TrajectoryFragment;
+  const Case cases[] = {
+      {"foreign", [](M& m) { m.run_id = "other"; }, FragmentFault::foreign_run},
+      {"hash", [](M& m) { m.config_hash = 1; }, FragmentFault::config_hash},
+      {"second_learner", [](M& m) { m.learner_id = kLearner + 1; }, FragmentFault::other_learner},
+      {"no_learner: sampled before any weights: never sent by an actor",
+       [](M& m) { m.learner_id = 0; }, FragmentFault::other_learner},
+      {"obs", [](M& m) { m.obs.pop_back(); }, FragmentFault::bad_shape},
+      {"action", [](M& m) { m.actions[0] = 4; }, FragmentFault::bad_shape},
+      {"negative", [](M& m) { m.actions[1] = -1; }, FragmentFault::bad_shape},
+      {"open_end", [](M& m) { m.truncated.back() = 0; }, FragmentFault::bad_shape},
+      {"crashes: one count per finished episode", [](M& m) { m.episode_crashed_uavs.push_back(0); },
+       FragmentFault::bad_shape},
+      {"too_many: a mission has at most kMaxUavs",
+       [](M& m) { m.episode_crashed_uavs[0] = env::kMaxUavs + 1; }, FragmentFault::bad_shape},
+      {"moves: one count of moves per finished episode",
+       [](M& m) { m.episode_moves_good.push_back(0); }, FragmentFault::bad_shape},
+      {"more_cross: more crosswind moves than moves", [](M& m) { m.episode_cross_bad[0] = 21; },
+       FragmentFault::bad_shape},
+      {"negative_cross", [](M& m) { m.episode_cross_good[0] = -1; }, FragmentFault::bad_shape},
+      {"empty", [](M& m) { m.actions.clear(); }, FragmentFault::bad_shape},
+      {"nan", [](M& m) { m.values[0] = std::nanf(""); }, FragmentFault::non_finite},
+      {"inf", [](M& m) { m.obs[1] = INFINITY; }, FragmentFault::non_finite},
+      {"reward", [](M& m) { m.rewards[1] = -INFINITY; }, FragmentFault::non_finite},
+      {"logp", [](M& m) { m.logp[0] = std::nanf(""); }, FragmentFault::non_finite},
+  };
+  for (const Case& c : cases) {
+    auto m = message_of(sample());
+    c.breaks(m);
+    EXPECT_EQ(v.check(m), c.fault) << c.what;
+  }
 }
 
 TEST(FragmentCodecTest, DropCountsAddUp) {
