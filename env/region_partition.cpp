@@ -18,9 +18,10 @@ struct Grid {
 };
 
 // Is region r (all of it) 4-connected, reached from `start`?
-bool connected(const Grid& g, const std::vector<int>& region, int r, int start,
-               std::vector<std::uint8_t>& seen, std::vector<int>& stack) {
-  std::fill(seen.begin(), seen.end(), 0);
+// Cells of region r reached from `start` over 4-neighbours, never entering a
+// cell `seen` marks already (the caller's cleared or pre-marked table).
+int flood(const Grid& g, const std::vector<int>& region, int r, int start,
+          std::vector<std::uint8_t>& seen, std::vector<int>& stack) {
   stack.assign(1, start);
   seen[start] = 1;
   int reached = 1;
@@ -35,7 +36,14 @@ bool connected(const Grid& g, const std::vector<int>& region, int r, int start,
       }
     }
   }
-  return reached == static_cast<int>(std::count(region.begin(), region.end(), r));
+  return reached;
+}
+
+bool connected(const Grid& g, const std::vector<int>& region, int r, int start,
+               std::vector<std::uint8_t>& seen, std::vector<int>& stack) {
+  std::fill(seen.begin(), seen.end(), 0);
+  return flood(g, region, r, start, seen, stack) ==
+         static_cast<int>(std::count(region.begin(), region.end(), r));
 }
 
 long squared_loads(const std::vector<long>& load) {
@@ -131,23 +139,10 @@ bool connected_without(int width, int height, const std::vector<int>& region, in
                        int start) {
   const Grid g{width, height};
   std::vector<std::uint8_t> seen(region.size(), 0);
-  std::vector<int> stack = {start};
-  seen[start] = 1;
+  std::vector<int> stack;
   seen[removed] = 1;
-  int reached = 1;
-  while (!stack.empty()) {
-    const int c = stack.back();
-    stack.pop_back();
-    for (int n : g.neighbours(c)) {
-      if (n >= 0 && !seen[n] && region[n] == r) {
-        seen[n] = 1;
-        ++reached;
-        stack.push_back(n);
-      }
-    }
-  }
   const int size = static_cast<int>(std::count(region.begin(), region.end(), r));
-  return reached == size - 1;
+  return flood(g, region, r, start, seen, stack) == size - 1;
 }
 
 std::vector<int> partition_regions(int width, int height, const std::vector<std::uint8_t>& obstacle,

@@ -33,6 +33,26 @@ float map_value(const CoverageEnv& env, int i, int x, int y) {
                             s.max_visits);
 }
 
+// Part 4 of both: the offset to the closest unvisited free cell (Manhattan,
+// ties to the lowest index), normalised; 0, 0 when none is left.
+void push_closest_unvisited(const CoverageEnv& env, int i, std::vector<float>& o) {
+  const Scenario& s = env.scenario();
+  const int w = s.width, h = s.height;
+  const double dx = std::max(w - 1, 1), dy = std::max(h - 1, 1);
+  const auto [xi, yi] = env.position(i);
+  int best = -1, best_d = 0;
+  for (int c = 0; c < w * h; ++c) {
+    if (env.obstacle(c) || env.visits(c) > 0) continue;
+    const int d = std::abs(c % w - xi) + std::abs(c / w - yi);
+    if (best < 0 || d < best_d) {
+      best = c;
+      best_d = d;
+    }
+  }
+  o.push_back(best < 0 ? 0.0f : static_cast<float>((best % w - xi) / dx));
+  o.push_back(best < 0 ? 0.0f : static_cast<float>((best / w - yi) / dy));
+}
+
 std::vector<float> paper_reference(const CoverageEnv& env, int i) {
   const Scenario& s = env.scenario();
   const int w = s.width, h = s.height, n = s.num_uavs;
@@ -48,17 +68,7 @@ std::vector<float> paper_reference(const CoverageEnv& env, int i) {
     o.push_back(env.active(j) ? static_cast<float>((env.position(j).first - xi) / dx) : 0.0f);
     o.push_back(env.active(j) ? static_cast<float>((env.position(j).second - yi) / dy) : 0.0f);
   }
-  int best = -1, best_d = 0;
-  for (int c = 0; c < w * h; ++c) {
-    if (env.obstacle(c) || env.visits(c) > 0) continue;
-    const int d = std::abs(c % w - xi) + std::abs(c / w - yi);
-    if (best < 0 || d < best_d) {
-      best = c;
-      best_d = d;
-    }
-  }
-  o.push_back(best < 0 ? 0.0f : static_cast<float>((best % w - xi) / dx));
-  o.push_back(best < 0 ? 0.0f : static_cast<float>((best / w - yi) / dy));
+  push_closest_unvisited(env, i, o);
   for (int a = 0; a < 4; ++a) o.push_back(value(xi + kActionDx[a], yi + kActionDy[a]));
   for (int k = 0; k < kHistoryLength; ++k) {
     for (int a = 0; a < 4; ++a) o.push_back(env.history(i)[k] == a ? 1.0f : 0.0f);
@@ -104,17 +114,7 @@ std::vector<float> local_reference(const CoverageEnv& env, int i) {
   // 3. Own position; 4. closest unvisited free cell (Manhattan, lowest index).
   o.push_back(static_cast<float>(xi / dx));
   o.push_back(static_cast<float>(yi / dy));
-  int best = -1, best_d = 0;
-  for (int c = 0; c < w * h; ++c) {
-    if (env.obstacle(c) || env.visits(c) > 0) continue;
-    const int d = std::abs(c % w - xi) + std::abs(c / w - yi);
-    if (best < 0 || d < best_d) {
-      best = c;
-      best_d = d;
-    }
-  }
-  o.push_back(best < 0 ? 0.0f : static_cast<float>((best % w - xi) / dx));
-  o.push_back(best < 0 ? 0.0f : static_cast<float>((best / w - yi) / dy));
+  push_closest_unvisited(env, i, o);
   // 5. Nearest other active UAVs by (Manhattan distance, index).
   std::vector<std::pair<int, int>> others;
   for (int j = 0; j < n; ++j) {
