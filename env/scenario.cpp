@@ -2,7 +2,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <initializer_list>
 #include <sstream>
+#include <utility>
 
 #include "env/layout.h"
 #include "env/obs_layout.h"
@@ -50,6 +52,17 @@ int hundredths(const char* field, double value) {
                         ": expected at most 2 decimals (whole hundredths of condition)");
   }
   return static_cast<int>(scaled);
+}
+
+// The scenario's value of an enum field of the config, or a ScenarioError
+// naming the field and the values expected.
+template <class Pb, class Value>
+Value enum_field(const char* field, Pb value, std::initializer_list<std::pair<Pb, Value>> table,
+                 const char* expected) {
+  for (const auto& [pb_value, v] : table) {
+    if (pb_value == value) return v;
+  }
+  throw ScenarioError(field_value(field, static_cast<int>(value)) + ": expected " + expected);
 }
 
 }  // namespace
@@ -115,17 +128,10 @@ Scenario Scenario::from_config(const pb::EnvConfig& config) {
   require_finite("good_condition", config.good_condition());
   s.good_condition = config.good_condition();
 
-  switch (config.wind()) {
-    case pb::CARDINAL:
-      s.wind = WindMode::Cardinal;
-      break;
-    case pb::CONTINUOUS:
-      s.wind = WindMode::Continuous;
-      break;
-    default:
-      throw ScenarioError(field_value("wind", static_cast<int>(config.wind())) +
-                          ": expected CARDINAL or CONTINUOUS");
-  }
+  s.wind = enum_field<pb::WindMode, WindMode>(
+      "wind", config.wind(),
+      {{pb::CARDINAL, WindMode::Cardinal}, {pb::CONTINUOUS, WindMode::Continuous}},
+      "CARDINAL or CONTINUOUS");
 
   const std::pair<const char*, double> rewards[] = {
       {"r_new", config.r_new()},
@@ -176,17 +182,9 @@ Scenario Scenario::from_config(const pb::EnvConfig& config) {
   s.wind_shift_last_step =
       config.wind_shift_last_step() == 0 ? default_last_step : config.wind_shift_last_step();
 
-  switch (config.observation()) {
-    case pb::PAPER:
-      s.observation = ObservationKind::Paper;
-      break;
-    case pb::LOCAL:
-      s.observation = ObservationKind::Local;
-      break;
-    default:
-      throw ScenarioError(field_value("observation", static_cast<int>(config.observation())) +
-                          ": expected PAPER or LOCAL");
-  }
+  s.observation = enum_field<pb::ObservationKind, ObservationKind>(
+      "observation", config.observation(),
+      {{pb::PAPER, ObservationKind::Paper}, {pb::LOCAL, ObservationKind::Local}}, "PAPER or LOCAL");
   require_int("view_radius", config.view_radius(), 1, kMaxViewRadius);
   require_int("coarse_blocks", config.coarse_blocks(), 1, kMaxCoarseBlocks);
   require_int("neighbours", config.neighbours(), 0, kMaxNeighbours);

@@ -28,23 +28,35 @@ void operator delete(void* p, std::size_t) noexcept { std::free(p); }
 namespace swarmrl::env {
 namespace {
 
+// `steps` steps of uniformly random actions: the heap allocations made while
+// stepping (the action buffer is made before counting) and the episodes that
+// ended.
+struct RandomSteps {
+  long allocations = 0, finished = 0;
+};
+RandomSteps step_randomly(EnvBatch& batch, int steps) {
+  std::vector<std::int32_t> actions(batch.num_agents());
+  Rng rng(1);
+  RandomSteps r;
+  const long before = g_allocations.load();
+  for (int t = 0; t < steps; ++t) {
+    for (auto& a : actions) a = static_cast<std::int32_t>(rng.uniform_int(4));
+    batch.step(actions.data());
+    r.finished += static_cast<long>(batch.finished().size());
+  }
+  r.allocations = g_allocations.load() - before;
+  return r;
+}
+
 TEST(EnvBatchAllocation, StepAndAutoResetAllocateNothing) {
   for (int uavs : {1, 2, 4}) {
     pb::EnvConfig c;
     c.set_num_uavs(uavs);
     c.set_wind(uavs == 4 ? pb::CONTINUOUS : pb::CARDINAL);
     EnvBatch batch(Scenario::from_config(c), 16, 3);
-    std::vector<std::int32_t> actions(batch.num_agents());
-    Rng rng(1);
-    const long before = g_allocations.load();
-    long finished = 0;
-    for (int t = 0; t < 3000; ++t) {
-      for (auto& a : actions) a = static_cast<std::int32_t>(rng.uniform_int(4));
-      batch.step(actions.data());
-      finished += static_cast<long>(batch.finished().size());
-    }
-    EXPECT_EQ(g_allocations.load() - before, 0) << uavs << " UAVs";
-    EXPECT_GT(finished, 100);
+    const RandomSteps r = step_randomly(batch, 3000);
+    EXPECT_EQ(r.allocations, 0) << uavs << " UAVs";
+    EXPECT_GT(r.finished, 100);
   }
 }
 
@@ -64,18 +76,9 @@ TEST(EnvBatchAllocation, LocalObservationAndLargeSwarmsAllocateNothing) {
     c.set_observation(k.kind);
     c.set_neighbours(5);
     EnvBatch batch(Scenario::from_config(c), 4, 3);
-    std::vector<std::int32_t> actions(batch.num_agents());
-    Rng rng(1);
-    const long before = g_allocations.load();
-    long finished = 0;
-    for (int t = 0; t < 1500; ++t) {
-      for (auto& a : actions) a = static_cast<std::int32_t>(rng.uniform_int(4));
-      batch.step(actions.data());
-      finished += static_cast<long>(batch.finished().size());
-    }
-    EXPECT_EQ(g_allocations.load() - before, 0)
-        << k.uavs << " UAVs " << pb::ObservationKind_Name(k.kind);
-    EXPECT_GT(finished, 20);  // auto-resets ran
+    const RandomSteps r = step_randomly(batch, 1500);
+    EXPECT_EQ(r.allocations, 0) << k.uavs << " UAVs " << pb::ObservationKind_Name(k.kind);
+    EXPECT_GT(r.finished, 20);  // auto-resets ran
   }
 }
 
