@@ -135,16 +135,20 @@ TEST(Scenario, SidesMustHoldTheirShareOfStarts) {
   c.set_num_uavs(12);  // ceil(12/4) = 3
   EXPECT_NO_THROW(Scenario::from_config(c));
   c.set_num_uavs(13);  // ceil(13/4) = 4 > 3
-  try {
-    Scenario::from_config(c);
-    FAIL() << "accepted 13 UAVs on a 3-wide grid";
-  } catch (const ScenarioError& e) {
-    const std::string message = e.what();
-    EXPECT_NE(message.find("env.width=3"), std::string::npos) << message;
-    EXPECT_NE(message.find("env.height=30"), std::string::npos) << message;
-    EXPECT_NE(message.find("env.num_uavs=13"), std::string::npos) << message;
-    EXPECT_NE(message.find("expected width and height of at least 4"), std::string::npos)
-        << message;
+  std::string message = "accepted 13 UAVs on a 3-wide grid";
+  EXPECT_THROW(
+      {
+        try {
+          Scenario::from_config(c);
+        } catch (const ScenarioError& e) {
+          message = e.what();
+          throw;
+        }
+      },
+      ScenarioError);
+  for (const char* part : {"env.width=3", "env.height=30", "env.num_uavs=13",
+                           "expected width and height of at least 4"}) {
+    EXPECT_NE(message.find(part), std::string::npos) << message;
   }
   c.set_width(4);
   EXPECT_NO_THROW(Scenario::from_config(c));

@@ -21,12 +21,13 @@ transport::TransportOptions options() {
 
 TEST(CycloneDomainConfig, BuiltinSetsLargeSampleSettings) {
   const std::string xml = builtin_config_xml(options());
-  EXPECT_NE(xml.find("<MaxMessageSize>65500B</MaxMessageSize>"), std::string::npos) << xml;
-  EXPECT_NE(xml.find("<FragmentSize>62000B</FragmentSize>"), std::string::npos) << xml;
-  EXPECT_NE(xml.find("SocketReceiveBufferSize min=\"default\" max=\"4194304B\""), std::string::npos)
-      << xml;
-  // The writer history holds at least two 8 MB samples.
-  EXPECT_NE(xml.find("<WhcHigh>33554432B</WhcHigh>"), std::string::npos) << xml;
+  // The writer history holds at least two 8 MB samples (WhcHigh).
+  for (const char* part :
+       {"<MaxMessageSize>65500B</MaxMessageSize>", "<FragmentSize>62000B</FragmentSize>",
+        "SocketReceiveBufferSize min=\"default\" max=\"4194304B\"",
+        "<WhcHigh>33554432B</WhcHigh>"}) {
+    EXPECT_NE(xml.find(part), std::string::npos) << part << "\n" << xml;
+  }
   // Cyclone splits its configuration list on commas.
   EXPECT_EQ(xml.find(','), std::string::npos) << xml;
 }
