@@ -8,6 +8,8 @@
 #include <optional>
 #include <sstream>
 #include <stdexcept>
+#include <string>
+#include <utility>
 
 namespace swarmrl::cli {
 namespace fs = std::filesystem;
@@ -57,6 +59,23 @@ std::string quote(const fs::path& p) {
   q += p.string();
   q += '\'';
   return q;
+}
+
+// A gnuplot data file: one line per row, its label, then two numbers per
+// evaluated policy (a figure's pair of columns for each).
+template <class Label, class Pair>
+std::string paired_columns(std::size_t rows, const std::vector<Evaluated>& evals, Label label,
+                           Pair pair) {
+  std::ostringstream d;
+  for (std::size_t r = 0; r < rows; ++r) {
+    d << label(r);
+    for (const auto& e : evals) {
+      const auto [a, b] = pair(e, r);
+      d << " " << a << " " << b;
+    }
+    d << "\n";
+  }
+  return d.str();
 }
 
 constexpr const char* kPolicyColours[] = {"#2060a0", "#60a0e0", "#c03030", "#30a030", "#a060c0"};
@@ -109,16 +128,14 @@ void figure_learning_curve(const fs::path& run, const fs::path& figures,
 void figure_visit_histogram(const fs::path& figures, const std::vector<Evaluated>& evals,
                             int missions) {
   const fs::path data = figures / "visit_histogram.dat";
-  std::ostringstream d;
   const std::size_t bins = evals.front().report.visit_histogram_mean.size();
-  for (std::size_t v = 0; v < bins; ++v) {
-    d << v;
-    for (const auto& e : evals) {
-      d << " " << e.report.visit_histogram_mean[v] << " " << e.report.visit_histogram_std[v];
-    }
-    d << "\n";
-  }
-  write_file(data, d.str());
+  write_file(
+      data,
+      paired_columns(
+          bins, evals, [](std::size_t v) { return std::to_string(v); },
+          [](const Evaluated& e, std::size_t v) {
+            return std::pair{e.report.visit_histogram_mean[v], e.report.visit_histogram_std[v]};
+          }));
   std::ostringstream g;
   g << "set terminal pngcairo size 1500,450 font 'Sans,11'\n"
     << "set output " << quote(figures / "fig4_visit_histogram.png") << "\n"
@@ -139,15 +156,12 @@ void figure_visit_histogram(const fs::path& figures, const std::vector<Evaluated
 
 void figure_wind_load(const fs::path& figures, const std::vector<Evaluated>& evals) {
   const fs::path data = figures / "wind_load.dat";
-  std::ostringstream d;
   const char* classes[] = {"HEAD", "CROSS", "TAIL"};
-  for (int c = 0; c < 3; ++c) {
-    d << classes[c];
-    for (const auto& e : evals)
-      d << " " << e.report.wind_load_bad[c] << " " << e.report.wind_load_good[c];
-    d << "\n";
-  }
-  write_file(data, d.str());
+  write_file(data, paired_columns(
+                       3, evals, [&](std::size_t c) { return std::string(classes[c]); },
+                       [](const Evaluated& e, std::size_t c) {
+                         return std::pair{e.report.wind_load_bad[c], e.report.wind_load_good[c]};
+                       }));
   std::ostringstream g;
   g << "set terminal pngcairo size 1500,450 font 'Sans,11'\n"
     << "set output " << quote(figures / "fig5_wind_load.png") << "\n"
