@@ -114,15 +114,32 @@ unsigned ActionMask::allowed(const float* obs) const {
   return safe != 0 ? safe : open;
 }
 
+void ActionMask::mask_column(unsigned allowed, float* column) {
+  for (int a = 0; a < env::kNumActions; ++a) {
+    if (!(allowed & (1u << a))) column[a] = kMaskedLogit;
+  }
+}
+
 void ActionMask::apply(const float* obs, int n, float* logits) const {
   if (mode_ == MaskMode::kNone) return;
   const int d = layout_.size();
   for (int i = 0; i < n; ++i) {
-    const unsigned ok = allowed(obs + static_cast<std::ptrdiff_t>(i) * d);
-    float* column = logits + static_cast<std::ptrdiff_t>(i) * env::kNumActions;
-    for (int a = 0; a < env::kNumActions; ++a) {
-      if (!(ok & (1u << a))) column[a] = kMaskedLogit;
-    }
+    mask_column(allowed(obs + static_cast<std::ptrdiff_t>(i) * d),
+                logits + static_cast<std::ptrdiff_t>(i) * env::kNumActions);
+  }
+}
+
+void ActionMask::allowed_moves(const float* obs, int n, std::uint8_t* allowed_out) const {
+  const int d = layout_.size();
+  for (int i = 0; i < n; ++i) {
+    allowed_out[i] = static_cast<std::uint8_t>(allowed(obs + static_cast<std::ptrdiff_t>(i) * d));
+  }
+}
+
+void ActionMask::apply_allowed(const std::uint8_t* allowed_in, int n, float* logits) const {
+  if (mode_ == MaskMode::kNone) return;
+  for (int i = 0; i < n; ++i) {
+    mask_column(allowed_in[i], logits + static_cast<std::ptrdiff_t>(i) * env::kNumActions);
   }
 }
 

@@ -7,6 +7,8 @@
 // kMaskedLogit: probability 0, and, being a constant, no gradient.
 #pragma once
 
+#include <cstdint>
+
 #include "env/obs_layout.h"
 
 namespace swarmrl::pb {
@@ -32,8 +34,13 @@ class ActionMask {
   // Masks `n` samples: obs row per sample (layout.size() floats), logits
   // column per sample (kNumActions floats each), in place.
   void apply(const float* obs, int n, float* logits) const;
+  // The same in two halves, for the learner, whose samples are masked once
+  // per epoch: allowed() of each of `n` obs rows, then the masking by them.
+  void allowed_moves(const float* obs, int n, std::uint8_t* allowed) const;
+  void apply_allowed(const std::uint8_t* allowed, int n, float* logits) const;
 
  private:
+  static void mask_column(unsigned allowed, float* column);
   float neighbour_value(const float* obs, int a) const;
   static unsigned next_to(int dx, int dy);
   unsigned unsafe_paper(const float* obs) const;

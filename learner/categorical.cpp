@@ -16,20 +16,6 @@ void log_softmax(const Scalar* logits, int n, Scalar* log_probs) {
   for (int i = 0; i < n; ++i) log_probs[i] = logits[i] - log_z;
 }
 
-template <typename Scalar>
-Scalar entropy(const Scalar* log_probs, int n) {
-  Scalar h = 0;
-  for (int i = 0; i < n; ++i) h -= std::exp(log_probs[i]) * log_probs[i];
-  return h;
-}
-
-template <typename Scalar>
-Scalar kl_divergence(const Scalar* log_p, const Scalar* log_q, int n) {
-  Scalar kl = 0;
-  for (int i = 0; i < n; ++i) kl += std::exp(log_p[i]) * (log_p[i] - log_q[i]);
-  return kl;
-}
-
 int sample_action(const float* log_probs, int n, env::Rng& rng) {
   const float u = rng.uniform01_float();
   float cdf = 0.0f;
@@ -50,9 +36,5 @@ int greedy_action(const float* logits, int n) {
 
 template void log_softmax<float>(const float*, int, float*);
 template void log_softmax<double>(const double*, int, double*);
-template float entropy<float>(const float*, int);
-template double entropy<double>(const double*, int);
-template float kl_divergence<float>(const float*, const float*, int);
-template double kl_divergence<double>(const double*, const double*, int);
 
 }  // namespace swarmrl::learner

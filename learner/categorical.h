@@ -1,6 +1,6 @@
 // The categorical policy head: per sample, logits of the discrete actions
-// (one column of a (num_actions x batch) matrix) give log-probabilities,
-// entropy, KL divergences and sampled or greedy actions.
+// (one column of a (num_actions x batch) matrix) give log-probabilities and
+// sampled or greedy actions (the loss's entropy and KL: ppo_loss.cpp).
 #pragma once
 
 #include <cstdint>
@@ -14,14 +14,6 @@ namespace swarmrl::learner {
 // log softmax of one column of `n` logits.
 template <typename Scalar>
 void log_softmax(const Scalar* logits, int n, Scalar* log_probs);
-
-// Entropy H(p) = -sum p log p from log-probabilities.
-template <typename Scalar>
-Scalar entropy(const Scalar* log_probs, int n);
-
-// KL(p || q) = sum p (log p - log q) from log-probabilities.
-template <typename Scalar>
-Scalar kl_divergence(const Scalar* log_p, const Scalar* log_q, int n);
 
 // Samples an action by inverse CDF with one uniform draw of `rng`.
 int sample_action(const float* log_probs, int n, env::Rng& rng);

@@ -3,16 +3,27 @@
 // MLP side by side with it (they share no data), so a minibatch update uses
 // two cores and its result is bit for bit the one of a single thread: each
 // net's arithmetic is the same, only where it runs differs.
+//
+// A minibatch update of the quickstart's [64, 64] nets takes about 1 ms, and
+// a hand-over through a condition variable cost about 70 us of it on the
+// 2-core VM (docs/results.md, "Learner threads on the [64, 64] network"). So
+// each side first spins for the other (yielding the core to any other
+// runnable thread) for up to kSpin, and only then sleeps on the atomic.
 #pragma once
 
-#include <condition_variable>
-#include <mutex>
+#include <atomic>
+#include <chrono>
+#include <cstdint>
 #include <thread>
 
 namespace swarmrl::learner {
 
 class ParallelPair {
  public:
+  // How long a side spins before it sleeps: longer than the gap between two
+  // minibatch tasks, far shorter than the wait for a train batch.
+  static constexpr std::chrono::microseconds kSpin{200};
+
   // threaded false: run() calls both on the caller, the first one first.
   explicit ParallelPair(bool threaded);
   ~ParallelPair();
@@ -46,12 +57,14 @@ class ParallelPair {
   void wait();
   void work();
 
-  std::mutex mutex_;
-  std::condition_variable cv_;
+  // Tasks posted and tasks finished, each counting up: the worker runs task
+  // number posted_ once finished_ is behind it. task_ and arg_ are written
+  // before posted_ is released and read after it is acquired.
+  std::atomic<std::uint32_t> posted_{0};
+  std::atomic<std::uint32_t> finished_{0};
+  std::atomic<bool> quit_{false};
   Task task_ = nullptr;
   void* arg_ = nullptr;
-  bool pending_ = false;
-  bool quit_ = false;
   std::thread worker_;  // last: starts after the state above exists
 };
 

@@ -5,7 +5,7 @@
 #include <stdexcept>
 #include <vector>
 
-#include "learner/categorical.h"
+#include <Eigen/Core>
 
 namespace swarmrl::learner {
 
@@ -13,6 +13,12 @@ template <typename Scalar>
 PpoLossStats ppo_policy_terms(const PpoMinibatch<Scalar>& batch, const Scalar* logits,
                               const PpoLossParams& params, Scalar* d_logits) {
   constexpr int kMaxActions = 64;
+  // Samples at a time: each chunk's probabilities are exponentiated as one
+  // SIMD array, and every temporary has a fixed maximum size (no allocation).
+  constexpr int kChunk = 32;
+  using Block = Eigen::Array<Scalar, Eigen::Dynamic, Eigen::Dynamic, Eigen::ColMajor, kMaxActions,
+                             kChunk>;  // num_actions x samples, column per sample
+  using Row = Eigen::Array<Scalar, 1, Eigen::Dynamic, Eigen::RowMajor, 1, kChunk>;
   const int n = batch.num_actions;
   if (n <= 0 || n > kMaxActions) throw std::invalid_argument("ppo_loss: bad num_actions");
   const Scalar eps = static_cast<Scalar>(params.clip_param);
@@ -20,42 +26,50 @@ PpoLossStats ppo_policy_terms(const PpoMinibatch<Scalar>& batch, const Scalar* l
   const Scalar beta = static_cast<Scalar>(params.kl_coeff);
   const Scalar c_ent = static_cast<Scalar>(params.entropy_coeff);
 
-  Scalar log_p[kMaxActions];
-  Scalar old_log_p[kMaxActions];
   double sum_surrogate = 0, sum_kl = 0, sum_entropy = 0;
   int clipped = 0;
-  for (int t = 0; t < batch.size; ++t) {
-    const Scalar* z = logits + static_cast<std::ptrdiff_t>(t) * n;
-    Scalar* dz = d_logits + static_cast<std::ptrdiff_t>(t) * n;
-    const int a = batch.actions[t];
-    log_softmax(z, n, log_p);
-    log_softmax(batch.old_logits + static_cast<std::ptrdiff_t>(t) * n, n, old_log_p);
+  for (int t0 = 0; t0 < batch.size; t0 += kChunk) {
+    const int c = std::min(kChunk, batch.size - t0);
+    const std::ptrdiff_t at = static_cast<std::ptrdiff_t>(t0) * n;
+    const Eigen::Map<const Block> z(logits + at, n, c);
+    const Eigen::Map<const Block> old_log_p(batch.old_log_probs + at, n, c);
+    Eigen::Map<Block> dz(d_logits + at, n, c);
 
-    // Clipped surrogate. d(min)/d(log pi(a)) = r A on the unclipped branch, 0 on the clipped.
-    const Scalar adv = batch.advantages[t];
-    const Scalar ratio = std::exp(log_p[a] - batch.old_logp[t]);
-    const Scalar clipped_ratio = std::clamp(ratio, Scalar(1) - eps, Scalar(1) + eps);
-    const Scalar unclipped_obj = ratio * adv;
-    const Scalar clipped_obj = clipped_ratio * adv;
-    const bool take_unclipped = unclipped_obj <= clipped_obj;
-    const Scalar surrogate = take_unclipped ? unclipped_obj : clipped_obj;
-    const Scalar d_surrogate_d_logp = take_unclipped ? unclipped_obj : Scalar(0);
-    if (!take_unclipped) ++clipped;
+    // log pi(.|s_t), the log softmax of each column, and the probabilities.
+    const Row max = z.colwise().maxCoeff();
+    const Row log_norm = max + (z.rowwise() - max).exp().colwise().sum().log();
+    const Block log_p = z.rowwise() - log_norm;
+    const Block p = log_p.exp();
+    const Block p_old = old_log_p.exp();
 
-    const Scalar kl = kl_divergence(old_log_p, log_p, n);
-    const Scalar h = entropy(log_p, n);
+    // KL(pi_old || pi) and H(pi) per sample.
+    const Row kl = (p_old * (old_log_p - log_p)).colwise().sum();
+    const Row h = -(p * log_p).colwise().sum();
 
-    // dLoss/dz_j = (1/M) [ -dS/dlogp (1[j=a] - p_j) + beta (p_j - p_old_j) + c_ent p_j (log p_j + H) ]
-    for (int j = 0; j < n; ++j) {
-      const Scalar p = std::exp(log_p[j]);
-      const Scalar p_old = std::exp(old_log_p[j]);
-      const Scalar d_logp_a = (j == a ? Scalar(1) : Scalar(0)) - p;
-      dz[j] = inv_m * (-d_surrogate_d_logp * d_logp_a + beta * (p - p_old) +
-                       c_ent * p * (log_p[j] + h));
+    // dLoss/dz_j = (1/M) [ beta (p_j - p_old_j) + c_ent p_j (log p_j + H)
+    //                      - dS/dlogp (1[j=a] - p_j) ]; the last term below.
+    dz = inv_m * (beta * (p - p_old) + c_ent * p * (log_p.rowwise() + h));
+    for (int i = 0; i < c; ++i) {
+      const int t = t0 + i;
+      const int a = batch.actions[t];
+      // Clipped surrogate. d(min)/d(log pi(a)) = r A on the unclipped branch, 0 on the clipped.
+      const Scalar adv = batch.advantages[t];
+      const Scalar ratio = std::exp(log_p(a, i) - batch.old_logp[t]);
+      const Scalar clipped_ratio = std::clamp(ratio, Scalar(1) - eps, Scalar(1) + eps);
+      const Scalar unclipped_obj = ratio * adv;
+      const Scalar clipped_obj = clipped_ratio * adv;
+      const bool take_unclipped = unclipped_obj <= clipped_obj;
+      sum_surrogate += take_unclipped ? unclipped_obj : clipped_obj;
+      if (take_unclipped) {
+        // -dS/dlogp (1[j=a] - p_j) with dS/dlogp = r A.
+        dz.col(i) += inv_m * unclipped_obj * p.col(i);
+        dz(a, i) -= inv_m * unclipped_obj;
+      } else {
+        ++clipped;
+      }
     }
-    sum_surrogate += surrogate;
-    sum_kl += kl;
-    sum_entropy += h;
+    sum_kl += static_cast<double>(kl.sum());
+    sum_entropy += static_cast<double>(h.sum());
   }
   PpoLossStats stats;
   const double m = batch.size;

@@ -34,8 +34,11 @@ struct PpoMinibatch {
   int size = 0;
   int num_actions = 0;
   const std::int32_t* actions = nullptr;
-  const Scalar* old_logp = nullptr;       // size
-  const Scalar* old_logits = nullptr;     // num_actions x size, column per sample
+  const Scalar* old_logp = nullptr;  // size
+  // log pi_old(.|s_t): num_actions x size, column per sample. Constant over
+  // the epochs, so the trainer takes the log softmax of the behaviour logits
+  // once per train batch.
+  const Scalar* old_log_probs = nullptr;
   const Scalar* advantages = nullptr;     // size (already standardised)
   const Scalar* value_targets = nullptr;  // size
   const Scalar* old_values = nullptr;     // size, behaviour V(s_t); read by kValueChange only
@@ -53,9 +56,8 @@ struct PpoLossStats {
 // logits: num_actions x size (column per sample), values: size. Writes
 // dLoss/dlogits and dLoss/dvalues (same shapes), overwriting them.
 template <typename Scalar>
-PpoLossStats ppo_loss(const PpoMinibatch<Scalar>& batch, const Scalar* logits,
-                      const Scalar* values, const PpoLossParams& params, Scalar* d_logits,
-                      Scalar* d_values);
+PpoLossStats ppo_loss(const PpoMinibatch<Scalar>& batch, const Scalar* logits, const Scalar* values,
+                      const PpoLossParams& params, Scalar* d_logits, Scalar* d_values);
 
 // The loss in its two halves, which share nothing: the policy's terms (L_clip,
 // L_kl, H and dLoss/dlogits) read only the logits, the value's term (L_vf and

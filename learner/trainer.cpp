@@ -8,6 +8,7 @@
 #include <string>
 
 #include "idl/swarmrl.pb.h"
+#include "learner/categorical.h"
 #include "learner/gae.h"
 
 namespace swarmrl::learner {
@@ -35,8 +36,10 @@ PpoParams PpoParams::from_config(const pb::PpoConfig& ppo) {
   p.num_epochs = ppo.num_epochs();
   p.standardize_advantages = ppo.standardize_advantages();
   p.grad_clip = ppo.grad_clip();
-  p.vf_clip = ppo.vf_clip() == pb::PpoConfig::VALUE_CHANGE ? VfClip::kValueChange : VfClip::kSquaredError;
-  p.count_steps_by = ppo.count_steps_by() == pb::PpoConfig::ENV_STEPS ? StepCount::kEnvSteps : StepCount::kAgentSteps;
+  p.vf_clip =
+      ppo.vf_clip() == pb::PpoConfig::VALUE_CHANGE ? VfClip::kValueChange : VfClip::kSquaredError;
+  p.count_steps_by = ppo.count_steps_by() == pb::PpoConfig::ENV_STEPS ? StepCount::kEnvSteps
+                                                                      : StepCount::kAgentSteps;
   p.max_steps_terminal = ppo.max_steps_end() == pb::PpoConfig::TERMINAL;
   p.logits_init_std = ppo.logits_init_std();
   p.value_init_std = ppo.value_init_std();
@@ -64,30 +67,40 @@ PpoParams PpoParams::from_config(const pb::PpoConfig& ppo) {
             at + "expected a learning rate >= 0, got " + std::to_string(lr));
     p.lr_schedule.emplace_back(static_cast<std::int64_t>(t), lr);
   }
-  require(p.lr > 0 && std::isfinite(p.lr), "ppo.lr: expected a positive number, got " + std::to_string(p.lr));
-  require(p.gamma >= 0 && p.gamma <= 1, "ppo.gamma: expected 0 to 1, got " + std::to_string(p.gamma));
-  require(p.lambda >= 0 && p.lambda <= 1, "ppo.lambda: expected 0 to 1, got " + std::to_string(p.lambda));
+  require(p.lr > 0 && std::isfinite(p.lr),
+          "ppo.lr: expected a positive number, got " + std::to_string(p.lr));
+  require(p.gamma >= 0 && p.gamma <= 1,
+          "ppo.gamma: expected 0 to 1, got " + std::to_string(p.gamma));
+  require(p.lambda >= 0 && p.lambda <= 1,
+          "ppo.lambda: expected 0 to 1, got " + std::to_string(p.lambda));
   require(p.clip_param > 0, "ppo.clip_param: expected > 0, got " + std::to_string(p.clip_param));
-  require(p.vf_clip_param > 0, "ppo.vf_clip_param: expected > 0, got " + std::to_string(p.vf_clip_param));
+  require(p.vf_clip_param > 0,
+          "ppo.vf_clip_param: expected > 0, got " + std::to_string(p.vf_clip_param));
   require(p.vf_loss_coeff >= 0, "ppo.vf_loss_coeff: expected >= 0");
   require(p.kl_coeff >= 0, "ppo.kl_coeff: expected >= 0");
   require(p.kl_target > 0, "ppo.kl_target: expected > 0");
   require(p.entropy_coeff >= 0, "ppo.entropy_coeff: expected >= 0");
-  require(p.train_batch_size > 0, "ppo.train_batch_size: expected > 0, got " + std::to_string(p.train_batch_size));
+  require(p.train_batch_size > 0,
+          "ppo.train_batch_size: expected > 0, got " + std::to_string(p.train_batch_size));
   require(p.minibatch_size > 0 && p.minibatch_size <= 1 << 20,
           "ppo.minibatch_size: expected 1 to 1048576, got " + std::to_string(p.minibatch_size));
   require(p.num_epochs > 0, "ppo.num_epochs: expected > 0, got " + std::to_string(p.num_epochs));
   require(p.grad_clip >= 0, "ppo.grad_clip: expected >= 0 (0: off)");
-  require(pb::PpoConfig::VfClip_IsValid(ppo.vf_clip()),
-          "ppo.vf_clip: expected SQUARED_ERROR or VALUE_CHANGE, got " + std::to_string(ppo.vf_clip()));
+  require(
+      pb::PpoConfig::VfClip_IsValid(ppo.vf_clip()),
+      "ppo.vf_clip: expected SQUARED_ERROR or VALUE_CHANGE, got " + std::to_string(ppo.vf_clip()));
   require(pb::PpoConfig::StepCount_IsValid(ppo.count_steps_by()),
-          "ppo.count_steps_by: expected AGENT_STEPS or ENV_STEPS, got " + std::to_string(ppo.count_steps_by()));
+          "ppo.count_steps_by: expected AGENT_STEPS or ENV_STEPS, got " +
+              std::to_string(ppo.count_steps_by()));
   require(pb::PpoConfig::MaxStepsEnd_IsValid(ppo.max_steps_end()),
-          "ppo.max_steps_end: expected BOOTSTRAP or TERMINAL, got " + std::to_string(ppo.max_steps_end()));
+          "ppo.max_steps_end: expected BOOTSTRAP or TERMINAL, got " +
+              std::to_string(ppo.max_steps_end()));
   require(p.logits_init_std > 0 && p.logits_init_std <= 10,
-          "ppo.logits_init_std: expected > 0 and <= 10 (RLlib: 0.01), got " + std::to_string(p.logits_init_std));
+          "ppo.logits_init_std: expected > 0 and <= 10 (RLlib: 0.01), got " +
+              std::to_string(p.logits_init_std));
   require(p.value_init_std > 0 && p.value_init_std <= 10,
-          "ppo.value_init_std: expected > 0 and <= 10 (RLlib: 0.01 or 1.0), got " + std::to_string(p.value_init_std));
+          "ppo.value_init_std: expected > 0 and <= 10 (RLlib: 0.01 or 1.0), got " +
+              std::to_string(p.value_init_std));
   require(p.reward_scale > 0 && std::isfinite(p.reward_scale),
           "ppo.reward_scale: expected a positive number (1: rewards as the env gives them), got " +
               std::to_string(p.reward_scale));
@@ -108,7 +121,8 @@ double PpoParams::lr_at(std::int64_t timesteps) const {
 }
 
 std::int64_t PpoParams::counted_steps(const TrajectoryFragment& fragment) const {
-  return count_steps_by == StepCount::kEnvSteps ? fragment.env_steps : static_cast<std::int64_t>(fragment.size());
+  return count_steps_by == StepCount::kEnvSteps ? fragment.env_steps
+                                                : static_cast<std::int64_t>(fragment.size());
 }
 
 Trainer::Trainer(const ModelSpec& spec, const PpoParams& params, std::uint64_t seed, int threads)
@@ -133,7 +147,8 @@ Trainer::Trainer(const ModelSpec& spec, const PpoParams& params, std::uint64_t s
   if (spec.observation_filter) mb_policy_in_.resize(mb_obs_.size());
   mb_value_obs_.resize(mb_obs_.size());
   mb_logp_.resize(m);
-  mb_logits_.resize(static_cast<std::size_t>(m) * spec.num_actions);
+  mb_old_log_probs_.resize(static_cast<std::size_t>(m) * spec.num_actions);
+  mb_allowed_.resize(m);
   mb_adv_.resize(m);
   mb_targets_.resize(m);
   mb_values_.resize(m);
@@ -147,7 +162,8 @@ void Trainer::restore(std::vector<float> weights, std::vector<float> adam_m,
                       const env::Rng::State& rng_state, std::int64_t policy_version) {
   if (static_cast<std::int64_t>(weights.size()) != model_.num_params()) {
     throw std::invalid_argument("weights: " + std::to_string(weights.size()) +
-                                " parameters, the model has " + std::to_string(model_.num_params()));
+                                " parameters, the model has " +
+                                std::to_string(model_.num_params()));
   }
   adam_.restore(std::move(adam_m), std::move(adam_v), adam_steps);
   weights_.assign(weights.begin(), weights.end());
@@ -182,14 +198,16 @@ TrainStats Trainer::train(const std::vector<TrajectoryFragment>& fragments) {
   const ModelSpec& spec = model_.spec();
   std::size_t n = 0;
   for (const auto& f : fragments) {
-    require(f.obs_size == spec.obs_size,
-            "fragment of actor " + std::to_string(f.actor_id) + ": obs_size " +
-                std::to_string(f.obs_size) + ", the model expects " + std::to_string(spec.obs_size));
+    require(f.obs_size == spec.obs_size, "fragment of actor " + std::to_string(f.actor_id) +
+                                             ": obs_size " + std::to_string(f.obs_size) +
+                                             ", the model expects " +
+                                             std::to_string(spec.obs_size));
     require(f.num_actions == spec.num_actions, "fragment: num_actions does not match the model");
     const std::size_t k = f.size();
     require(f.obs.size() == k * spec.obs_size && f.rewards.size() == k && f.logp.size() == k &&
                 f.logits.size() == k * spec.num_actions && f.values.size() == k &&
-                f.terminated.size() == k && f.truncated.size() == k && f.bootstrap_values.size() == k,
+                f.terminated.size() == k && f.truncated.size() == k &&
+                f.bootstrap_values.size() == k,
             "fragment of actor " + std::to_string(f.actor_id) + ": array sizes disagree");
     n += k;
   }
@@ -198,7 +216,8 @@ TrainStats Trainer::train(const std::vector<TrajectoryFragment>& fragments) {
   obs_.resize(n * spec.obs_size);
   actions_.resize(n);
   logp_.resize(n);
-  logits_.resize(n * spec.num_actions);
+  old_log_probs_.resize(n * spec.num_actions);
+  allowed_.resize(n);
   values_.resize(n);
   advantages_.resize(n);
   targets_.resize(n);
@@ -211,18 +230,26 @@ TrainStats Trainer::train(const std::vector<TrajectoryFragment>& fragments) {
               "fragment of actor " + std::to_string(f.actor_id) + ": action " +
                   std::to_string(f.actions[i]) + " out of range");
     }
-    require(compute_gae(k, f.rewards.data(), f.values.data(), f.terminated.data(), f.truncated.data(),
-                        f.bootstrap_values.data(), static_cast<float>(params_.gamma),
-                        static_cast<float>(params_.lambda), static_cast<float>(params_.reward_scale), advantages_.data() + at, targets_.data() + at),
-            "fragment of actor " + std::to_string(f.actor_id) +
-                ": its last transition ends no segment (neither terminated nor truncated)");
+    require(
+        compute_gae(k, f.rewards.data(), f.values.data(), f.terminated.data(), f.truncated.data(),
+                    f.bootstrap_values.data(), static_cast<float>(params_.gamma),
+                    static_cast<float>(params_.lambda), static_cast<float>(params_.reward_scale),
+                    advantages_.data() + at, targets_.data() + at),
+        "fragment of actor " + std::to_string(f.actor_id) +
+            ": its last transition ends no segment (neither terminated nor truncated)");
     std::copy(f.obs.begin(), f.obs.end(), obs_.begin() + at * spec.obs_size);
     std::copy(f.actions.begin(), f.actions.end(), actions_.begin() + at);
     std::copy(f.logp.begin(), f.logp.end(), logp_.begin() + at);
-    std::copy(f.logits.begin(), f.logits.end(), logits_.begin() + at * spec.num_actions);
+    for (std::size_t i = 0; i < k; ++i) {
+      const std::size_t a = static_cast<std::size_t>(spec.num_actions);
+      log_softmax(f.logits.data() + i * a, spec.num_actions, old_log_probs_.data() + (at + i) * a);
+    }
     std::copy(f.values.begin(), f.values.end(), values_.begin() + at);
     at += k;
   }
+
+  // As the actors sampled: the mask of each observation.
+  spec.mask.allowed_moves(obs_.data(), static_cast<int>(n), allowed_.data());
 
   TrainStats stats;
   stats.num_samples = static_cast<std::int64_t>(n);
@@ -304,9 +331,11 @@ void gather_rows(const float* rows, int width, const std::uint32_t* indices, int
 
 void Trainer::gather_policy_inputs(const std::uint32_t* indices, int m) {
   gather_rows(obs_.data(), model_.spec().obs_size, indices, m, mb_obs_.data());
-  gather_rows(logits_.data(), model_.spec().num_actions, indices, m, mb_logits_.data());
+  gather_rows(old_log_probs_.data(), model_.spec().num_actions, indices, m,
+              mb_old_log_probs_.data());
   for (int i = 0; i < m; ++i) {
     const std::size_t j = indices[i];
+    mb_allowed_[i] = allowed_[j];
     mb_actions_[i] = actions_[j];
     mb_logp_[i] = logp_[j];
     mb_adv_[i] = advantages_[j];
@@ -337,7 +366,7 @@ PpoLossStats Trainer::update_minibatch(const std::uint32_t* indices, int m) {
   batch.num_actions = model_.spec().num_actions;
   batch.actions = mb_actions_.data();
   batch.old_logp = mb_logp_.data();
-  batch.old_logits = mb_logits_.data();
+  batch.old_log_probs = mb_old_log_probs_.data();
   batch.advantages = mb_adv_.data();
   batch.value_targets = mb_targets_.data();
   batch.old_values = mb_values_.data();
@@ -367,7 +396,7 @@ PpoLossStats Trainer::update_minibatch(const std::uint32_t* indices, int m) {
       input = mb_policy_in_.data();
     }
     mlp_forward(model_.policy(), policy_params, input, m, policy_ws_);
-    spec.mask.apply(mb_obs_.data(), m, policy_ws_.output());  // as the actors sampled
+    spec.mask.apply_allowed(mb_allowed_.data(), m, policy_ws_.output());  // as the actors sampled
     policy_stats = ppo_policy_terms(batch, policy_ws_.output(), loss_params, d_logits_.data());
     std::fill(policy_grad, value_grad, 0.0f);
     mlp_backward(model_.policy(), policy_params, input, m, d_logits_.data(), policy_ws_,

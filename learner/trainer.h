@@ -63,12 +63,13 @@ struct PpoParams {
   // The steps of `fragment` that count towards train_batch_size.
   std::int64_t counted_steps(const TrajectoryFragment& fragment) const;
   // Counted steps per env step of an env with `num_uavs` UAVs, at most.
-  int steps_per_env_step(int num_uavs) const { return count_steps_by == StepCount::kEnvSteps ? 1 : num_uavs; }
+  int steps_per_env_step(int num_uavs) const {
+    return count_steps_by == StepCount::kEnvSteps ? 1 : num_uavs;
+  }
 
   // From a resolved config.ppo; throws std::invalid_argument naming the field.
   static PpoParams from_config(const pb::PpoConfig& ppo);
 };
-
 
 class Trainer {
  public:
@@ -126,17 +127,20 @@ class Trainer {
   double last_grad_norm_ = 0.0;
   ObservationStats obs_stats_;
 
-  // The assembled train batch.
-  AlignedFloats obs_, logp_, logits_, values_, advantages_, targets_;
+  // The assembled train batch. The behaviour policy's log-probabilities and
+  // the mask's allowed moves are the same in every epoch: computed once here.
+  AlignedFloats obs_, logp_, old_log_probs_, values_, advantages_, targets_;
   std::vector<std::int32_t> actions_;
+  std::vector<std::uint8_t> allowed_;
   std::vector<std::uint32_t> order_;
   // One minibatch, gathered contiguous; each net reads its own copy of the
   // observations, so neither waits for the other's gather.
   // mb_policy_in_: the policy's filtered copy of mb_obs_ (observation_filter
-  // only; the mask reads mb_obs_).
-  AlignedFloats mb_obs_, mb_policy_in_, mb_value_obs_, mb_logp_, mb_logits_, mb_adv_, mb_targets_,
-      mb_values_;
+  // only).
+  AlignedFloats mb_obs_, mb_policy_in_, mb_value_obs_, mb_logp_, mb_old_log_probs_, mb_adv_,
+      mb_targets_, mb_values_;
   std::vector<std::int32_t> mb_actions_;
+  std::vector<std::uint8_t> mb_allowed_;
   AlignedFloats d_logits_, d_values_;
   MlpWorkspace<float> policy_ws_, value_ws_;
   ParallelPair nets_;  // last: its worker touches the members above only inside run()

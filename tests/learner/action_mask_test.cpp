@@ -169,6 +169,31 @@ TEST(ActionMask, ApplySetsMaskedLogitsOnly) {
   EXPECT_EQ(logits, (std::vector<float>{0.1f, 0.2f, m, m, m, m, 1.3f, 1.4f}));
 }
 
+// The learner's two halves (allowed moves once per train batch, masking by
+// them every epoch) mask exactly as apply() does, in every mode.
+TEST(ActionMask, AllowedMovesThenApplyAllowedEqualsApply) {
+  const env::Scenario s = scenario(5, 5, 3, 0);
+  env::CoverageEnv e(s);
+  std::vector<float> obs(static_cast<std::size_t>(3 * s.obs_size()));
+  e.reset(setup({{0, 0}, {1, 1}, {4, 2}}), obs.data());
+  for (const MaskMode mode : {MaskMode::kNone, MaskMode::kBlockedCells, MaskMode::kShield}) {
+    const ActionMask mask(mode, env::ObsLayout::of(s));
+    std::vector<float> direct(3 * env::kNumActions), halves;
+    for (std::size_t i = 0; i < direct.size(); ++i) direct[i] = 0.1f * static_cast<float>(i);
+    halves = direct;
+    mask.apply(obs.data(), 3, direct.data());
+    std::vector<std::uint8_t> allowed(3);
+    mask.allowed_moves(obs.data(), 3, allowed.data());
+    mask.apply_allowed(allowed.data(), 3, halves.data());
+    EXPECT_EQ(halves, direct) << mask_mode_name(mode);
+    if (mode == MaskMode::kShield) {
+      // UAVs 0 and 1 are diagonal neighbours: the shield masks a move of each.
+      EXPECT_NE(allowed[0], 0xF);
+      EXPECT_NE(allowed[1], 0xF);
+    }
+  }
+}
+
 // A random policy over the SHIELD-allowed moves, on many missions of 2 to 4
 // UAVs with obstacles: no crash of any kind and no INEFFICIENT end unless a
 // fallback left an unsafe move (counted and checked to be rare).

@@ -19,24 +19,6 @@ TEST(Categorical, LogSoftmaxNormalisesAndIsShiftInvariant) {
   EXPECT_NEAR(lp[1] - lp[0], 1.0, 1e-12);
 }
 
-TEST(Categorical, EntropyOfUniformIsLogN) {
-  const double z[4] = {0, 0, 0, 0};
-  double lp[4];
-  log_softmax(z, 4, lp);
-  EXPECT_NEAR(entropy(lp, 4), std::log(4.0), 1e-12);
-  EXPECT_NEAR(kl_divergence(lp, lp, 4), 0.0, 1e-15);
-}
-
-TEST(Categorical, KlIsPositiveForDifferentDistributions) {
-  const double a[2] = {0, 0}, b[2] = {2, 0};
-  double la[2], lb[2];
-  log_softmax(a, 2, la);
-  log_softmax(b, 2, lb);
-  // KL(p||q) = 0.5 log(0.5/q1) + 0.5 log(0.5/q2), q = softmax(2, 0).
-  const double q1 = std::exp(2.0) / (std::exp(2.0) + 1), q2 = 1 - q1;
-  EXPECT_NEAR(kl_divergence(la, lb, 2), 0.5 * std::log(0.5 / q1) + 0.5 * std::log(0.5 / q2), 1e-12);
-}
-
 TEST(Categorical, SamplingFollowsTheProbabilities) {
   const float z[3] = {0.0f, std::log(2.0f), std::log(7.0f)};  // p = 0.1, 0.2, 0.7
   float lp[3];

@@ -45,6 +45,27 @@ TEST(ParallelPair, ThreadedRunsBothAtOnceOnTwoThreads) {
   }
 }
 
+// Each side spins for up to kSpin, then sleeps: a task posted to a worker
+// that fell asleep still runs, and a caller that fell asleep waiting for a
+// slow first task still returns only after it finished.
+TEST(ParallelPair, HandsOverAfterEitherSideSlept) {
+  ParallelPair pair(true);
+  const auto nap = 10 * ParallelPair::kSpin;
+  for (int round = 0; round < 20; ++round) {
+    std::this_thread::sleep_for(nap);  // the worker sleeps in the kernel now
+    std::atomic<bool> first_done{false};
+    bool first_done_when_second_returned = true;
+    auto first = [&] {
+      if (round % 2 == 1) std::this_thread::sleep_for(10 * nap);  // the caller sleeps now
+      first_done.store(true);
+    };
+    auto second = [&] { first_done_when_second_returned = first_done.load(); };
+    pair.run(first, second);
+    EXPECT_TRUE(first_done.load()) << "round " << round;
+    if (round % 2 == 1) EXPECT_FALSE(first_done_when_second_returned) << "round " << round;
+  }
+}
+
 TEST(ParallelPair, UnthreadedRunsBothHereFirstFirst) {
   ParallelPair pair(false);
   EXPECT_FALSE(pair.threaded());

@@ -21,7 +21,7 @@ struct Fixture {
   static constexpr int kObs = 6, kActions = 4, kBatch = 24;
   ModelSpec spec{kObs, kActions, {7, 5}, Activation::kTanh, {}};
   ActorCritic model{spec};
-  std::vector<double> params, obs, old_logits, old_logp, adv, targets;
+  std::vector<double> params, obs, old_logits, old_log_probs, old_logp, adv, targets;
   std::vector<std::int32_t> actions;
   PpoLossParams loss{0.2, 1.5, 0.7, 0.05, 0.3};
 
@@ -35,6 +35,7 @@ struct Fixture {
       actions.push_back(static_cast<std::int32_t>(rng.uniform_int(kActions)));
       double lp[kActions];
       log_softmax(old_logits.data() + t * kActions, kActions, lp);
+      old_log_probs.insert(old_log_probs.end(), lp, lp + kActions);
       old_logp.push_back(lp[actions.back()]);
       adv.push_back(rng.normal());
       targets.push_back(1.5 * rng.normal());
@@ -42,7 +43,8 @@ struct Fixture {
   }
 
   PpoMinibatch<double> batch() const {
-    return {kBatch, kActions, actions.data(), old_logp.data(), old_logits.data(), adv.data(), targets.data()};
+    return {kBatch,     kActions,      actions.data(), old_logp.data(), old_log_probs.data(),
+            adv.data(), targets.data()};
   }
 
   // Full loss at `p`; with grad != nullptr also its gradient (backprop).
@@ -55,8 +57,8 @@ struct Fixture {
     if (grad) {
       grad->assign(p.size(), 0.0);
       mlp_backward(model.policy(), p.data(), obs.data(), kBatch, dl.data(), pw, grad->data());
-      mlp_backward(model.value(), p.data() + model.value_offset(), obs.data(), kBatch, dv.data(), vw,
-                   grad->data() + model.value_offset());
+      mlp_backward(model.value(), p.data() + model.value_offset(), obs.data(), kBatch, dv.data(),
+                   vw, grad->data() + model.value_offset());
     }
     return s;
   }
@@ -74,7 +76,8 @@ TEST(PpoLoss, FullLossGradientMatchesFiniteDifferences) {
     std::vector<double> plus = f.params, minus = f.params;
     plus[i] += eps;
     minus[i] -= eps;
-    const double numeric = (f.eval(plus, nullptr).total_loss - f.eval(minus, nullptr).total_loss) / (2 * eps);
+    const double numeric =
+        (f.eval(plus, nullptr).total_loss - f.eval(minus, nullptr).total_loss) / (2 * eps);
     EXPECT_NEAR(grad[i], numeric, 1e-6 + 1e-5 * std::abs(numeric)) << "parameter " << i;
     ++checked;
   }
@@ -85,15 +88,18 @@ TEST(PpoLoss, EachTermGradientMatchesFiniteDifferences) {
   // Switch the terms on one at a time, so an error in one cannot hide behind another.
   for (int term = 0; term < 4; ++term) {
     Fixture f(100 + term);
-    f.loss = PpoLossParams{0.2, 1.5, term == 1 ? 1.0 : 0.0, term == 3 ? 1.0 : 0.0, term == 2 ? 1.0 : 0.0};
+    f.loss = PpoLossParams{0.2, 1.5, term == 1 ? 1.0 : 0.0, term == 3 ? 1.0 : 0.0,
+                           term == 2 ? 1.0 : 0.0};
     std::vector<double> grad;
     f.eval(f.params, &grad);
     for (std::size_t i = 0; i < f.params.size(); i += 3) {
       std::vector<double> plus = f.params, minus = f.params;
       plus[i] += 1e-6;
       minus[i] -= 1e-6;
-      const double numeric = (f.eval(plus, nullptr).total_loss - f.eval(minus, nullptr).total_loss) / 2e-6;
-      EXPECT_NEAR(grad[i], numeric, 1e-6 + 1e-5 * std::abs(numeric)) << "term " << term << " parameter " << i;
+      const double numeric =
+          (f.eval(plus, nullptr).total_loss - f.eval(minus, nullptr).total_loss) / 2e-6;
+      EXPECT_NEAR(grad[i], numeric, 1e-6 + 1e-5 * std::abs(numeric))
+          << "term " << term << " parameter " << i;
     }
   }
 }
@@ -102,10 +108,10 @@ TEST(PpoLoss, HandComputedSingleSample) {
   // Two actions, logits (0, log 3): p = (1/4, 3/4). Behaviour p_old = (1/2, 1/2), action 1, A = 2.
   // ratio = 1.5 > 1 + 0.2: clipped objective 1.2 * 2 = 2.4 is the min -> no surrogate gradient.
   const double logits[2] = {0.0, std::log(3.0)};
-  const double old_logits[2] = {0.0, 0.0};
+  const double old_log_probs[2] = {std::log(0.5), std::log(0.5)};
   const std::int32_t action = 1;
   const double old_logp = std::log(0.5), adv = 2.0, target = 1.0, value = 4.0;
-  const PpoMinibatch<double> batch{1, 2, &action, &old_logp, old_logits, &adv, &target};
+  const PpoMinibatch<double> batch{1, 2, &action, &old_logp, old_log_probs, &adv, &target};
   const PpoLossParams params{0.2, 10.0, 0.5, 0.1, 0.2};
   double dl[2], dv;
   const PpoLossStats s = ppo_loss(batch, logits, &value, params, dl, &dv);
@@ -124,10 +130,10 @@ TEST(PpoLoss, HandComputedSingleSample) {
 }
 
 TEST(PpoLoss, ValueClipStopsTheGradient) {
-  const double logits[2] = {0, 0}, old_logits[2] = {0, 0};
+  const double logits[2] = {0, 0}, old_log_probs[2] = {std::log(0.5), std::log(0.5)};
   const std::int32_t action = 0;
   const double old_logp = std::log(0.5), adv = 1.0, target = 0.0, value = 5.0;  // error^2 = 25 > 10
-  const PpoMinibatch<double> batch{1, 2, &action, &old_logp, old_logits, &adv, &target};
+  const PpoMinibatch<double> batch{1, 2, &action, &old_logp, old_log_probs, &adv, &target};
   double dl[2], dv;
   const PpoLossStats s = ppo_loss(batch, logits, &value, PpoLossParams{}, dl, &dv);
   EXPECT_DOUBLE_EQ(s.vf_loss, 10.0);
@@ -162,8 +168,13 @@ struct ValueOnlyBatch {
         d_logits(v_old.size() * kActions),
         d_values(v_old.size()) {}
   PpoMinibatch<double> batch(bool with_old_values = true) const {
-    PpoMinibatch<double> b{static_cast<int>(v_old.size()), kActions, actions.data(), old_logp.data(),
-                           logits.data(), adv.data(), targets.data()};
+    PpoMinibatch<double> b{static_cast<int>(v_old.size()),
+                           kActions,
+                           actions.data(),
+                           old_logp.data(),
+                           logits.data(),
+                           adv.data(),
+                           targets.data()};
     if (with_old_values) b.old_values = v_old.data();
     return b;
   }
@@ -207,7 +218,8 @@ TEST(PpoLoss, ValueClipModesByHand) {
 
   // VALUE_CHANGE needs the behaviour values.
   EXPECT_THROW(ppo_loss(b.batch(false), b.logits.data(), v.data(),
-                        value_clip_params(VfClipMode::kValueChange, 0.5, 1.0), b.d_logits.data(), b.d_values.data()),
+                        value_clip_params(VfClipMode::kValueChange, 0.5, 1.0), b.d_logits.data(),
+                        b.d_values.data()),
                std::invalid_argument);
 }
 
