@@ -37,7 +37,8 @@ ActorCritic::ActorCritic(const ModelSpec& spec)
       policy_(spec.obs_size, spec.hidden_sizes, spec.num_actions, spec.activation),
       value_(spec.obs_size, spec.hidden_sizes, 1, spec.activation) {}
 
-std::vector<float> ActorCritic::initial_params(std::uint64_t seed, float logits_std, float value_std) const {
+std::vector<float> ActorCritic::initial_params(std::uint64_t seed, float logits_std,
+                                               float value_std) const {
   std::vector<float> params(static_cast<std::size_t>(num_params()));
   env::Rng rng(env::derive_seed(seed, 0x1417));
   policy_.init(params.data(), rng, 1.0f, logits_std);

@@ -18,7 +18,7 @@
 namespace swarmrl::pb {
 class Config;
 class ModelConfig;
-}
+}  // namespace swarmrl::pb
 
 namespace swarmrl::learner {
 
@@ -27,7 +27,7 @@ struct ModelSpec {
   int num_actions = 4;
   std::vector<int> hidden_sizes{256, 256};
   Activation activation = Activation::kTanh;
-  ActionMask mask;  // applied to the policy's logits wherever they are computed
+  ActionMask mask;                  // applied to the policy's logits wherever they are computed
   bool observation_filter = false;  // model.observation_filter MEAN_STD
 
   // The model of a resolved config, the only factory: observation size and
@@ -57,7 +57,8 @@ class ActorCritic {
   // logits layer `logits_std`, the value output `value_std` (PpoConfig's
   // logits_init_std, value_init_std); the filter, if any, the identity
   // (shift 0, scale 1) until the learner has seen observations.
-  std::vector<float> initial_params(std::uint64_t seed, float logits_std = 0.01f, float value_std = 1.0f) const;
+  std::vector<float> initial_params(std::uint64_t seed, float logits_std = 0.01f,
+                                    float value_std = 1.0f) const;
 
  private:
   ModelSpec spec_;

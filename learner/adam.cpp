@@ -9,7 +9,12 @@
 namespace swarmrl::learner {
 
 Adam::Adam(std::size_t num_params, double lr, double beta1, double beta2, double eps)
-    : lr_(lr), beta1_(beta1), beta2_(beta2), eps_(eps), m_(num_params, 0.0f), v_(num_params, 0.0f) {}
+    : lr_(lr),
+      beta1_(beta1),
+      beta2_(beta2),
+      eps_(eps),
+      m_(num_params, 0.0f),
+      v_(num_params, 0.0f) {}
 
 void Adam::step(float* params, const float* grad) {
   begin_step();

@@ -92,10 +92,11 @@ pb::Checkpoint read_checkpoint(const std::string& path) {
     fail(path, "not a swarmrl checkpoint (bad envelope or magic; truncated or another file?)");
   }
   if (file.format_version() != kCheckpointFormatVersion) {
-    fail(path, "format version " + std::to_string(file.format_version()) + ", this build reads version " +
-                   std::to_string(kCheckpointFormatVersion));
+    fail(path, "format version " + std::to_string(file.format_version()) +
+                   ", this build reads version " + std::to_string(kCheckpointFormatVersion));
   }
-  if (!file.has_payload() || !file.has_checksum()) fail(path, "truncated: payload or checksum missing");
+  if (!file.has_payload() || !file.has_checksum())
+    fail(path, "truncated: payload or checksum missing");
   if (fnv1a64(file.payload()) != file.checksum()) {
     fail(path, "checksum mismatch: the file is corrupt (truncated or modified)");
   }
@@ -116,8 +117,8 @@ void check_compatible(const pb::Checkpoint& checkpoint, const pb::Config& config
                    std::to_string(expected) + "); use the config of its run directory");
   }
   if (checkpoint.weights_size() != num_params) {
-    fail(path, "it holds " + std::to_string(checkpoint.weights_size()) + " weights, the model has " +
-                   std::to_string(num_params));
+    fail(path, "it holds " + std::to_string(checkpoint.weights_size()) +
+                   " weights, the model has " + std::to_string(num_params));
   }
 }
 
@@ -141,7 +142,8 @@ void store_trainer_state(const Trainer& trainer, pb::Checkpoint& checkpoint) {
 }
 
 void restore_trainer_state(const pb::Checkpoint& checkpoint, Trainer& trainer) {
-  if (checkpoint.rng_state_size() < 4) throw CheckpointError("checkpoint: trainer RNG state missing");
+  if (checkpoint.rng_state_size() < 4)
+    throw CheckpointError("checkpoint: trainer RNG state missing");
   env::Rng::State rng{};
   for (int i = 0; i < 4; ++i) rng[i] = checkpoint.rng_state(i);
   trainer.restore({checkpoint.weights().begin(), checkpoint.weights().end()},

@@ -4,8 +4,8 @@ namespace swarmrl::learner {
 
 bool compute_gae(std::size_t n, const float* rewards, const float* values,
                  const std::uint8_t* terminated, const std::uint8_t* truncated,
-                 const float* bootstrap_values, float gamma, float lambda, float reward_scale, float* advantages,
-                 float* value_targets) {
+                 const float* bootstrap_values, float gamma, float lambda, float reward_scale,
+                 float* advantages, float* value_targets) {
   if (n == 0) return true;
   if (!terminated[n - 1] && !truncated[n - 1]) return false;
   // Accumulate in double: long undiscounted (lambda = 1) segments sum many terms.

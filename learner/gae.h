@@ -17,7 +17,7 @@ namespace swarmrl::learner {
 // a segment, i.e. the input is not a whole set of segments.
 bool compute_gae(std::size_t n, const float* rewards, const float* values,
                  const std::uint8_t* terminated, const std::uint8_t* truncated,
-                 const float* bootstrap_values, float gamma, float lambda, float reward_scale, float* advantages,
-                 float* value_targets);
+                 const float* bootstrap_values, float gamma, float lambda, float reward_scale,
+                 float* advantages, float* value_targets);
 
 }  // namespace swarmrl::learner

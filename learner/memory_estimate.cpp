@@ -67,19 +67,21 @@ MemoryEstimate estimate_memory(const pb::Config& resolved, const ModelSpec& spec
     l.batch_transitions = ppo.train_batch_size - 1 + round_transitions;
   }
   l.batch_fragments = l.batch_transitions * per_transition;
-  // obs, logits; actions, logp, values, advantages, targets, shuffle order.
-  l.train_batch = l.batch_transitions * (kFloat * (d + k) + 6 * 4);
+  // obs, old log-probabilities; actions, logp, values, advantages, targets,
+  // shuffle order; the mask's allowed moves.
+  l.train_batch = l.batch_transitions * (kFloat * (d + k) + 6 * 4 + 1);
   l.fragments_in_flight = plan.learner_fragments_in_flight * fragment_bytes;
   l.network = 2 * params * kFloat;  // weights, gradient
   l.adam = 2 * params * kFloat;     // m, v
   // Weights, m and v in the Checkpoint message, its payload and the envelope's bytes.
   l.checkpoint = 3 * (3 * params * kFloat);
-  const std::int64_t m = ppo.minibatch_size;
-  // obs (one copy per net, and the policy's filtered one), old logits,
-  // d_logits; actions, old logp, advantages, targets, old values, d_values.
-  const std::int64_t obs_copies = spec.observation_filter ? 3 : 2;
-  l.minibatch = m * (kFloat * (obs_copies * d + 2 * k) + 6 * 4) +
-                workspace_bytes(model.policy(), m) + workspace_bytes(model.value(), m);
+  // Two halves of a minibatch (learner/trainer.h), each: obs, old
+  // log-probabilities, d_logits; actions, old logp, advantages, targets, old
+  // values, d_values; allowed moves; both nets' workspaces and a gradient.
+  const std::int64_t half = ppo.minibatch_size - ppo.minibatch_size / 2;
+  l.minibatch =
+      2 * (half * (kFloat * (d + 2 * k) + 6 * 4 + 1) + workspace_bytes(model.policy(), half) +
+           workspace_bytes(model.value(), half) + params * kFloat);
 
   ActorMemory& a = e.actor;
   // Per-cell state of each env, and the batch's observations and final observations.

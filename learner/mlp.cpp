@@ -15,7 +15,8 @@ Mlp::Mlp(int input_size, std::vector<int> hidden_sizes, int output_size, Activat
   for (int h : hidden_sizes) sizes_.push_back(h);
   sizes_.push_back(output_size);
   for (int s : sizes_) {
-    if (s <= 0) throw std::invalid_argument("Mlp: layer sizes must be positive, got " + std::to_string(s));
+    if (s <= 0)
+      throw std::invalid_argument("Mlp: layer sizes must be positive, got " + std::to_string(s));
   }
   offsets_.assign(1, 0);
   for (int l = 0; l + 1 < static_cast<int>(sizes_.size()); ++l) {
@@ -118,7 +119,8 @@ void mlp_backward(const Mlp& mlp, const Scalar* params, const Scalar* input, int
 template class MlpWorkspace<float>;
 template class MlpWorkspace<double>;
 template void mlp_forward<float>(const Mlp&, const float*, const float*, int, MlpWorkspace<float>&);
-template void mlp_forward<double>(const Mlp&, const double*, const double*, int, MlpWorkspace<double>&);
+template void mlp_forward<double>(const Mlp&, const double*, const double*, int,
+                                  MlpWorkspace<double>&);
 template void mlp_backward<float>(const Mlp&, const float*, const float*, int, const float*,
                                   MlpWorkspace<float>&, float*);
 template void mlp_backward<double>(const Mlp&, const double*, const double*, int, const double*,

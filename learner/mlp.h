@@ -36,7 +36,9 @@ class Mlp {
   int layer_in(int l) const { return sizes_[l]; }
   int layer_out(int l) const { return sizes_[l + 1]; }
   std::int64_t weight_offset(int l) const { return offsets_[l]; }
-  std::int64_t bias_offset(int l) const { return offsets_[l] + std::int64_t{sizes_[l]} * sizes_[l + 1]; }
+  std::int64_t bias_offset(int l) const {
+    return offsets_[l] + std::int64_t{sizes_[l]} * sizes_[l + 1];
+  }
   std::int64_t num_params() const { return offsets_.back(); }
   Activation activation() const { return activation_; }
   // Multiply-adds of one forward pass of one sample.

@@ -1,8 +1,8 @@
 // Two independent pieces of work at once: one on a worker thread this object
-// owns, one on the caller's thread. The trainer runs the policy and the value
-// MLP side by side with it (they share no data), so a minibatch update uses
-// two cores and its result is bit for bit the one of a single thread: each
-// net's arithmetic is the same, only where it runs differs.
+// owns, one on the caller's thread. The trainer runs the two halves of each
+// minibatch update with it (trainer.h), so an update uses two cores and its
+// result is bit for bit the one of a single thread: each half's arithmetic is
+// the same, only where it runs differs.
 //
 // A minibatch update of the quickstart's [64, 64] nets takes about 1 ms, and
 // a hand-over through a condition variable cost about 70 us of it on the

@@ -22,7 +22,7 @@ PpoLossStats ppo_policy_terms(const PpoMinibatch<Scalar>& batch, const Scalar* l
   const int n = batch.num_actions;
   if (n <= 0 || n > kMaxActions) throw std::invalid_argument("ppo_loss: bad num_actions");
   const Scalar eps = static_cast<Scalar>(params.clip_param);
-  const Scalar inv_m = Scalar(1) / static_cast<Scalar>(batch.size);
+  const Scalar inv_m = static_cast<Scalar>(1.0 / batch.mean_over());
   const Scalar beta = static_cast<Scalar>(params.kl_coeff);
   const Scalar c_ent = static_cast<Scalar>(params.entropy_coeff);
 
@@ -72,7 +72,7 @@ PpoLossStats ppo_policy_terms(const PpoMinibatch<Scalar>& batch, const Scalar* l
     sum_entropy += static_cast<double>(h.sum());
   }
   PpoLossStats stats;
-  const double m = batch.size;
+  const double m = batch.mean_over();
   stats.policy_loss = -sum_surrogate / m;
   stats.kl = sum_kl / m;
   stats.entropy = sum_entropy / m;
@@ -83,7 +83,7 @@ PpoLossStats ppo_policy_terms(const PpoMinibatch<Scalar>& batch, const Scalar* l
 template <typename Scalar>
 PpoLossStats ppo_value_term(const PpoMinibatch<Scalar>& batch, const Scalar* values,
                             const PpoLossParams& params, Scalar* d_values) {
-  const Scalar inv_m = Scalar(1) / static_cast<Scalar>(batch.size);
+  const Scalar inv_m = static_cast<Scalar>(1.0 / batch.mean_over());
   const Scalar c_vf = static_cast<Scalar>(params.vf_loss_coeff);
   const Scalar vf_clip = static_cast<Scalar>(params.vf_clip_param);
   if (params.vf_clip == VfClipMode::kValueChange && batch.old_values == nullptr) {
@@ -119,7 +119,7 @@ PpoLossStats ppo_value_term(const PpoMinibatch<Scalar>& batch, const Scalar* val
     sum_vf += vf;
   }
   PpoLossStats stats;
-  stats.vf_loss = sum_vf / batch.size;
+  stats.vf_loss = sum_vf / batch.mean_over();
   return stats;
 }
 
@@ -137,6 +137,16 @@ PpoLossStats ppo_loss(const PpoMinibatch<Scalar>& batch, const Scalar* logits, c
                       const PpoLossParams& params, Scalar* d_logits, Scalar* d_values) {
   const PpoLossStats value = ppo_value_term(batch, values, params, d_values);
   return combine_loss_terms(ppo_policy_terms(batch, logits, params, d_logits), value, params);
+}
+
+PpoLossStats add_slices(const PpoLossStats& a, const PpoLossStats& b) {
+  PpoLossStats s;
+  s.policy_loss = a.policy_loss + b.policy_loss;
+  s.vf_loss = a.vf_loss + b.vf_loss;
+  s.kl = a.kl + b.kl;
+  s.entropy = a.entropy + b.entropy;
+  s.clip_fraction = a.clip_fraction + b.clip_fraction;
+  return s;
 }
 
 double adapt_kl_coeff(double kl_coeff, double kl, double kl_target) {

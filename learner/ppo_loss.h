@@ -29,6 +29,9 @@ struct PpoLossParams {
   VfClipMode vf_clip = VfClipMode::kSquaredError;
 };
 
+// A minibatch, or a slice of one: the means below are over the minibatch's
+// M samples (minibatch_size; 0: size, the slice is the whole minibatch), so
+// the gradients and statistics of a minibatch's slices add up to its own.
 template <typename Scalar>
 struct PpoMinibatch {
   int size = 0;
@@ -42,6 +45,8 @@ struct PpoMinibatch {
   const Scalar* advantages = nullptr;     // size (already standardised)
   const Scalar* value_targets = nullptr;  // size
   const Scalar* old_values = nullptr;     // size, behaviour V(s_t); read by kValueChange only
+  int minibatch_size = 0;                 // M
+  double mean_over() const { return minibatch_size > 0 ? minibatch_size : size; }
 };
 
 struct PpoLossStats {
@@ -69,6 +74,9 @@ PpoLossStats ppo_policy_terms(const PpoMinibatch<Scalar>& batch, const Scalar* l
 template <typename Scalar>
 PpoLossStats ppo_value_term(const PpoMinibatch<Scalar>& batch, const Scalar* values,
                             const PpoLossParams& params, Scalar* d_values);
+// Two slices' statistics of one minibatch added (every field but total_loss,
+// which combine_loss_terms() computes).
+PpoLossStats add_slices(const PpoLossStats& a, const PpoLossStats& b);
 // The policy half's statistics, the value half's vf_loss, and their total.
 PpoLossStats combine_loss_terms(const PpoLossStats& policy, const PpoLossStats& value,
                                 const PpoLossParams& params);

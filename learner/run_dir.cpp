@@ -44,12 +44,15 @@ void write_text_atomically(const std::string& path, const std::string& text) {
 
 RunDirectory::RunDirectory(std::string path, bool resume) : path_(std::move(path)) {
   std::error_code ec;
-  if (!resume && (fs::exists(path_ + "/progress.csv") || fs::exists(path_ + "/checkpoints/latest.ckpt"))) {
-    throw std::runtime_error("run directory '" + path_ +
-                             "' already holds a run; pass --resume to continue it or --run NAME for a new one");
+  if (!resume &&
+      (fs::exists(path_ + "/progress.csv") || fs::exists(path_ + "/checkpoints/latest.ckpt"))) {
+    throw std::runtime_error(
+        "run directory '" + path_ +
+        "' already holds a run; pass --resume to continue it or --run NAME for a new one");
   }
   if (resume && !fs::exists(latest_checkpoint())) {
-    throw std::runtime_error("--resume: '" + latest_checkpoint() + "' does not exist; nothing to resume");
+    throw std::runtime_error("--resume: '" + latest_checkpoint() +
+                             "' does not exist; nothing to resume");
   }
   fs::create_directories(checkpoint_dir(), ec);
   if (ec) throw std::runtime_error("cannot create run directory '" + path_ + "': " + ec.message());
@@ -63,7 +66,8 @@ RunDirectory::RunDirectory(std::string path, bool resume) : path_(std::move(path
   }
 }
 
-std::string RunDirectory::prepare(const std::string& path, bool resume, const pb::Config& resolved) {
+std::string RunDirectory::prepare(const std::string& path, bool resume,
+                                  const pb::Config& resolved) {
   RunDirectory dir(path, resume);
   dir.write_config(resolved);
   return path + "/config.pbtxt";
@@ -94,7 +98,8 @@ void RunDirectory::append_metrics(const MetricsRow& row) {
     for (std::size_t i = 0; i < csv_columns_.size(); ++i) csv << (i ? "," : "") << csv_columns_[i];
     csv << "\n";
   }
-  for (std::size_t i = 0; i < csv_columns_.size(); ++i) csv << (i ? "," : "") << number(value_of(csv_columns_[i]));
+  for (std::size_t i = 0; i < csv_columns_.size(); ++i)
+    csv << (i ? "," : "") << number(value_of(csv_columns_[i]));
   csv << "\n";
 
   const std::string jsonl_path = path_ + "/result.jsonl";

@@ -45,7 +45,8 @@ class RunDirectory {
 
   // latest.ckpt always; iteration_NNNNNN.ckpt every `every` iterations
   // (keeping the newest `keep`); best.ckpt when `is_best`.
-  void save_checkpoint(const pb::Checkpoint& checkpoint, int iteration, bool is_best, int every, int keep);
+  void save_checkpoint(const pb::Checkpoint& checkpoint, int iteration, bool is_best, int every,
+                       int keep);
 
  private:
   std::string path_;

@@ -8,8 +8,8 @@ namespace swarmrl::learner {
 
 // Statistics of one iteration (means over its minibatch updates).
 struct TrainStats {
-  std::int64_t num_samples = 0;   // agent-steps trained on
-  int num_updates = 0;            // minibatch gradient steps
+  std::int64_t num_samples = 0;  // agent-steps trained on
+  int num_updates = 0;           // minibatch gradient steps
   double policy_loss = 0.0;
   double vf_loss = 0.0;
   double kl = 0.0;

@@ -139,22 +139,25 @@ Trainer::Trainer(const ModelSpec& spec, const PpoParams& params, std::uint64_t s
       rng_(env::derive_seed(seed, 0x7EA1)),
       kl_coeff_(params.kl_coeff),
       obs_stats_(spec.observation_filter ? spec.obs_size : 0),
-      policy_ws_(model_.policy(), params.minibatch_size),
-      value_ws_(model_.value(), params.minibatch_size),
-      nets_(threads > 1) {
-  const int m = params.minibatch_size;
-  mb_obs_.resize(static_cast<std::size_t>(m) * spec.obs_size);
-  if (spec.observation_filter) mb_policy_in_.resize(mb_obs_.size());
-  mb_value_obs_.resize(mb_obs_.size());
-  mb_logp_.resize(m);
-  mb_old_log_probs_.resize(static_cast<std::size_t>(m) * spec.num_actions);
-  mb_allowed_.resize(m);
-  mb_adv_.resize(m);
-  mb_targets_.resize(m);
-  mb_values_.resize(m);
-  mb_actions_.resize(m);
-  d_logits_.resize(static_cast<std::size_t>(m) * spec.num_actions);
-  d_values_.resize(m);
+      halves_{MinibatchHalf(model_, params.minibatch_size - params.minibatch_size / 2),
+              MinibatchHalf(model_, params.minibatch_size - params.minibatch_size / 2)},
+      // Half of the parameters Adam updates, at a multiple of 16 floats: both
+      // ranges start on a 64-byte boundary, as the whole does.
+      range_split_(model_.filter_offset() / 2 / 16 * 16),
+      threads_(threads > 1) {}
+
+Trainer::MinibatchHalf::MinibatchHalf(const ActorCritic& model, int max_rows)
+    : policy_ws(model.policy(), max_rows), value_ws(model.value(), max_rows) {
+  const ModelSpec& spec = model.spec();
+  const auto rows = static_cast<std::size_t>(max_rows);
+  const auto k = static_cast<std::size_t>(spec.num_actions);
+  obs.resize(rows * spec.obs_size);
+  old_log_probs.resize(rows * k);
+  d_logits.resize(rows * k);
+  for (AlignedFloats* v : {&logp, &adv, &targets, &values, &d_values}) v->resize(rows);
+  actions.resize(rows);
+  allowed.resize(rows);
+  grad.resize(model.filter_offset());
 }
 
 void Trainer::restore(std::vector<float> weights, std::vector<float> adam_m,
@@ -329,47 +332,68 @@ void gather_rows(const float* rows, int width, const std::uint32_t* indices, int
 
 }  // namespace
 
-void Trainer::gather_policy_inputs(const std::uint32_t* indices, int m) {
-  gather_rows(obs_.data(), model_.spec().obs_size, indices, m, mb_obs_.data());
-  gather_rows(old_log_probs_.data(), model_.spec().num_actions, indices, m,
-              mb_old_log_probs_.data());
-  for (int i = 0; i < m; ++i) {
+void Trainer::update_half(MinibatchHalf& half, const std::uint32_t* indices, int rows, int m,
+                          const PpoLossParams& loss_params) {
+  const ModelSpec& spec = model_.spec();
+  const std::size_t value_begin = model_.value_offset();
+  std::fill(half.grad.begin(), half.grad.end(), 0.0f);
+  half.policy_stats = half.value_stats = PpoLossStats{};
+  if (rows == 0) return;  // a minibatch of one sample: all of it in the other half
+
+  gather_rows(obs_.data(), spec.obs_size, indices, rows, half.obs.data());
+  gather_rows(old_log_probs_.data(), spec.num_actions, indices, rows, half.old_log_probs.data());
+  for (int i = 0; i < rows; ++i) {
     const std::size_t j = indices[i];
-    mb_allowed_[i] = allowed_[j];
-    mb_actions_[i] = actions_[j];
-    mb_logp_[i] = logp_[j];
-    mb_adv_[i] = advantages_[j];
+    half.allowed[i] = allowed_[j];
+    half.actions[i] = actions_[j];
+    half.logp[i] = logp_[j];
+    half.adv[i] = advantages_[j];
+    half.targets[i] = targets_[j];
+    half.values[i] = values_[j];
   }
+  if (spec.observation_filter) {
+    const float* const shift = weights_.data() + model_.filter_offset();
+    apply_observation_filter(shift, shift + spec.obs_size, spec.obs_size, rows, half.obs.data(),
+                             half.obs.data());
+  }
+
+  PpoMinibatch<float> batch;
+  batch.size = rows;
+  batch.minibatch_size = m;
+  batch.num_actions = spec.num_actions;
+  batch.actions = half.actions.data();
+  batch.old_logp = half.logp.data();
+  batch.old_log_probs = half.old_log_probs.data();
+  batch.advantages = half.adv.data();
+  batch.value_targets = half.targets.data();
+  batch.old_values = half.values.data();
+
+  const float* const policy_params = weights_.data();
+  mlp_forward(model_.policy(), policy_params, half.obs.data(), rows, half.policy_ws);
+  spec.mask.apply_allowed(half.allowed.data(), rows, half.policy_ws.output());  // as sampled
+  half.policy_stats =
+      ppo_policy_terms(batch, half.policy_ws.output(), loss_params, half.d_logits.data());
+  mlp_backward(model_.policy(), policy_params, half.obs.data(), rows, half.d_logits.data(),
+               half.policy_ws, half.grad.data());
+
+  const float* const value_params = weights_.data() + value_begin;
+  mlp_forward(model_.value(), value_params, half.obs.data(), rows, half.value_ws);
+  half.value_stats =
+      ppo_value_term(batch, half.value_ws.output(), loss_params, half.d_values.data());
+  mlp_backward(model_.value(), value_params, half.obs.data(), rows, half.d_values.data(),
+               half.value_ws, half.grad.data() + value_begin);
 }
 
-void Trainer::gather_value_inputs(const std::uint32_t* indices, int m) {
-  gather_rows(obs_.data(), model_.spec().obs_size, indices, m, mb_value_obs_.data());
-  for (int i = 0; i < m; ++i) {
-    const std::size_t j = indices[i];
-    mb_targets_[i] = targets_[j];
-    mb_values_[i] = values_[j];
-  }
+double Trainer::combine_range(std::size_t begin, std::size_t stop, bool step) {
+  const float* const g0 = halves_[0].grad.data();
+  const float* const g1 = halves_[1].grad.data();
+  for (std::size_t i = begin; i < stop; ++i) grad_[i] = g0[i] + g1[i];
+  const double squares = sum_of_squares(grad_.data() + begin, stop - begin);
+  if (step) adam_.update(weights_.data(), grad_.data(), begin, stop);
+  return squares;
 }
 
 PpoLossStats Trainer::update_minibatch(const std::uint32_t* indices, int m) {
-  float* const policy_params = weights_.data();
-  float* const value_params = weights_.data() + model_.value_offset();
-  float* const policy_grad = grad_.data();
-  float* const value_grad = grad_.data() + model_.value_offset();
-  // The filter block after `end` is written by train(), not by Adam.
-  const std::size_t value_begin = model_.value_offset(), end = model_.filter_offset();
-  const ModelSpec& spec = model_.spec();
-  const float* const shift = weights_.data() + end;  // the filter, if any
-
-  PpoMinibatch<float> batch;
-  batch.size = m;
-  batch.num_actions = model_.spec().num_actions;
-  batch.actions = mb_actions_.data();
-  batch.old_logp = mb_logp_.data();
-  batch.old_log_probs = mb_old_log_probs_.data();
-  batch.advantages = mb_adv_.data();
-  batch.value_targets = mb_targets_.data();
-  batch.old_values = mb_values_.data();
   PpoLossParams loss_params;
   loss_params.vf_clip = params_.vf_clip;
   loss_params.clip_param = params_.clip_param;
@@ -378,60 +402,38 @@ PpoLossStats Trainer::update_minibatch(const std::uint32_t* indices, int m) {
   loss_params.entropy_coeff = params_.entropy_coeff;
   loss_params.kl_coeff = kl_coeff_;
 
-  // The policy and the value net share nothing but the (read-only) train
-  // batch, and the loss splits into a policy and a value half, so each net's
-  // whole update (gather, forward, its loss terms, backward, and Adam when no
-  // global norm is clipped) is one task: one hand-over per minibatch. With one
-  // thread the same tasks run one after the other: the same result bit for bit.
+  // Round 1: each half of the rows through both nets.
+  const int first_rows = m / 2;
+  auto first_half = [&] { update_half(halves_[0], indices, first_rows, m, loss_params); };
+  auto second_half = [&] {
+    update_half(halves_[1], indices + first_rows, m - first_rows, m, loss_params);
+  };
+  threads_.run(first_half, second_half);
+
+  // Round 2: the gradient, summed, and Adam, by parameter range. The filter
+  // block after `end` is written by train(), not by Adam.
+  const std::size_t end = model_.filter_offset();
   const bool clip = params_.grad_clip > 0.0;
   adam_.begin_step();
-  PpoLossStats policy_stats, value_stats;
-  double policy_squares = 0.0, value_squares = 0.0;
-  auto policy_update = [&] {
-    gather_policy_inputs(indices, m);
-    const float* input = mb_obs_.data();
-    if (spec.observation_filter) {
-      apply_observation_filter(shift, shift + spec.obs_size, spec.obs_size, m, input,
-                               mb_policy_in_.data());
-      input = mb_policy_in_.data();
-    }
-    mlp_forward(model_.policy(), policy_params, input, m, policy_ws_);
-    spec.mask.apply_allowed(mb_allowed_.data(), m, policy_ws_.output());  // as the actors sampled
-    policy_stats = ppo_policy_terms(batch, policy_ws_.output(), loss_params, d_logits_.data());
-    std::fill(policy_grad, value_grad, 0.0f);
-    mlp_backward(model_.policy(), policy_params, input, m, d_logits_.data(), policy_ws_,
-                 policy_grad);
-    policy_squares = sum_of_squares(policy_grad, value_begin);
-    if (!clip) adam_.update(weights_.data(), grad_.data(), 0, value_begin);
-  };
-  auto value_update = [&] {
-    gather_value_inputs(indices, m);
-    if (spec.observation_filter) {
-      apply_observation_filter(shift, shift + spec.obs_size, spec.obs_size, m, mb_value_obs_.data(),
-                               mb_value_obs_.data());
-    }
-    mlp_forward(model_.value(), value_params, mb_value_obs_.data(), m, value_ws_);
-    value_stats = ppo_value_term(batch, value_ws_.output(), loss_params, d_values_.data());
-    std::fill(value_grad, grad_.data() + end, 0.0f);
-    mlp_backward(model_.value(), value_params, mb_value_obs_.data(), m, d_values_.data(), value_ws_,
-                 value_grad);
-    value_squares = sum_of_squares(value_grad, end - value_begin);
-    if (!clip) adam_.update(weights_.data(), grad_.data(), value_begin, end);
-  };
-  nets_.run(policy_update, value_update);
-  last_grad_norm_ = std::sqrt(policy_squares + value_squares);
+  double squares[2] = {0.0, 0.0};
+  auto first_range = [&] { squares[0] = combine_range(0, range_split_, !clip); };
+  auto second_range = [&] { squares[1] = combine_range(range_split_, end, !clip); };
+  threads_.run(first_range, second_range);
+  last_grad_norm_ = std::sqrt(squares[0] + squares[1]);
   if (clip) {
-    // The global norm needs both gradients: scale and step in a second round.
+    // The global norm needs both ranges: scale and step in a third round.
     const float scale = clip_factor(last_grad_norm_, params_.grad_clip);
     auto clipped_step = [&](std::size_t begin, std::size_t stop) {
       for (std::size_t i = begin; i < stop; ++i) grad_[i] *= scale;
       adam_.update(weights_.data(), grad_.data(), begin, stop);
     };
-    auto policy_step = [&] { clipped_step(0, value_begin); };
-    auto value_step = [&] { clipped_step(value_begin, end); };
-    nets_.run(policy_step, value_step);
+    auto first_step = [&] { clipped_step(0, range_split_); };
+    auto second_step = [&] { clipped_step(range_split_, end); };
+    threads_.run(first_step, second_step);
   }
-  return combine_loss_terms(policy_stats, value_stats, loss_params);
+  return combine_loss_terms(add_slices(halves_[0].policy_stats, halves_[1].policy_stats),
+                            add_slices(halves_[0].value_stats, halves_[1].value_stats),
+                            loss_params);
 }
 
 }  // namespace swarmrl::learner

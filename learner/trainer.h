@@ -5,6 +5,7 @@
 // with Adam, then the adaptive KL coefficient.
 #pragma once
 
+#include <array>
 #include <cstdint>
 #include <utility>
 #include <vector>
@@ -73,8 +74,8 @@ struct PpoParams {
 
 class Trainer {
  public:
-  // threads: 1, or 2 to run the policy and the value net's updates of each
-  // minibatch side by side (trainer.learner_threads; the same result bit for bit).
+  // threads: 1, or 2 to run the two halves of each minibatch update side by
+  // side (trainer.learner_threads; the same result bit for bit).
   Trainer(const ModelSpec& spec, const PpoParams& params, std::uint64_t seed, int threads = 1);
 
   // One PPO iteration on `fragments` (all of them: the caller decides which
@@ -111,9 +112,6 @@ class Trainer {
   double flops_per_update() const;
 
  private:
-  // Each net's inputs of the minibatch `indices`, gathered contiguous.
-  void gather_policy_inputs(const std::uint32_t* indices, int m);
-  void gather_value_inputs(const std::uint32_t* indices, int m);
   PpoLossStats update_minibatch(const std::uint32_t* indices, int m);
 
   ActorCritic model_;
@@ -133,17 +131,31 @@ class Trainer {
   std::vector<std::int32_t> actions_;
   std::vector<std::uint8_t> allowed_;
   std::vector<std::uint32_t> order_;
-  // One minibatch, gathered contiguous; each net reads its own copy of the
-  // observations, so neither waits for the other's gather.
-  // mb_policy_in_: the policy's filtered copy of mb_obs_ (observation_filter
-  // only).
-  AlignedFloats mb_obs_, mb_policy_in_, mb_value_obs_, mb_logp_, mb_old_log_probs_, mb_adv_,
-      mb_targets_, mb_values_;
-  std::vector<std::int32_t> mb_actions_;
-  std::vector<std::uint8_t> mb_allowed_;
-  AlignedFloats d_logits_, d_values_;
-  MlpWorkspace<float> policy_ws_, value_ws_;
-  ParallelPair nets_;  // last: its worker touches the members above only inside run()
+  // A minibatch is split into two halves of its rows; each learner thread
+  // takes one and runs both nets on it (gather, forward, the loss, backward
+  // into its own gradient), then each takes one range of the parameters (the
+  // sum of the two gradients there, Adam). The halves' work is the same size,
+  // and the result does not depend on the number of threads: one thread runs
+  // the same four tasks one after the other.
+  struct MinibatchHalf {
+    MinibatchHalf(const ActorCritic& model, int max_rows);
+    // Rows gathered contiguous; obs filtered in place (observation_filter).
+    AlignedFloats obs, old_log_probs, logp, adv, targets, values, d_logits, d_values;
+    std::vector<std::int32_t> actions;
+    std::vector<std::uint8_t> allowed;
+    MlpWorkspace<float> policy_ws, value_ws;
+    AlignedFloats grad;  // of both nets over this half's rows
+    PpoLossStats policy_stats, value_stats;
+  };
+  void update_half(MinibatchHalf& half, const std::uint32_t* indices, int rows, int m,
+                   const PpoLossParams& loss_params);
+  // Sums the halves' gradients over params [begin, stop), steps Adam there
+  // unless a global norm is clipped; returns the sum's squares.
+  double combine_range(std::size_t begin, std::size_t stop, bool step);
+
+  std::array<MinibatchHalf, 2> halves_;
+  std::size_t range_split_ = 0;  // where the second parameter range starts
+  ParallelPair threads_;         // last: its worker touches the members above only inside run()
 };
 
 }  // namespace swarmrl::learner

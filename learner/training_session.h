@@ -28,10 +28,10 @@
 namespace swarmrl::learner {
 
 struct SessionOptions {
-  std::string run_dir;      // runs/NAME
-  bool resume = false;      // continue from run_dir/checkpoints/latest.ckpt
-  bool progress = true;     // print the progress line on stderr
-  MemoryPlan memory_plan;   // for RUN/resources.json (default: train --local)
+  std::string run_dir;     // runs/NAME
+  bool resume = false;     // continue from run_dir/checkpoints/latest.ckpt
+  bool progress = true;    // print the progress line on stderr
+  MemoryPlan memory_plan;  // for RUN/resources.json (default: train --local)
 };
 
 class TrainingSession {

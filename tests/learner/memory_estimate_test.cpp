@@ -37,22 +37,23 @@ TEST(MemoryEstimate, SmallConfigByHand) {
   // 2 UAVs x 10 steps = 80 transitions.
   EXPECT_EQ(e.learner.batch_transitions, 179);
   EXPECT_EQ(e.learner.batch_fragments, 179 * 258);
-  EXPECT_EQ(e.learner.train_batch, 179 * (4 * 59 + 24));
+  EXPECT_EQ(e.learner.train_batch, 179 * (4 * 59 + 25));
   EXPECT_EQ(e.learner.fragments_in_flight, 0);
   EXPECT_EQ(e.learner.network, 2 * 941 * 4);
   EXPECT_EQ(e.learner.adam, 2 * 941 * 4);
   EXPECT_EQ(e.learner.checkpoint, 9 * 941 * 4);
-  // 16 x (2 copies of obs 55 + 2 x 4 logits floats + 6 scalars) + workspaces
-  // 2 x (8 + 4) and 2 x (8 + 1) units x 16 samples x 4 bytes.
-  EXPECT_EQ(e.learner.minibatch, 16 * 496 + 1536 + 1152);
-  EXPECT_EQ(e.learner.total(), 152278);
+  // Two halves of 8 rows, each: 8 x (obs 55 + 2 x 4 floats, 6 scalars, 1
+  // byte) + workspaces 2 x (8 + 4) and 2 x (8 + 1) units x 8 samples x 4
+  // bytes + a gradient of 941 floats.
+  EXPECT_EQ(e.learner.minibatch, 2 * (8 * 277 + 768 + 576 + 941 * 4));
+  EXPECT_EQ(e.learner.total(), 156481);
 
   EXPECT_EQ(e.actor.envs, 2 * 20 * 40 + 2 * 4 * 55 * 4);
   EXPECT_EQ(e.actor.rollout_buffers, 40 * 259 + 4 * 55 * 4);
   EXPECT_EQ(e.actor.fragment, 40 * 258);
   EXPECT_EQ(e.actor.network, 941 * 4 + 2 * 12 * 4 * 4 + 2 * 9 * 4 * 4);
   EXPECT_EQ(e.actor.total(), 29356);
-  EXPECT_EQ(e.total(), 152278 + 2 * 29356);
+  EXPECT_EQ(e.total(), 156481 + 2 * 29356);
 }
 
 TEST(MemoryEstimate, EnvStepsAndDdsFragments) {
@@ -85,7 +86,7 @@ TEST(MemoryEstimate, ResourcesJsonHasEveryTerm) {
   const MemoryEstimate e = estimate_memory(c, ModelSpec::from_config(c), MemoryPlan{});
   const std::string json = resources_json(e, 1000, "test");
   for (const char* key :
-       {"\"learner_batch_transitions\": 179", "\"train_batch\": 46540", "\"total_bytes\": 210990",
+       {"\"learner_batch_transitions\": 179", "\"train_batch\": 46719", "\"total_bytes\": 215193",
         "\"limit_bytes\": 1000", "\"limit_source\": \"test\"", "\"rollout_buffers\": 11240"}) {
     EXPECT_NE(json.find(key), std::string::npos) << key << " in " << json;
   }
