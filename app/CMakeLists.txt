@@ -37,7 +37,7 @@ add_library(swarmrl_app STATIC
 set_target_properties(swarmrl_app PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 13)
 target_link_libraries(swarmrl_app
   PUBLIC CLI11::CLI11 swarmrl_config swarmrl_env
-  PRIVATE swarmrl_process swarmrl_security swarmrl_actor swarmrl_learner nlohmann_json::nlohmann_json swarmrl_warnings)
+  PRIVATE swarmrl_training swarmrl_mission swarmrl_monitor swarmrl_process swarmrl_security swarmrl_actor swarmrl_learner nlohmann_json::nlohmann_json swarmrl_warnings)
 target_compile_definitions(swarmrl_app PRIVATE SWARMRL_VERSION="${PROJECT_VERSION}")
 if(SWARMRL_WITH_FASTDDS)
   target_compile_definitions(swarmrl_app PRIVATE SWARMRL_HAVE_FASTDDS

@@ -54,7 +54,7 @@ MemoryEstimate estimate_memory(const pb::Config& resolved, const ModelSpec& spec
   LearnerMemory& l = e.learner;
   // Fragments come in rounds of one per actor until the batch counts
   // train_batch_size steps (train --local; the sync quota of
-  // fragments_per_actor, runtime/process/batch_assembler.h, is no larger).
+  // fragments_per_actor, runtime/training/batch_assembler.h, is no larger).
   // Env steps per fragment are fixed; agent-steps may fall short of
   // fragment_transitions when UAVs crash, so the last round may start just
   // below the target.

@@ -1,5 +1,6 @@
-# The transport interface, its two DDS backends and the processes (learner,
-# actor, monitor view, supervisor) over it. No command-line code (app/).
+# The transport interface, its two DDS backends and the processes over it:
+# lifecycle (process/), distributed training (training/), fielded missions
+# (mission/) and the monitor's views (monitor/). No command-line code (app/).
 
 # Transport interface, one folder per DDS backend, then the factory over the
 # backends that were added (runtime/transport/CMakeLists.txt).
@@ -14,3 +15,6 @@ if(SWARMRL_WITH_CYCLONEDDS AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/cyclonedds/CMa
 endif()
 swarmrl_add_transport_factory()
 add_subdirectory(process)
+add_subdirectory(training)
+add_subdirectory(mission)
+add_subdirectory(monitor)

@@ -4,7 +4,7 @@
 #include "app/commands.h"
 #include "app/config_options.h"
 #include "app/transport_flags.h"
-#include "runtime/process/actor_process.h"
+#include "runtime/training/actor_process.h"
 #include "runtime/process/shutdown_watchdog.h"
 #include "runtime/process/stop_signals.h"
 #include "runtime/security/identity_files.h"

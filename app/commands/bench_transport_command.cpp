@@ -25,7 +25,7 @@
 #include "app/commands.h"
 #include "app/percentile.h"
 #include "app/transport_flags.h"
-#include "runtime/process/distributed_train.h"
+#include "runtime/training/distributed_train.h"
 #include "runtime/security/documents.h"
 #include "runtime/security/security_dir.h"
 #include "runtime/transport/transport.h"

@@ -14,8 +14,8 @@
 #include "app/transport_flags.h"
 #include "app/uav_launch.h"
 #include "env/scenario.h"
-#include "runtime/process/distributed_train.h"
-#include "runtime/process/mission_process.h"
+#include "runtime/training/distributed_train.h"
+#include "runtime/mission/mission_process.h"
 #include "runtime/process/stop_signals.h"
 #include "runtime/process/supervisor.h"
 

@@ -15,8 +15,8 @@
 #include "app/commands.h"
 #include "app/config_options.h"
 #include "app/transport_flags.h"
-#include "runtime/process/mission_view.h"
-#include "runtime/process/monitor_view.h"
+#include "runtime/monitor/mission_view.h"
+#include "runtime/monitor/monitor_view.h"
 #include "runtime/process/stop_signals.h"
 
 namespace swarmrl::cli {

@@ -26,7 +26,7 @@
 #include "idl/config_io.h"
 #include "learner/run_dir.h"
 #include "learner/training_session.h"
-#include "runtime/process/distributed_train.h"
+#include "runtime/training/distributed_train.h"
 #include "runtime/process/stop_signals.h"
 #include "runtime/process/supervisor.h"
 

@@ -7,7 +7,7 @@
 #include "app/config_options.h"
 #include "app/transport_flags.h"
 #include "env/scenario.h"
-#include "runtime/process/uav_process.h"
+#include "runtime/mission/uav_process.h"
 
 namespace swarmrl::cli {
 

@@ -1,15 +1,7 @@
-# The runtime's processes over the vendor-free transport: the learner and
-# actor loops, fragment validation, batch assembly, the supervisor of
-# `swarmrl train`, the monitor's views (a run, a fielded mission).
-add_library(swarmrl_process_core STATIC
-  batch_assembler.cpp
-  distributed_train.cpp
-  fragment_codec.cpp
-  learner_follower.cpp
-  weights_subscription.cpp
-  mission_codec.cpp
-  mission_view.cpp
-  monitor_view.cpp
+# Process lifecycle, shared by every process of the runtime: the supervisor of
+# `swarmrl train`, the stop rule and signals, the shutdown watchdog, process
+# ids, and transport options from flags, environment and config.
+add_library(swarmrl_process STATIC
   random_id.cpp
   shutdown_watchdog.cpp
   stop_rule.cpp
@@ -17,11 +9,6 @@ add_library(swarmrl_process_core STATIC
   supervisor.cpp
   transport_config.cpp
 )
-target_link_libraries(swarmrl_process_core
-  PUBLIC swarmrl_transport swarmrl_security swarmrl_config swarmrl_learner Threads::Threads
-  PRIVATE swarmrl_warnings)
-
-add_library(swarmrl_process STATIC learner_process.cpp actor_process.cpp mission_process.cpp
-  uav_process.cpp)
-target_link_libraries(swarmrl_process PUBLIC swarmrl_process_core swarmrl_actor swarmrl_learner swarmrl_env
+target_link_libraries(swarmrl_process
+  PUBLIC swarmrl_transport swarmrl_security swarmrl_config Threads::Threads
   PRIVATE swarmrl_warnings)

@@ -20,7 +20,8 @@ const std::filesystem::path kRoot = SWARMRL_SOURCE_DIR;
 
 std::string describe(const std::vector<Violation>& violations) {
   std::string out;
-  for (const auto& v : violations) out += v.file + ":" + std::to_string(v.line) + ": " + v.what + "\n";
+  for (const auto& v : violations)
+    out += v.file + ":" + std::to_string(v.line) + ": " + v.what + "\n";
   return out;
 }
 
@@ -37,9 +38,32 @@ TEST(ArchitectureTest, AnUpwardArrowIsAViolation) {
   ASSERT_EQ(v.size(), 1u);
   EXPECT_NE(v[0].what.find("env may not include learner"), std::string::npos) << v[0].what;
   EXPECT_TRUE(check_include("learner/mlp.cpp", 3, "env/scenario.h", kRoot).empty());
-  EXPECT_FALSE(check_include("runtime/process/learner_process.cpp", 1, "app/command.h", kRoot).empty());
-  EXPECT_FALSE(check_include("actor/rollout_worker.cpp", 1, "runtime/transport/transport.h", kRoot).empty());
-  EXPECT_TRUE(check_include("app/commands/train_command.cpp", 1, "runtime/process/supervisor.h", kRoot).empty());
+  EXPECT_FALSE(
+      check_include("runtime/training/learner_process.cpp", 1, "app/command.h", kRoot).empty());
+  EXPECT_FALSE(
+      check_include("actor/rollout_worker.cpp", 1, "runtime/transport/transport.h", kRoot).empty());
+  EXPECT_TRUE(
+      check_include("app/commands/train_command.cpp", 1, "runtime/process/supervisor.h", kRoot)
+          .empty());
+  // The runtime's own folders, one way: lifecycle <- training <- missions <- monitor.
+  EXPECT_FALSE(
+      check_include("runtime/process/supervisor.cpp", 1, "runtime/training/fragment_codec.h", kRoot)
+          .empty());
+  EXPECT_FALSE(check_include("runtime/training/actor_process.cpp", 1,
+                             "runtime/mission/mission_codec.h", kRoot)
+                   .empty());
+  EXPECT_FALSE(
+      check_include("runtime/mission/uav_process.cpp", 1, "runtime/monitor/mission_view.h", kRoot)
+          .empty());
+  EXPECT_TRUE(check_include("runtime/mission/uav_process.cpp", 1,
+                            "runtime/training/weights_subscription.h", kRoot)
+                  .empty());
+  EXPECT_TRUE(
+      check_include("runtime/monitor/mission_view.cpp", 1, "runtime/mission/mission_codec.h", kRoot)
+          .empty());
+  // The Python module sits above the command line, whose config options it reads.
+  EXPECT_TRUE(check_include("python/config.cpp", 1, "app/config_options.h", kRoot).empty());
+  EXPECT_FALSE(check_include("env/env_batch.cpp", 1, "python/bindings.h", kRoot).empty());
 }
 
 TEST(ArchitectureTest, ABareIncludeIsAViolation) {
@@ -49,23 +73,31 @@ TEST(ArchitectureTest, ABareIncludeIsAViolation) {
 }
 
 TEST(ArchitectureTest, AnotherFoldersInternalHeaderIsAViolation) {
+  EXPECT_FALSE(check_include("runtime/training/actor_process.cpp", 1,
+                             "runtime/fastdds/internal/qos.h", kRoot)
+                   .empty());
   EXPECT_FALSE(
-      check_include("runtime/process/actor_process.cpp", 1, "runtime/fastdds/internal/qos.h", kRoot).empty());
-  EXPECT_FALSE(
-      check_include("runtime/cyclonedds/qos.cpp", 1, "runtime/fastdds/internal/qos.h", kRoot).empty());
-  EXPECT_TRUE(check_include("runtime/fastdds/qos.cpp", 1, "runtime/fastdds/internal/qos.h", kRoot).empty());
-  // A backend's own tests see its internals.
-  EXPECT_TRUE(
-      check_include("tests/runtime/fastdds/participant_qos_test.cpp", 1, "runtime/fastdds/internal/qos.h", kRoot)
+      check_include("runtime/cyclonedds/qos.cpp", 1, "runtime/fastdds/internal/qos.h", kRoot)
           .empty());
+  EXPECT_TRUE(
+      check_include("runtime/fastdds/qos.cpp", 1, "runtime/fastdds/internal/qos.h", kRoot).empty());
+  // A backend's own tests see its internals.
+  EXPECT_TRUE(check_include("tests/runtime/fastdds/participant_qos_test.cpp", 1,
+                            "runtime/fastdds/internal/qos.h", kRoot)
+                  .empty());
 }
 
 TEST(ArchitectureTest, AVendorHeaderOutsideItsBackendIsAViolation) {
-  EXPECT_FALSE(check_system_include("learner/trainer.cpp", 1, "fastdds/dds/domain/DomainParticipant.hpp").empty());
-  EXPECT_FALSE(check_system_include("runtime/process/learner_process.cpp", 1, "dds/dds.h").empty());
+  EXPECT_FALSE(
+      check_system_include("learner/trainer.cpp", 1, "fastdds/dds/domain/DomainParticipant.hpp")
+          .empty());
+  EXPECT_FALSE(
+      check_system_include("runtime/training/learner_process.cpp", 1, "dds/dds.h").empty());
   EXPECT_FALSE(check_system_include("runtime/fastdds/qos.cpp", 1, "dds/dds.h").empty());
   EXPECT_TRUE(check_system_include("runtime/cyclonedds/qos.cpp", 1, "dds/dds.h").empty());
-  EXPECT_TRUE(check_system_include("runtime/fastdds/qos.cpp", 1, "fastdds/dds/core/policy/QosPolicies.hpp").empty());
+  EXPECT_TRUE(
+      check_system_include("runtime/fastdds/qos.cpp", 1, "fastdds/dds/core/policy/QosPolicies.hpp")
+          .empty());
 }
 
 }  // namespace

@@ -16,7 +16,7 @@ struct Layer {
   const char* folder;
   int rank;
 };
-constexpr std::array<Layer, 12> kLayers{{
+constexpr std::array<Layer, 16> kLayers{{
     {"idl/", 0},
     {"env/", 1},
     {"learner/", 2},
@@ -28,10 +28,19 @@ constexpr std::array<Layer, 12> kLayers{{
     {"runtime/security/", 5},
     {"runtime/fastdds/", 6},
     {"runtime/cyclonedds/", 6},
+    // Process lifecycle, then distributed training, then fielded missions
+    // (whose UAVs may follow a training run's weights), then the monitor's
+    // views of both.
     {"runtime/process/", 7},
-    {"app/", 8},
-    {"bench/", 9},
-    {"tests/", 9},
+    {"runtime/training/", 8},
+    {"runtime/mission/", 9},
+    {"runtime/monitor/", 10},
+    {"app/", 11},
+    // The Python module: the env and the policy, read with the command
+    // line's config options (app/config_options.h).
+    {"python/", 12},
+    {"bench/", 13},
+    {"tests/", 13},
 }};
 
 const Layer* layer_of(const std::string& path) {

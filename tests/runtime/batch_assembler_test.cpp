@@ -1,4 +1,4 @@
-#include "runtime/process/batch_assembler.h"
+#include "runtime/training/batch_assembler.h"
 
 #include <gtest/gtest.h>
 

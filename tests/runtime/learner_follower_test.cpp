@@ -1,6 +1,6 @@
 // LearnerFollower without DDS: which weights an actor acts on, which learner
 // it follows, and when it lets a learner that is gone be replaced.
-#include "runtime/process/learner_follower.h"
+#include "runtime/training/learner_follower.h"
 
 #include <gtest/gtest.h>
 

@@ -1,11 +1,11 @@
-// runtime/process/mission_codec.h: the mission state on the wire and which
+// runtime/mission/mission_codec.h: the mission state on the wire and which
 // UAV commands the mission process accepts.
 #include <gtest/gtest.h>
 
 #include <string>
 
 #include "env/coverage_env.h"
-#include "runtime/process/mission_codec.h"
+#include "runtime/mission/mission_codec.h"
 
 namespace swarmrl::process {
 namespace {

@@ -1,6 +1,6 @@
-// runtime/process/mission_view.h: the grid `swarmrl monitor --mission` draws
+// runtime/monitor/mission_view.h: the grid `swarmrl monitor --mission` draws
 // from a mission state.
-#include "runtime/process/mission_view.h"
+#include "runtime/monitor/mission_view.h"
 
 #include <gtest/gtest.h>
 

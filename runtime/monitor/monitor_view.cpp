@@ -1,4 +1,4 @@
-#include "runtime/process/monitor_view.h"
+#include "runtime/monitor/monitor_view.h"
 
 #include <algorithm>
 #include <array>

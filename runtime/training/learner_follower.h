@@ -16,7 +16,7 @@
 #include <cstdint>
 #include <optional>
 
-#include "runtime/process/fragment_codec.h"
+#include "runtime/training/fragment_codec.h"
 #include "runtime/transport/messages.h"
 
 namespace swarmrl::process {

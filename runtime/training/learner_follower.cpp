@@ -1,4 +1,4 @@
-#include "runtime/process/learner_follower.h"
+#include "runtime/training/learner_follower.h"
 
 #include <array>
 #include <cmath>

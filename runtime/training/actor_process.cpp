@@ -1,4 +1,4 @@
-#include "runtime/process/actor_process.h"
+#include "runtime/training/actor_process.h"
 
 #include <unistd.h>
 
@@ -12,12 +12,12 @@
 #include "idl/config_io.h"
 #include "learner/actor_critic.h"
 #include "learner/trainer.h"
-#include "runtime/process/batch_assembler.h"
-#include "runtime/process/fragment_codec.h"
-#include "runtime/process/learner_follower.h"
+#include "runtime/training/batch_assembler.h"
+#include "runtime/training/fragment_codec.h"
+#include "runtime/training/learner_follower.h"
 #include "runtime/process/shutdown_watchdog.h"
 #include "runtime/process/stop_rule.h"
-#include "runtime/process/weights_subscription.h"
+#include "runtime/training/weights_subscription.h"
 
 namespace swarmrl::process {
 

@@ -1,4 +1,4 @@
-#include "runtime/process/fragment_codec.h"
+#include "runtime/training/fragment_codec.h"
 
 #include <array>
 #include <cmath>

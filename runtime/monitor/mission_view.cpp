@@ -1,10 +1,10 @@
-#include "runtime/process/mission_view.h"
+#include "runtime/monitor/mission_view.h"
 
 #include <array>
 #include <cstdio>
 #include <string_view>
 
-#include "runtime/process/mission_codec.h"
+#include "runtime/mission/mission_codec.h"
 #include "runtime/transport/enum_name.h"
 
 namespace swarmrl::process {

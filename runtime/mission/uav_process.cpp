@@ -1,4 +1,4 @@
-#include "runtime/process/uav_process.h"
+#include "runtime/mission/uav_process.h"
 
 #include <unistd.h>
 
@@ -13,8 +13,8 @@
 #include "env/coverage_env.h"
 #include "idl/config_io.h"
 #include "learner/checkpoint.h"
-#include "runtime/process/mission_codec.h"
-#include "runtime/process/weights_subscription.h"
+#include "runtime/mission/mission_codec.h"
+#include "runtime/training/weights_subscription.h"
 
 namespace swarmrl::process {
 

@@ -1,4 +1,4 @@
-#include "runtime/process/weights_subscription.h"
+#include "runtime/training/weights_subscription.h"
 
 #include <algorithm>
 #include <cstdio>

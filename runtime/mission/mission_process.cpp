@@ -1,4 +1,4 @@
-#include "runtime/process/mission_process.h"
+#include "runtime/mission/mission_process.h"
 
 #include <algorithm>
 #include <chrono>
@@ -9,7 +9,7 @@
 
 #include "env/coverage_env.h"
 #include "idl/config_io.h"
-#include "runtime/process/mission_codec.h"
+#include "runtime/mission/mission_codec.h"
 #include "runtime/process/random_id.h"
 
 namespace swarmrl::process {

@@ -11,8 +11,8 @@
 #include <optional>
 #include <string>
 
-#include "runtime/process/fragment_codec.h"
-#include "runtime/process/learner_follower.h"
+#include "runtime/training/fragment_codec.h"
+#include "runtime/training/learner_follower.h"
 #include "runtime/transport/transport.h"
 
 namespace swarmrl::process {

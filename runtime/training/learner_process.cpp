@@ -1,4 +1,4 @@
-#include "runtime/process/learner_process.h"
+#include "runtime/training/learner_process.h"
 
 #include <chrono>
 #include <cstdio>
@@ -11,8 +11,8 @@
 #include "env/scenario.h"
 #include "idl/config_io.h"
 #include "learner/training_session.h"
-#include "runtime/process/batch_assembler.h"
-#include "runtime/process/fragment_codec.h"
+#include "runtime/training/batch_assembler.h"
+#include "runtime/training/fragment_codec.h"
 #include "runtime/process/random_id.h"
 #include "runtime/process/shutdown_watchdog.h"
 #include "runtime/process/stop_rule.h"

@@ -1,4 +1,4 @@
-#include "runtime/process/mission_codec.h"
+#include "runtime/mission/mission_codec.h"
 
 #include <array>
 

@@ -1,4 +1,4 @@
-#include "runtime/process/distributed_train.h"
+#include "runtime/training/distributed_train.h"
 
 #include <unistd.h>
 

@@ -1,0 +1,17 @@
+# Distributed training over the vendor-free transport: the learner and actor
+# loops, fragment validation, batch assembly, following one learner's weights.
+add_library(swarmrl_training_core STATIC
+  batch_assembler.cpp
+  distributed_train.cpp
+  fragment_codec.cpp
+  learner_follower.cpp
+  weights_subscription.cpp
+)
+target_link_libraries(swarmrl_training_core
+  PUBLIC swarmrl_process swarmrl_learner
+  PRIVATE swarmrl_warnings)
+
+add_library(swarmrl_training STATIC learner_process.cpp actor_process.cpp)
+target_link_libraries(swarmrl_training
+  PUBLIC swarmrl_training_core swarmrl_actor swarmrl_learner swarmrl_env
+  PRIVATE swarmrl_warnings)
