@@ -31,8 +31,11 @@ EnvBatch::EnvBatch(const Scenario& scenario, int num_envs, std::uint64_t seed, s
 }
 
 void EnvBatch::reset_env(int k) {
-  envs_[k].reset(episode_seed(seed_, stream_, static_cast<std::uint64_t>(k), episodes_[k]),
-                 obs_.data() + static_cast<std::size_t>(k) * num_uavs_ * obs_size_);
+  reset_env_to(k, episode_seed(seed_, stream_, static_cast<std::uint64_t>(k), episodes_[k]));
+}
+
+void EnvBatch::reset_env_to(int k, std::uint64_t seed) {
+  envs_[k].reset(seed, obs_.data() + static_cast<std::size_t>(k) * num_uavs_ * obs_size_);
   crashes_[k] = 0;
   wind_loads_[k].clear();
   std::fill_n(active_.begin() + k * num_uavs_, num_uavs_, 1);

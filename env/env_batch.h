@@ -38,6 +38,10 @@ class EnvBatch {
   const Scenario& scenario() const { return scenario_; }
 
   void reset_all();
+  // Starts env k on the mission of reset seed `seed` (an episode line's seed
+  // of a `swarmrl rollout` log, say) in place of its current episode; its
+  // next auto-reset goes on with episode_seed() of the next episode index.
+  void reset_env_to(int k, std::uint64_t seed);
   // actions[num_agents]; entries of inactive agents are ignored.
   void step(const std::int32_t* actions);
 
@@ -68,7 +72,7 @@ class EnvBatch {
   std::uint64_t episode_index(int k) const { return episodes_[k]; }
 
  private:
-  void reset_env(int k);
+  void reset_env(int k);  // its current episode index's seed
 
   Scenario scenario_;
   std::uint64_t seed_, stream_;

@@ -97,6 +97,14 @@ class VecEnv {
 
   const Views& views() const { return views_; }
   std::int64_t agent_steps() const { return agent_steps_; }
+  // A seeded mission in one env, in place of its current episode; its rows of
+  // obs and action_mask are rewritten in place.
+  void reset_env(int env, std::uint64_t seed) {
+    check_env(env);
+    buffers_->batch.reset_env_to(env, seed);
+    update_mask();
+  }
+
   std::uint64_t episode_seed(int env, std::uint64_t episode) const {
     check_env(env);
     return env::episode_seed(seed_, 0, static_cast<std::uint64_t>(env), episode);
@@ -323,6 +331,11 @@ auto-reset; episode e of env k is seeded episode_seed(k, e).)doc")
            py::arg("overrides") = std::vector<std::string>{})
       .def("reset", &VecEnv::reset, py::arg("seed") = py::none(), py::arg("out") = py::none())
       .def("step", &VecEnv::step, py::arg("actions"), py::arg("out") = py::none())
+      .def("reset_env", &VecEnv::reset_env, py::arg("env"), py::arg("seed"),
+           "Starts env `env` on the mission of reset seed `seed` (the `seed` of an episode "
+           "line of a `swarmrl rollout` log) in place of its current episode; its rows of obs "
+           "and action_mask are rewritten in place. Its next auto-reset goes on with "
+           "episode_seed(env, e) of the next episode index.")
       .def("episode_seed", &VecEnv::episode_seed, py::arg("env"), py::arg("episode"),
            "The reset seed of episode `episode` of env `env` (env/rng.h episode_seed).")
       .def("current_seed", &VecEnv::current_seed, py::arg("env"),

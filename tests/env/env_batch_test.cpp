@@ -154,5 +154,39 @@ TEST(EnvBatch, ResetAllStartsTheNextEpisodes) {
   EXPECT_TRUE(std::equal(obs.begin(), obs.end(), batch.observations()));
 }
 
+// reset_env_to(k, S): env k flies the mission of seed S (the others are
+// untouched), its episode summary names S, and its next auto-reset is
+// episode_seed of the next index again.
+TEST(EnvBatch, ResetEnvToStartsAnySeededMission) {
+  EnvBatch batch(Scenario::paper(), 2, 4);
+  const std::vector<float> env0(batch.observations(), batch.observations() + 270);
+  batch.reset_env_to(1, 12345);
+  EXPECT_TRUE(std::equal(env0.begin(), env0.end(), batch.observations()));
+  CoverageEnv env(Scenario::paper());
+  std::vector<float> obs(270);
+  env.reset(12345, obs.data());
+  EXPECT_TRUE(std::equal(obs.begin(), obs.end(), batch.observations() + 270));
+  EXPECT_EQ(batch.env(1).seed(), 12345u);
+  Rng rng(8);
+  std::vector<float> rewards(2);
+  bool ended = false;
+  for (int t = 0; t < 1000 && !ended; ++t) {
+    const auto actions = random_actions(rng, 4);
+    const StepResult r = env.step(actions.data() + 2, obs.data(), rewards.data());
+    batch.step(actions.data());
+    ASSERT_EQ(batch.rewards()[2], rewards[0]) << "step " << t;
+    ASSERT_EQ(batch.rewards()[3], rewards[1]) << "step " << t;
+    for (const EpisodeSummary& e : batch.finished()) {
+      if (e.env != 1) continue;
+      ended = true;
+      EXPECT_TRUE(r.terminated || r.truncated);
+      EXPECT_EQ(e.seed, 12345u);
+      EXPECT_EQ(batch.episode_index(1), 1u);
+      EXPECT_EQ(batch.env(1).seed(), episode_seed(4, 0, 1, 1));
+    }
+  }
+  EXPECT_TRUE(ended);
+}
+
 }  // namespace
 }  // namespace swarmrl::env

@@ -245,6 +245,33 @@ class Exactness(Fixture):
                     self.assertEqual(mine, [])
 
 
+    def test_vec_env_reset_env_replays_any_logged_episode(self):
+        # Another batch seed: only reset_env(2, S) brings the logged mission.
+        env = swarmrl.VecEnv(QUICKSTART, num_envs=3, seed=77)
+        env.reset()
+        n = env.num_uavs
+        episode, steps, end = self.episodes[2]
+        self.assertNotEqual(env.current_seed(2), episode["seed"])
+        env.reset_env(2, episode["seed"])
+        self.assertEqual(env.current_seed(2), episode["seed"])
+        self.assertTrue(env.active[2 * n:].all())
+        actions = np.zeros(env.num_agents, np.int32)
+        for line in steps:
+            actions[:2 * n] = np.argmax(env.action_mask[:2 * n], axis=1)  # envs 0, 1: any legal move
+            actions[2 * n:] = [max(a, 0) for a in line["actions"]]
+            _, rew, _, _, info = env.step(actions)
+            for i, r in enumerate(line["rewards"]):
+                if line["actions"][i] >= 0:
+                    self.assertEqual(rew[2 * n + i], np.float32(r))
+        mine = [s for s in info.get("episodes", []) if s["env"] == 2]
+        self.assertEqual(len(mine), 1)
+        self.assertEqual(mine[0]["seed"], episode["seed"])
+        self.assertEqual(mine[0]["return"], end["return"])
+        self.assertEqual(mine[0]["reason"], end["reason"])
+        with self.assertRaises(IndexError):
+            env.reset_env(3, 1)
+
+
 class BadInput(unittest.TestCase):
     def cli_error(self, *args):
         result = swarmrl_cli("rollout", "--episodes", "1", "--log", os.devnull, *args, check=False)
