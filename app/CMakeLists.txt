@@ -1,9 +1,14 @@
 # The `swarmrl` command line: one file per subcommand (commands/), the config
 # resolution every command shares, the policy factory, rendering (render/).
 # Top of the dependency arrows: app -> runtime -> actor, learner -> env.
+# The config resolution every command shares (--config, --set, validation),
+# a library of its own: the Python module resolves configs with it too.
+add_library(swarmrl_app_config STATIC config_options.cpp config_validation.cpp)
+target_link_libraries(swarmrl_app_config
+  PUBLIC CLI11::CLI11 swarmrl_config swarmrl_env swarmrl_learner swarmrl_security
+  PRIVATE swarmrl_warnings)
+
 add_library(swarmrl_app STATIC
-  config_options.cpp
-  config_validation.cpp
   episode_options.cpp
   policy_factory.cpp
   text_file.cpp
@@ -36,7 +41,7 @@ add_library(swarmrl_app STATIC
 # build's time; the sources stay one file per subcommand.
 set_target_properties(swarmrl_app PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 13)
 target_link_libraries(swarmrl_app
-  PUBLIC CLI11::CLI11 swarmrl_config swarmrl_env
+  PUBLIC swarmrl_app_config CLI11::CLI11 swarmrl_config swarmrl_env
   PRIVATE swarmrl_training swarmrl_mission swarmrl_monitor swarmrl_process swarmrl_security swarmrl_actor swarmrl_learner nlohmann_json::nlohmann_json swarmrl_warnings)
 target_compile_definitions(swarmrl_app PRIVATE SWARMRL_VERSION="${PROJECT_VERSION}")
 if(SWARMRL_WITH_FASTDDS)

@@ -36,15 +36,15 @@ message(STATUS "swarmrl: Python module on (${Python3_EXECUTABLE}, Python ${Pytho
 # The module is a shared object, so every static library it links must be
 # position-independent. -fno-semantic-interposition keeps GCC inlining
 # their functions as it does in the executables' PIE code.
-set(_swarmrl_py_libs swarmrl_proto swarmrl_config swarmrl_env swarmrl_learner swarmrl_security)
+set(_swarmrl_py_libs swarmrl_proto swarmrl_config swarmrl_env swarmrl_learner swarmrl_security
+  swarmrl_app_config)
 set_target_properties(${_swarmrl_py_libs} PROPERTIES POSITION_INDEPENDENT_CODE ON)
 foreach(_lib IN LISTS _swarmrl_py_libs)
   target_compile_options(${_lib} PRIVATE $<$<CXX_COMPILER_ID:GNU>:-fno-semantic-interposition>)
 endforeach()
 
-# app/config_options.cpp and app/config_validation.cpp are compiled in: the
-# module resolves --config/--set exactly as the command line does, without
-# linking the command line's DDS processes.
+# swarmrl_app_config: the module resolves --config/--set exactly as the
+# command line does, without linking the command line's DDS processes.
 pybind11_add_module(swarmrl_python MODULE
   module.cpp
   config.cpp
@@ -52,14 +52,12 @@ pybind11_add_module(swarmrl_python MODULE
   parallel_env.cpp
   policy.cpp
   checkpoint_export.cpp
-  ${PROJECT_SOURCE_DIR}/app/config_options.cpp
-  ${PROJECT_SOURCE_DIR}/app/config_validation.cpp
 )
 set_target_properties(swarmrl_python PROPERTIES
   OUTPUT_NAME swarmrl
   LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/python)
-target_link_libraries(swarmrl_python PRIVATE swarmrl_include swarmrl_learner swarmrl_env
-  swarmrl_config swarmrl_security CLI11::CLI11 swarmrl_warnings)
+target_link_libraries(swarmrl_python PRIVATE swarmrl_include swarmrl_app_config swarmrl_learner
+  swarmrl_env swarmrl_config swarmrl_security CLI11::CLI11 swarmrl_warnings)
 
 set(SWARMRL_PYTHON_MODULE_DIR ${CMAKE_BINARY_DIR}/python CACHE INTERNAL "")
 set(SWARMRL_PYTHON_EXECUTABLE ${Python3_EXECUTABLE} CACHE INTERNAL "")
