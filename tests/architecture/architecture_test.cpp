@@ -37,33 +37,30 @@ TEST(ArchitectureTest, AnUpwardArrowIsAViolation) {
   const auto v = check_include("env/coverage_env.cpp", 3, "learner/mlp.h", kRoot);
   ASSERT_EQ(v.size(), 1u);
   EXPECT_NE(v[0].what.find("env may not include learner"), std::string::npos) << v[0].what;
-  EXPECT_TRUE(check_include("learner/mlp.cpp", 3, "env/scenario.h", kRoot).empty());
-  EXPECT_FALSE(
-      check_include("runtime/training/learner_process.cpp", 1, "app/command.h", kRoot).empty());
-  EXPECT_FALSE(
-      check_include("actor/rollout_worker.cpp", 1, "runtime/transport/transport.h", kRoot).empty());
-  EXPECT_TRUE(
-      check_include("app/commands/train_command.cpp", 1, "runtime/process/supervisor.h", kRoot)
-          .empty());
-  // The runtime's own folders, one way: lifecycle <- training <- missions <- monitor.
-  EXPECT_FALSE(
-      check_include("runtime/process/supervisor.cpp", 1, "runtime/training/fragment_codec.h", kRoot)
-          .empty());
-  EXPECT_FALSE(check_include("runtime/training/actor_process.cpp", 1,
-                             "runtime/mission/mission_codec.h", kRoot)
-                   .empty());
-  EXPECT_FALSE(
-      check_include("runtime/mission/uav_process.cpp", 1, "runtime/monitor/mission_view.h", kRoot)
-          .empty());
-  EXPECT_TRUE(check_include("runtime/mission/uav_process.cpp", 1,
-                            "runtime/training/weights_subscription.h", kRoot)
-                  .empty());
-  EXPECT_TRUE(
-      check_include("runtime/monitor/mission_view.cpp", 1, "runtime/mission/mission_codec.h", kRoot)
-          .empty());
-  // The Python module sits above the command line, whose config options it reads.
-  EXPECT_TRUE(check_include("python/config.cpp", 1, "app/config_options.h", kRoot).empty());
-  EXPECT_FALSE(check_include("env/env_batch.cpp", 1, "python/bindings.h", kRoot).empty());
+  struct Arrow {
+    const char* file;
+    const char* include;
+    bool allowed;
+  };
+  const Arrow arrows[] = {
+      {"learner/mlp.cpp", "env/scenario.h", true},
+      {"runtime/training/learner_process.cpp", "app/command.h", false},
+      {"actor/rollout_worker.cpp", "runtime/transport/transport.h", false},
+      {"app/commands/train_command.cpp", "runtime/process/supervisor.h", true},
+      // The runtime's own folders, one way: lifecycle <- training <- missions <- monitor.
+      {"runtime/process/supervisor.cpp", "runtime/training/fragment_codec.h", false},
+      {"runtime/training/actor_process.cpp", "runtime/mission/mission_codec.h", false},
+      {"runtime/mission/uav_process.cpp", "runtime/monitor/mission_view.h", false},
+      {"runtime/mission/uav_process.cpp", "runtime/training/weights_subscription.h", true},
+      {"runtime/monitor/mission_view.cpp", "runtime/mission/mission_codec.h", true},
+      // The Python module sits above the command line, whose config options it reads.
+      {"python/config.cpp", "app/config_options.h", true},
+      {"env/env_batch.cpp", "python/bindings.h", false},
+  };
+  for (const Arrow& a : arrows) {
+    EXPECT_EQ(check_include(a.file, 1, a.include, kRoot).empty(), a.allowed)
+        << a.file << " -> " << a.include;
+  }
 }
 
 TEST(ArchitectureTest, ABareIncludeIsAViolation) {
