@@ -56,13 +56,15 @@ TEST(ParallelPair, HandsOverAfterEitherSideSlept) {
     std::atomic<bool> first_done{false};
     bool first_done_when_second_returned = true;
     auto first = [&] {
-      if (round % 2 == 1) std::this_thread::sleep_for(10 * nap);  // the caller sleeps now
+      if (round % 2 == 1) std::this_thread::sleep_for(50 * nap);  // the caller sleeps now
       first_done.store(true);
     };
     auto second = [&] { first_done_when_second_returned = first_done.load(); };
     pair.run(first, second);
     EXPECT_TRUE(first_done.load()) << "round " << round;
-    if (round % 2 == 1) EXPECT_FALSE(first_done_when_second_returned) << "round " << round;
+    if (round % 2 == 1) {
+      EXPECT_FALSE(first_done_when_second_returned) << "round " << round;
+    }
   }
 }
 
