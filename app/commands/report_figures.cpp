@@ -61,6 +61,15 @@ std::string quote(const fs::path& p) {
   return q;
 }
 
+// The opening of a figure of rows x columns panels: the PNG, its size and
+// font, and the title over all panels.
+void multiplot(std::ostream& g, const fs::path& png, const std::string& size, int font_size,
+               std::size_t rows, std::size_t columns, const std::string& title) {
+  g << "set terminal pngcairo size " << size << " font 'Sans," << font_size << "'\n"
+    << "set output " << quote(png) << "\n"
+    << "set multiplot layout " << rows << "," << columns << " title '" << title << "'\n";
+}
+
 // A gnuplot data file: one line per row, its label, then two numbers per
 // evaluated policy (a figure's pair of columns for each).
 template <class Label, class Pair>
@@ -91,11 +100,9 @@ void figure_learning_curve(const fs::path& run, const fs::path& figures,
                                  {"timesteps_total", "episode_reward_mean", "full_coverage_rate"},
                                  {"crash_rate", "cross_bad", "cross_good"}));
   std::ostringstream g;
-  g << "set terminal pngcairo size 2000,500 font 'Sans,11'\n"
-    << "set output " << quote(figures / "fig3_learning_curve.png") << "\n"
-    << "set multiplot layout 1,3 title 'Learning curve (Fig. 3): training episodes (mean of the "
-       "last 100)'\n"
-    << "set grid\nset key bottom right\nset xlabel 'agent-steps'\n"
+  multiplot(g, figures / "fig3_learning_curve.png", "2000,500", 11, 1, 3,
+            "Learning curve (Fig. 3): training episodes (mean of the last 100)");
+  g << "set grid\nset key bottom right\nset xlabel 'agent-steps'\n"
     << "set ylabel 'mission return'\n";
   g << "plot " << quote(data)
     << " using 1:2 with lines lw 2 lc rgb '#2060a0' title 'PPO policy (training)'";
@@ -137,12 +144,10 @@ void figure_visit_histogram(const fs::path& figures, const std::vector<Evaluated
             return std::pair{e.report.visit_histogram_mean[v], e.report.visit_histogram_std[v]};
           }));
   std::ostringstream g;
-  g << "set terminal pngcairo size 1500,450 font 'Sans,11'\n"
-    << "set output " << quote(figures / "fig4_visit_histogram.png") << "\n"
-    << "set multiplot layout 1," << evals.size()
-    << " title 'Cell visits (Fig. 4): free cells with v visits, mean +- std over " << missions
-    << " missions'\n"
-    << "set style fill solid 0.7 border -1\nset boxwidth 0.7\nset grid ytics\n"
+  multiplot(g, figures / "fig4_visit_histogram.png", "1500,450", 11, 1, evals.size(),
+            "Cell visits (Fig. 4): free cells with v visits, mean +- std over " +
+                std::to_string(missions) + " missions");
+  g << "set style fill solid 0.7 border -1\nset boxwidth 0.7\nset grid ytics\n"
     << "set xlabel 'visits v'\nset ylabel 'cells'\nset xtics 1\nset yrange [0:*]\n";
   for (std::size_t i = 0; i < evals.size(); ++i) {
     g << "set title '" << evals[i].name << "'\n"
@@ -163,12 +168,9 @@ void figure_wind_load(const fs::path& figures, const std::vector<Evaluated>& eva
                          return std::pair{e.report.wind_load_bad[c], e.report.wind_load_good[c]};
                        }));
   std::ostringstream g;
-  g << "set terminal pngcairo size 1500,450 font 'Sans,11'\n"
-    << "set output " << quote(figures / "fig5_wind_load.png") << "\n"
-    << "set multiplot layout 1," << evals.size()
-    << " title 'Wind load by condition (Fig. 5): share of moves per load class, worse vs better "
-       "UAV'\n"
-    << "set style data histogram\nset style histogram cluster gap 1\nset style fill solid 0.8 "
+  multiplot(g, figures / "fig5_wind_load.png", "1500,450", 11, 1, evals.size(),
+            "Wind load by condition (Fig. 5): share of moves per load class, worse vs better UAV");
+  g << "set style data histogram\nset style histogram cluster gap 1\nset style fill solid 0.8 "
        "border -1\n"
     << "set boxwidth 0.9\nset yrange [0:1]\nset grid ytics\nset ylabel 'share of moves'\nset key "
        "top left\n";
@@ -237,12 +239,12 @@ void figure_condition_over_mission(const fs::path& figures, const std::vector<Ev
   std::ostringstream g;
   // One panel per policy and group (bad above, good below), on the same axes;
   // the other policies' means in grey for comparison.
-  g << "set terminal pngcairo size " << 380 * evals.size() + 100 << ",820 font 'Sans,10'\n"
-    << "set output " << quote(figures / "condition_over_mission.png") << "\n"
-    << "set multiplot layout 2," << evals.size()
-    << " title 'Condition over the mission: mean and 10-90 % band over the UAVs of "
-    << missions.front().size() << " missions (an ended mission keeps its last condition)'\n"
-    << "set grid\nset key top right font ',9'\nset xlabel 'step'\nset ylabel 'condition'\n"
+  multiplot(g, figures / "condition_over_mission.png",
+            std::to_string(380 * evals.size() + 100) + ",820", 10, 2, evals.size(),
+            "Condition over the mission: mean and 10-90 % band over the UAVs of " +
+                std::to_string(missions.front().size()) +
+                " missions (an ended mission keeps its last condition)");
+  g << "set grid\nset key top right font ',9'\nset xlabel 'step'\nset ylabel 'condition'\n"
     << "set yrange [0:1]\nset xrange [0:" << steps << "]\nset style fill solid 0.3 noborder\n";
   for (int group = 0; group < 2; ++group) {
     for (std::size_t p = 0; p < evals.size(); ++p) {
