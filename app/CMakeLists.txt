@@ -16,6 +16,7 @@ add_library(swarmrl_app STATIC
   uav_launch.cpp
   version.cpp
   render/episode_render.cpp
+  render/frame_layout.cpp
   commands/actor_command.cpp
   commands/bench_command.cpp
   commands/bench_env_command.cpp

@@ -11,6 +11,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "app/render/frame_layout.h"
 #include "env/scenario.h"
 
 namespace swarmrl::cli {
@@ -74,27 +75,47 @@ double condition_at(const EpisodeTrace& t, int i, int frame) {
 
 // Wind arrows along the four borders as a gnuplot data block (x y dx dy):
 // `lower` the bottom and left borders, else the top and right ones.
-std::string wind_arrows(const EpisodeTrace& t, std::array<double, 2> wind, bool lower, bool upper) {
+std::string wind_arrows(const EpisodeTrace& t, std::array<double, 2> wind, bool lower, bool upper,
+                        const FrameLayout& l) {
   std::ostringstream d;
   const int w = t.width, h = t.height;
-  const double ax = 0.4 * wind[0], ay = 0.4 * wind[1];
+  const double ax = 0.5 * l.arrow_length * wind[0], ay = 0.5 * l.arrow_length * wind[1];
+  const int every = static_cast<int>(l.arrow_every);
+  // Near the middle of the margins (beyond the cells' edges at -0.5 and w - 0.5).
+  const double low = -(l.margin + 0.6) / 2, high = (l.margin - 1.4) / 2;
   const auto arrow = [&](double cx, double cy) {
     d << cx - ax << " " << cy - ay << " " << 2 * ax << " " << 2 * ay << "\n";
   };
-  for (int x = 0; x < w; x += 2) {
-    if (lower) arrow(x + 0.5 * (w % 2 == 0), -1.1);
-    if (upper) arrow(x + 0.5 * (w % 2 == 0), h + 0.1);
+  for (int x = 0; x < w; x += every) {
+    if (lower) arrow(x + 0.5 * (w % 2 == 0), low);
+    if (upper) arrow(x + 0.5 * (w % 2 == 0), h + high);
   }
-  for (int y = 0; y < h; y += 2) {
-    if (lower) arrow(-1.1, y + 0.5 * (h % 2 == 0));
-    if (upper) arrow(w + 0.1, y + 0.5 * (h % 2 == 0));
+  for (int y = 0; y < h; y += every) {
+    if (lower) arrow(low, y + 0.5 * (h % 2 == 0));
+    if (upper) arrow(w + high, y + 0.5 * (h % 2 == 0));
   }
   d << "e\n";
   return d.str();
 }
 
+// The legend entry of UAV i after `frame` steps; compact for a large swarm,
+// whose failures it names instead of a label on the map.
+std::string uav_title(const EpisodeTrace& t, int i, int frame, int failed_at,
+                      const FrameLayout& l) {
+  const bool good = t.conditions[i] >= t.good_condition;
+  std::string cond = two_decimals(t.conditions[i]);
+  if (condition_at(t, i, frame) != t.conditions[i])
+    cond += " -> " + two_decimals(condition_at(t, i, frame));
+  if (!l.compact)
+    return "UAV " + std::to_string(i) + " (condition " + cond + (good ? ", good)" : ", bad)");
+  std::string title = std::to_string(i) + (good ? " good " : " bad ") + cond;
+  if (failed_at > 0)
+    title += ", failed " + std::to_string(failed_at) + " " + t.failure_cause(i, failed_at);
+  return title;
+}
+
 // One picture of the state after `frame` steps.
-std::string frame_commands(const EpisodeTrace& t, int frame) {
+std::string frame_commands(const EpisodeTrace& t, int frame, const FrameLayout& l) {
   std::ostringstream g;
   std::vector<bool> obstacle(static_cast<std::size_t>(t.width) * t.height, false);
   for (const auto& [x, y] : t.obstacles) obstacle[y * t.width + x] = true;
@@ -113,14 +134,18 @@ std::string frame_commands(const EpisodeTrace& t, int frame) {
       frame == static_cast<int>(t.steps.size()) ? t.reason : "step " + std::to_string(frame);
   g << "set title \"episode " << t.episode << " (seed " << t.seed << "): " << reason << ", "
     << frame << " steps, return " << t.episode_return << "\" noenhanced\n";
-  for (int c = 0; c < t.width * t.height; ++c) {
+  for (int c = 0; l.counts && c < t.width * t.height; ++c) {
     if (!obstacle[c] && counts[c] > 0) {
       g << "set label \"" << counts[c] << "\" at " << c % t.width + 0.3 << "," << c / t.width + 0.28
         << " center front font \",8\" tc rgb '#6a4a20'\n";
     }
   }
   for (int i = 0; i < t.num_uavs; ++i) {
-    if (failed_at[i] == 0) continue;
+    if (l.compact) {  // the number beside the start, to tell 64 hues apart
+      g << "set label \"" << i << "\" at " << t.starts[i].first << "," << t.starts[i].second
+        << " center offset 0,0.9 front font \",8\" tc rgb '" << uav_colour(i) << "'\n";
+    }
+    if (failed_at[i] == 0 || l.compact) continue;
     const auto& p = t.steps[failed_at[i] - 1].positions[i];
     g << "set label \"UAV " << i << " failed, step " << failed_at[i] << " ("
       << t.failure_cause(i, failed_at[i]) << ")\" at " << p.first << "," << p.second - 0.62
@@ -129,14 +154,17 @@ std::string frame_commands(const EpisodeTrace& t, int frame) {
   g << "plot '-' using 1:2:3 with image notitle";
   for (int i = 0; i < t.num_uavs; ++i) {
     const bool good = t.conditions[i] >= t.good_condition;
-    std::string cond = two_decimals(t.conditions[i]);
-    if (condition_at(t, i, frame) != t.conditions[i])
-      cond += " -> " + two_decimals(condition_at(t, i, frame));
-    g << ", '-' using 1:2 with linespoints lw 3 pt 7 ps 0.6 lc rgb '" << uav_colour(i)
-      << "' title 'UAV " << i << " (condition " << cond << (good ? ", good" : ", bad") << ")'";
-    g << ", '-' using 1:2 with points pt 6 ps 3 lw 3 lc rgb '" << uav_colour(i) << "' notitle";
-    g << ", '-' using 1:2 with points pt 2 ps 3.5 lw 4 lc rgb '" << uav_colour(i) << "' notitle";
-    g << ", '-' using 1:2 with points pt 12 ps 4 lw 4 lc rgb '" << uav_colour(i) << "' notitle";
+    const std::string colour = "lc rgb '" + uav_colour(i) + "'";
+    // Bad UAVs: dashed paths of squares, so the two kinds differ without the legend.
+    g << ", '-' using 1:2 with linespoints lw " << l.line_width
+      << (good ? " dt 1 pt 7" : " dt 2 pt 5") << " ps " << l.point_size << " " << colour
+      << " title '" << uav_title(t, i, frame, failed_at[i], l) << "'";
+    g << ", '-' using 1:2 with points pt 6 ps " << l.marker_size << " lw " << l.line_width << " "
+      << colour << " notitle";
+    g << ", '-' using 1:2 with points pt 2 ps " << 1.17 * l.marker_size << " lw "
+      << 1.33 * l.line_width << " " << colour << " notitle";
+    g << ", '-' using 1:2 with points pt 12 ps " << 1.33 * l.marker_size << " lw "
+      << 1.33 * l.line_width << " " << colour << " notitle";
   }
   const std::string shift_step = t.wind_shift ? std::to_string(t.wind_shift->step) : "";
   g << ", '-' using 1:2:3:4 with vectors head filled size 0.25,25 lw 2 lc rgb '" << kWindColour
@@ -144,17 +172,19 @@ std::string frame_commands(const EpisodeTrace& t, int frame) {
   if (shifted) {
     g << ", '-' using 1:2:3:4 with vectors head filled size 0.25,25 lw 2 lc rgb '" << kNewWindColour
       << "' title 'wind from step " << t.wind_shift->step + 1 << "'";
-    g << ", '-' using 1:2 with points pt 9 ps 2 lc rgb '" << kNewWindColour
-      << "' title 'UAVs at the wind shift'";
+    g << ", '-' using 1:2 with points pt 9 ps " << 0.67 * l.marker_size << " lc rgb '"
+      << kNewWindColour << "' title 'UAVs at the wind shift'";
   }
   if (any_failure)
     g << ", NaN with points pt 12 ps 2 lw 3 lc rgb '#404040' title 'failure (not a crash)'";
   g << "\n";
-  // Cells: 0 unvisited (green), 1 visited (beige), 2 obstacle (brick).
+  // Cells: 0 unvisited (green), 1 visited (beige), 2 revisited (darker, where no
+  // count is written), 3 obstacle (brick).
   for (int y = 0; y < t.height; ++y) {
     for (int x = 0; x < t.width; ++x) {
       const int c = y * t.width + x;
-      g << x << " " << y << " " << (obstacle[c] ? 2 : (counts[c] > 0 ? 1 : 0)) << "\n";
+      const int visited = counts[c] == 0 ? 0 : (counts[c] > 1 && !l.counts ? 2 : 1);
+      g << x << " " << y << " " << (obstacle[c] ? 3 : visited) << "\n";
     }
     g << "\n";
   }
@@ -186,9 +216,9 @@ std::string frame_commands(const EpisodeTrace& t, int frame) {
     }
     g << "e\n";
   }
-  g << wind_arrows(t, t.wind, true, !shifted);
+  g << wind_arrows(t, t.wind, true, !shifted, l);
   if (shifted) {
-    g << wind_arrows(t, t.wind_shift->wind, false, true);
+    g << wind_arrows(t, t.wind_shift->wind, false, true, l);
     const int s = t.wind_shift->step;
     bool any = false;
     for (int i = 0; i < t.num_uavs; ++i) {
@@ -202,17 +232,36 @@ std::string frame_commands(const EpisodeTrace& t, int frame) {
   return g.str();
 }
 
-std::string common_setup(const EpisodeTrace& t) {
+// The legend entries beside the UAVs' (wind, wind shift, failure), at most.
+int legend_extras(const EpisodeTrace& t) {
+  bool any_failure = false;
+  for (int i = 0; i < t.num_uavs; ++i) any_failure = any_failure || t.failure_step(i) > 0;
+  return 1 + (t.wind_shift ? 2 : 0) + (any_failure ? 1 : 0);
+}
+
+FrameLayout layout_of(const EpisodeTrace& t, double scale) {
+  return frame_layout(t.width, t.height, t.num_uavs, legend_extras(t), scale);
+}
+
+std::string common_setup(const EpisodeTrace& t, const FrameLayout& l) {
   std::ostringstream g;
   const int w = t.width, h = t.height;
   g << "set size ratio -1\n"
-    << "set xrange [-1.6:" << w + 0.6 << "]\nset yrange [-1.6:" << h + 0.6 << "]\n"
-    << "set xtics 0,1," << w - 1 << " scale 0\nset ytics 0,1," << h - 1 << " scale 0\n"
-    << "set border 0\n"
-    << "set key outside right top box opaque title 'o start   x crash' noenhanced\n"
-    << "set style textbox opaque noborder\n"
-    << "set palette defined (0 '#5fa35f', 1 '#eedcb3', 2 '#9c3b2b')\n"
-    << "set cbrange [0:2]\nunset colorbox\n";
+    << "set xrange [" << -l.margin << ":" << w - 1 + l.margin << "]\nset yrange [" << -l.margin
+    << ":" << h - 1 + l.margin << "]\n"
+    << "set xtics 0," << l.tic_step << "," << w - 1 << " scale 0\nset ytics 0," << l.tic_step << ","
+    << h - 1 << " scale 0\n"
+    << "set border 0\n";
+  const char* key_title = "'o start   x crash   dashed: bad' noenhanced";
+  if (l.compact) {
+    g << "set key below center vertical maxrows " << l.key_rows
+      << " box opaque font ',9' samplen 2 title " << key_title << "\n";
+  } else {
+    g << "set key outside right top box opaque title " << key_title << "\n";
+  }
+  g << "set style textbox opaque noborder\n"
+    << "set palette defined (0 '#5fa35f', 1 '#eedcb3', 2 '#c9a66b', 3 '#9c3b2b')\n"
+    << "set cbrange [0:3]\nunset colorbox\n";
   // Cell borders.
   for (int x = 0; x <= w; ++x) {
     g << "set arrow from " << x - 0.5 << ",-0.5 to " << x - 0.5 << "," << h - 0.5
@@ -356,20 +405,25 @@ std::vector<EpisodeTrace> read_episodes(std::istream& in, const std::string& sou
 }
 
 std::string png_script(const EpisodeTrace& t, const std::string& png_path) {
+  const FrameLayout l = layout_of(t, 1.0);
   std::ostringstream g;
-  g << "set terminal pngcairo size 1000,820 enhanced font 'Sans,11'\n"
+  g << "set terminal pngcairo size " << l.width_px << "," << l.height_px
+    << " enhanced font 'Sans,11'\n"
     << "set output " << quoted(png_path) << "\n"
-    << common_setup(t) << frame_commands(t, static_cast<int>(t.steps.size())) << "unset output\n";
+    << common_setup(t, l) << frame_commands(t, static_cast<int>(t.steps.size()), l)
+    << "unset output\n";
   return g.str();
 }
 
 std::string gif_script(const EpisodeTrace& t, const std::string& gif_path) {
+  const FrameLayout l = layout_of(t, 0.9);
   std::ostringstream g;
-  g << "set terminal gif animate delay 25 loop 0 size 900,740 font 'Sans,10'\n"
+  g << "set terminal gif animate delay 25 loop 0 size " << l.width_px << "," << l.height_px
+    << " font 'Sans,10'\n"
     << "set output " << quoted(gif_path) << "\n"
-    << common_setup(t);
+    << common_setup(t, l);
   for (int frame = 0; frame <= static_cast<int>(t.steps.size()); ++frame)
-    g << frame_commands(t, frame);
+    g << frame_commands(t, frame, l);
   g << "unset output\n";
   return g.str();
 }

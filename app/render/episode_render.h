@@ -1,7 +1,8 @@
 // Pictures of one logged episode, like Figure 2 of the paper: visited cells
 // beige, unvisited green, obstacles brick, visit counts in the cells, wind
 // arrows along the border, each UAV's path in its own colour with start (o)
-// and crash (x) markers, conditions in the legend. Drawn by gnuplot.
+// and crash (x) markers (bad UAVs dashed), conditions in the legend. Drawn by
+// gnuplot, at a size that grows with the grid and the swarm (frame_layout.h).
 // Dynamics (docs/environment.md "Dynamics"): a failed UAV gets a diamond
 // where it failed, labelled with the step and cause; after a wind shift the
 // top and right border arrows show the new wind, the bottom and left ones

@@ -141,6 +141,28 @@ TEST_F(EnvCommands, RenderDrawsADynamicMission) {
   EXPECT_EQ(slurp(path("d.gif")).substr(0, 6), "GIF89a");
 }
 
+// 64 UAVs on 64x64 render to a larger image than the small swarm's 1000 x 820
+// (what is drawn at that size: episode_render_test).
+TEST_F(EnvCommands, RenderGrowsTheImageWithTheSwarm) {
+  ASSERT_EQ(run("rollout --policy baseline --episodes 1 --seed 4 --set env.num_uavs=64 --set "
+                "env.width=64 --set env.height=64 --set env.num_obstacles=100 --log " +
+                path("s.jsonl"))
+                .exit_code,
+            0);
+  const Result r = run("render --log " + path("s.jsonl") + " --out " + path("s.png"));
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const std::string png = slurp(path("s.png"));
+  ASSERT_GT(png.size(), 24u);
+  ASSERT_EQ(png.substr(12, 4), "IHDR");
+  const auto be32 = [&](std::size_t at) {
+    std::uint32_t v = 0;
+    for (std::size_t k = 0; k < 4; ++k) v = v << 8 | static_cast<unsigned char>(png[at + k]);
+    return v;
+  };
+  EXPECT_GT(be32(16), 1000u);  // width: the legend's three columns
+  EXPECT_GT(be32(20), 1200u);  // height: the map and the legend's rows below it
+}
+
 TEST_F(EnvCommands, BenchEnvPrintsTheFigureLast) {
   const Result r = run("bench env --seconds 0.2");
   ASSERT_EQ(r.exit_code, 0) << r.output;

@@ -3,10 +3,12 @@
 // hand-made log: UAV 1 wears out in step 2, the wind turns after step 1.
 #include <gtest/gtest.h>
 
+#include <regex>
 #include <sstream>
 #include <string>
 
 #include "app/render/episode_render.h"
+#include "app/render/frame_layout.h"
 
 namespace {
 
@@ -101,6 +103,75 @@ TEST(EpisodeRender, AnExternalFailureIsNamedAndMovesNothing) {
   const EpisodeTrace t = trace(text);
   EXPECT_FALSE(t.moved(1, 2));
   EXPECT_EQ(t.failure_cause(1, 2), "external");
+}
+
+// A hand-made log of `n` UAVs on a side x side grid, one step: UAV k starts at
+// (k, 0) and moves north; UAV 0 is bad and fails in the step.
+std::string swarm_log(int side, int n) {
+  std::string starts, conditions, actions, positions, active, crashed, failed;
+  for (int k = 0; k < n; ++k) {
+    const std::string sep = k == 0 ? "" : ",";
+    starts += sep + "[" + std::to_string(k) + ",0]";
+    conditions += sep + (k == 0 ? "0.3" : "0.9");
+    actions += sep + "0";
+    positions += sep + "[" + std::to_string(k) + ",1]";
+    active += sep + (k == 0 ? "false" : "true");
+    crashed += sep + "false";
+    failed += sep + (k == 0 ? "true" : "false");
+  }
+  const std::string s = std::to_string(side);
+  return R"({"type":"episode","episode":0,"seed":1,"scenario":{"width":)" + s + R"(,"height":)" +
+         s + R"(,"num_uavs":)" + std::to_string(n) +
+         R"(,"good_condition":0.5},"obstacles":[],"starts":[)" + starts + R"(],"conditions":[)" +
+         conditions + R"(],"wind":[1,0]})" + "\n" + R"({"type":"step","t":1,"actions":[)" +
+         actions + R"(],"positions":[)" + positions + R"(],"active":[)" + active +
+         R"(],"crashed":[)" + crashed + R"(],"failed":[)" + failed + "]}\n" +
+         R"({"type":"end","reason":"MAX_STEPS","steps":1,"return":0,"coverage":0.1})" + "\n";
+}
+
+TEST(EpisodeRender, ALargeSwarmOnALargeGridStaysLegible) {
+  const std::string png = swarmrl::cli::png_script(trace(swarm_log(64, 64)), "/tmp/x.png");
+  // The legend below the map in columns, each UAV's number at its start.
+  EXPECT_NE(png.find("set key below center vertical maxrows 22 "), std::string::npos) << png;
+  EXPECT_NE(png.find("set label \"63\" at 63,0 center offset 0,0.9"), std::string::npos);
+  // Cells too small for counts: none written; a label every 5 cells.
+  EXPECT_EQ(png.find("tc rgb '#6a4a20'"), std::string::npos);
+  EXPECT_NE(png.find("set xtics 0,5,63 scale 0"), std::string::npos);
+  // The failure in UAV 0's short legend entry, not as a label on the map.
+  EXPECT_NE(png.find("title '0 bad 0.30, failed 1 failure'"), std::string::npos) << png;
+  EXPECT_EQ(png.find("UAV 0 failed"), std::string::npos);
+  // Bad UAVs dashed, good ones solid.
+  EXPECT_NE(png.find("dt 2 pt 5"), std::string::npos);
+  EXPECT_NE(png.find("dt 1 pt 7"), std::string::npos);
+  std::smatch size;
+  ASSERT_TRUE(std::regex_search(png, size, std::regex("pngcairo size (\\d+),(\\d+)")));
+  EXPECT_GE(std::stoi(size[1]), 3 * 440);  // three legend columns
+  EXPECT_GT(std::stoi(size[2]), 1200);
+}
+
+TEST(EpisodeRender, TheFrameScalesBetweenItsBounds) {
+  using swarmrl::cli::FrameLayout;
+  const FrameLayout small = swarmrl::cli::frame_layout(10, 10, 2, 1, 1.0);
+  EXPECT_EQ(small.cell_px, FrameLayout::kMaxCellPx);
+  EXPECT_TRUE(small.counts);
+  EXPECT_FALSE(small.compact);
+  EXPECT_EQ(small.tic_step, 1);
+  EXPECT_EQ(small.width_px, 1000);  // the paper-sized picture, as before
+  EXPECT_EQ(small.height_px, 820);
+  const FrameLayout large = swarmrl::cli::frame_layout(64, 64, 64, 1, 1.0);
+  EXPECT_GE(large.cell_px, FrameLayout::kMinCellPx);
+  EXPECT_LT(large.cell_px, FrameLayout::kCountsCellPx);
+  EXPECT_FALSE(large.counts);
+  EXPECT_TRUE(large.compact);
+  EXPECT_GT(large.margin, small.margin);  // room for visible wind arrows
+  EXPECT_LT(large.line_width, small.line_width);
+  // A 1x64 strip: cells by its long side; 9 UAVs is already a large swarm.
+  const FrameLayout strip = swarmrl::cli::frame_layout(1, 64, 9, 1, 1.0);
+  EXPECT_EQ(strip.cell_px, large.cell_px);
+  EXPECT_TRUE(strip.compact);
+  EXPECT_EQ(strip.key_rows, 10);
+  const FrameLayout gif = swarmrl::cli::frame_layout(64, 64, 64, 1, 0.9);
+  EXPECT_LT(gif.width_px, large.width_px);
 }
 
 }  // namespace
