@@ -4,7 +4,7 @@ PRESET ?= release
 BUILD := build/$(PRESET)
 SWARMRL := $(BUILD)/bin/swarmrl
 
-.PHONY: all bootstrap deploy-tools configure build build-cli train train-unmasked train-dynamic bench-peer test test-asan clean
+.PHONY: all bootstrap deploy-tools configure build build-cli train train-unmasked train-dynamic train-swarm bench-peer test test-asan clean
 
 all: build
 
@@ -55,6 +55,14 @@ train-unmasked: build-cli
 train-dynamic: RUN = dynamic
 train-dynamic: build-cli
 	$(call train_and_report,configs/dynamic_train.pbtxt,$(RUN),--time-budget 1200)
+
+# A swarm of 8 UAVs on 20x20 with the dynamic rules and the LOCAL observation
+# (configs/swarm.pbtxt), 30 minutes the same way, then the same report with a
+# rendered 8-UAV mission: runs/swarm/report.md. Its checkpoint also flies other
+# swarm sizes: swarmrl eval --config configs/swarm.pbtxt --set env.num_uavs=16 ...
+train-swarm: RUN = swarm
+train-swarm: build-cli
+	$(call train_and_report,configs/swarm.pbtxt,$(RUN),--time-budget 1800)
 
 # swarmrl's trainer beside a PyTorch PPO on swarmrl.VecEnv (bench/peer_ppo.py),
 # SECONDS of wall time each on the same cores, both evaluated on the same 100

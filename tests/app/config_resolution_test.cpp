@@ -96,7 +96,7 @@ TEST(ResolveConfig, EveryShippedConfigPasses) {
     EXPECT_NO_THROW(resolve_config(ConfigOptions{entry.path().string(), {}})) << entry.path();
     ++checked;
   }
-  EXPECT_GE(checked, 5);  // paper, quickstart, unmasked, dynamic, dynamic_train
+  EXPECT_GE(checked, 6);  // paper, quickstart, unmasked, dynamic, dynamic_train, swarm
 }
 
 // Issue 12, part 3: the unmasked config may tune the learner and r_complete,
@@ -113,6 +113,33 @@ TEST(ResolveConfig, TheUnmaskedConfigKeepsThePapersMission) {
   paper_env.mutable_env()->set_r_complete(unmasked.env().r_complete());
   *unmasked_env.mutable_env() = unmasked.env();
   EXPECT_EQ(config::to_text(unmasked_env), config::to_text(paper_env));
+}
+
+// Issue 28, part 1: the swarm config flies configs/dynamic.pbtxt's dynamics
+// (wear, wear-out, a sudden failure, wind shifts) with 8 UAVs on 20x20, 12
+// obstacles and the LOCAL observation.
+TEST(ResolveConfig, TheSwarmConfigKeepsTheDynamicRules) {
+  const std::string dir = std::string(SWARMRL_SOURCE_DIR) + "/configs/";
+  const pb::Config dynamic = resolve_config(ConfigOptions{dir + "dynamic.pbtxt", {}});
+  const pb::Config swarm = resolve_config(ConfigOptions{dir + "swarm.pbtxt", {}});
+  const auto& d = dynamic.env();
+  const auto& s = swarm.env();
+  EXPECT_EQ(s.num_uavs(), 8);
+  EXPECT_EQ(s.width(), 20);
+  EXPECT_EQ(s.height(), 20);
+  EXPECT_EQ(s.num_obstacles(), 12);
+  EXPECT_EQ(s.observation(), pb::LOCAL);
+  EXPECT_EQ(s.wear_head(), d.wear_head());
+  EXPECT_EQ(s.wear_cross(), d.wear_cross());
+  EXPECT_EQ(s.wear_tail(), d.wear_tail());
+  EXPECT_EQ(s.wearout_max(), d.wearout_max());
+  EXPECT_EQ(s.r_wearout(), d.r_wearout());
+  EXPECT_EQ(s.sudden_failure_prob(), d.sudden_failure_prob());
+  EXPECT_EQ(s.wind_shift_prob(), d.wind_shift_prob());
+  EXPECT_EQ(s.condition_min(), d.condition_min());
+  EXPECT_EQ(s.good_condition(), d.good_condition());
+  EXPECT_GT(s.sudden_failure_prob(), 0);
+  EXPECT_GT(s.wind_shift_prob(), 0);
 }
 
 struct BadValue {
