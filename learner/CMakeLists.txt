@@ -16,6 +16,7 @@ add_library(swarmrl_learner STATIC
   observation_filter.cpp
   ppo_loss.cpp
   progress_line.cpp
+  append_file.cpp
   run_dir.cpp
   tensorboard_writer.cpp
   parallel_pair.cpp

@@ -4,12 +4,16 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
+#include <fstream>
 #include <sstream>
 #include <stdexcept>
 
 #include "idl/config_io.h"
+#include "learner/append_file.h"
 #include "learner/checkpoint.h"
+#include "learner/tensorboard_writer.h"
 
 namespace swarmrl::learner {
 namespace fs = std::filesystem;
@@ -30,14 +34,49 @@ std::string number(double v) {
 std::string json_number(double v) { return std::isfinite(v) ? number(v) : "null"; }
 
 void write_text_atomically(const std::string& path, const std::string& text) {
-  const std::string tmp = path + ".tmp";
-  {
-    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
-    if (!out) throw std::runtime_error("cannot write '" + tmp + "'");
-    out << text;
-    if (!out.flush()) throw std::runtime_error("cannot write '" + tmp + "'");
+  std::string error;
+  if (!replace_whole(path, text, error)) throw std::runtime_error(error);
+}
+
+std::string slurp(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::ostringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+
+// The training_iteration of one progress.csv row (column `column`) or
+// result.jsonl line; -1 if it has none.
+std::int64_t csv_iteration(const std::string& line, std::size_t column) {
+  std::size_t start = 0;
+  for (std::size_t k = 0; k < column; ++k) {
+    start = line.find(',', start);
+    if (start == std::string::npos) return -1;
+    ++start;
   }
-  fs::rename(tmp, path);
+  return std::strtoll(line.c_str() + start, nullptr, 10);
+}
+std::int64_t jsonl_iteration(const std::string& line) {
+  const std::string key = "\"training_iteration\":";
+  const auto at = line.find(key);
+  return at == std::string::npos ? -1 : std::strtoll(line.c_str() + at + key.size(), nullptr, 10);
+}
+
+// `text` without the lines (after `keep_first` of them) whose iteration is
+// above `last`; a last line without its newline (cut mid-write) goes too.
+template <class IterationOf>
+std::string lines_up_to(const std::string& text, std::int64_t last, int keep_first,
+                        IterationOf iteration_of) {
+  std::string kept;
+  std::size_t at = 0;
+  for (int n = 0; at < text.size(); ++n) {
+    const auto end = text.find('\n', at);
+    if (end == std::string::npos) break;
+    const std::string line = text.substr(at, end - at);
+    if (n < keep_first || iteration_of(line) <= last) kept += line + "\n";
+    at = end + 1;
+  }
+  return kept;
 }
 
 }  // namespace
@@ -81,7 +120,7 @@ void RunDirectory::write_resources(const std::string& json) {
   write_text_atomically(path_ + "/resources.json", json);
 }
 
-void RunDirectory::append_metrics(const MetricsRow& row) {
+std::size_t RunDirectory::append_metrics(const MetricsRow& row) {
   std::vector<std::pair<std::string, double>> columns;
   row.visit([&columns](const char* name, double value) { columns.emplace_back(name, value); });
   const auto value_of = [&columns](const std::string& name) {
@@ -90,33 +129,88 @@ void RunDirectory::append_metrics(const MetricsRow& row) {
     }
     return std::nan("");  // a column of the header this row does not have
   };
-  const std::string csv_path = path_ + "/progress.csv";
-  std::ofstream csv(csv_path, std::ios::app);
-  if (!csv) throw std::runtime_error("cannot append to '" + csv_path + "'");
+  PendingRow p;
+  std::string& csv = p.parts[0];
   if (csv_columns_.empty()) {
     for (const auto& [name, v] : columns) csv_columns_.push_back(name);
-    for (std::size_t i = 0; i < csv_columns_.size(); ++i) csv << (i ? "," : "") << csv_columns_[i];
-    csv << "\n";
+    for (std::size_t i = 0; i < csv_columns_.size(); ++i) {
+      if (i) csv += ',';
+      csv += csv_columns_[i];
+    }
+    csv += "\n";
   }
-  for (std::size_t i = 0; i < csv_columns_.size(); ++i)
-    csv << (i ? "," : "") << number(value_of(csv_columns_[i]));
-  csv << "\n";
+  for (std::size_t i = 0; i < csv_columns_.size(); ++i) {
+    if (i) csv += ',';
+    csv += number(value_of(csv_columns_[i]));
+  }
+  csv += "\n";
 
-  const std::string jsonl_path = path_ + "/result.jsonl";
-  std::ofstream jsonl(jsonl_path, std::ios::app);
-  if (!jsonl) throw std::runtime_error("cannot append to '" + jsonl_path + "'");
-  jsonl << "{";
+  std::string& jsonl = p.parts[1];
+  jsonl.push_back('{');  // (not `= "{"`: g++ 12 warns of a false -Wrestrict there)
   bool first = true;
   for (const auto& [name, v] : columns) {
-    jsonl << (first ? "" : ",") << "\"" << name << "\":" << json_number(v);
+    jsonl += first ? "\"" : ",\"";
+    jsonl += name;
+    jsonl += "\":";
+    jsonl += json_number(v);
     first = false;
   }
-  jsonl << "}\n";
+  jsonl += "}\n";
 
-  if (!events_) events_ = std::make_unique<TensorBoardWriter>(path_);
+  if (events_path_.empty()) {  // this session's file, begun with its first row
+    events_path_ = events_file_name(path_);
+    p.parts[2] = file_version_record();
+  }
   const double wall_time =
       std::chrono::duration<double>(std::chrono::system_clock::now().time_since_epoch()).count();
-  events_->write_scalars(row.training.training_iteration, wall_time, columns);
+  p.parts[2] += scalars_record(row.training.training_iteration, wall_time, columns);
+  pending_.push_back(std::move(p));
+  return flush_pending();
+}
+
+std::size_t RunDirectory::flush_pending() {
+  const std::array<std::string, 3> paths = {path_ + "/progress.csv", path_ + "/result.jsonl",
+                                            events_path_};
+  while (!pending_.empty()) {
+    PendingRow& p = pending_.front();
+    for (; p.written < 3; ++p.written) {
+      if (!append_whole(paths[p.written], p.parts[p.written], write_error_)) return pending_.size();
+    }
+    pending_.pop_front();
+  }
+  write_error_.clear();
+  return 0;
+}
+
+void RunDirectory::trim_after(std::int64_t iteration) {
+  std::string error;
+  const auto rewrite = [&](const std::string& path, const std::string& kept,
+                           const std::string& text) {
+    if (kept.size() != text.size() && !replace_whole(path, kept, error))
+      throw std::runtime_error("--resume: " + error);
+  };
+  const std::string csv_path = path_ + "/progress.csv";
+  if (fs::exists(csv_path)) {
+    std::size_t column = 0;
+    while (column < csv_columns_.size() && csv_columns_[column] != "training_iteration") ++column;
+    const std::string text = slurp(csv_path);
+    rewrite(csv_path,
+            lines_up_to(text, iteration, 1,
+                        [column](const std::string& l) { return csv_iteration(l, column); }),
+            text);
+  }
+  const std::string jsonl_path = path_ + "/result.jsonl";
+  if (fs::exists(jsonl_path)) {
+    const std::string text = slurp(jsonl_path);
+    rewrite(jsonl_path, lines_up_to(text, iteration, 0, jsonl_iteration), text);
+  }
+  for (const auto& entry : fs::directory_iterator(path_)) {
+    const std::string name = entry.path().filename().string();
+    const bool temporary = name.size() > 4 && name.substr(name.size() - 4) == ".tmp";
+    if (name.rfind("events.out.tfevents.", 0) != 0 || temporary) continue;
+    const std::string text = slurp(entry.path().string());
+    rewrite(entry.path().string(), events_up_to(text, iteration), text);
+  }
 }
 
 void RunDirectory::save_checkpoint(const pb::Checkpoint& checkpoint, int iteration, bool is_best,

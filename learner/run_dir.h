@@ -5,16 +5,15 @@
 // the last few by iteration).
 #pragma once
 
+#include <array>
 #include <cstdint>
-#include <fstream>
-#include <memory>
+#include <deque>
 #include <string>
 #include <utility>
 #include <vector>
 
 #include "idl/swarmrl.pb.h"
 #include "learner/metrics_row.h"
-#include "learner/tensorboard_writer.h"
 
 namespace swarmrl::learner {
 
@@ -37,11 +36,21 @@ class RunDirectory {
   void write_config(const pb::Config& resolved);
   // path/resources.json: the memory estimate of the run (learner/memory_estimate.h).
   void write_resources(const std::string& json);
-  // Appends to progress.csv (header from the first row's columns when the
-  // file is new; a resumed run keeps its header), result.jsonl (every
-  // column of the row) and the run's TensorBoard events file (every column
-  // a scalar at step training_iteration; a new file per session).
-  void append_metrics(const MetricsRow& row);
+  // Appends the row to progress.csv (header from the first row's columns
+  // when the file is new; a resumed run keeps its header), result.jsonl
+  // (every column of the row) and the session's TensorBoard events file
+  // (every column a scalar at step training_iteration; a new file per
+  // session), each whole or not at all. A row that cannot be written (a full
+  // disk) waits in memory, in order, and goes first at the next call. Returns
+  // how many rows still wait: 0 when every row so far is on disk.
+  std::size_t append_metrics(const MetricsRow& row);
+  // Why the last waiting row could not be written.
+  const std::string& write_error() const { return write_error_; }
+  // On resume from the checkpoint of iteration `iteration`: drops the rows
+  // and events of later iterations, written by a learner that was killed
+  // before it checkpointed them, so that none is doubled when they are
+  // trained again.
+  void trim_after(std::int64_t iteration);
 
   // latest.ckpt always; iteration_NNNNNN.ckpt every `every` iterations
   // (keeping the newest `keep`); best.ckpt when `is_best`.
@@ -49,9 +58,18 @@ class RunDirectory {
                        int keep);
 
  private:
+  // One row's three appends (csv, jsonl, events), and how many are on disk.
+  struct PendingRow {
+    std::array<std::string, 3> parts;
+    int written = 0;
+  };
+  std::size_t flush_pending();
+
   std::string path_;
   std::vector<std::string> csv_columns_;
-  std::unique_ptr<TensorBoardWriter> events_;  // opened with the first row
+  std::string events_path_;  // this session's, named with its first row
+  std::deque<PendingRow> pending_;
+  std::string write_error_;
 };
 
 }  // namespace swarmrl::learner

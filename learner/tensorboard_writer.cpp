@@ -4,7 +4,6 @@
 
 #include <array>
 #include <chrono>
-#include <filesystem>
 #include <stdexcept>
 
 #include "idl/tensorboard.pb.h"
@@ -55,24 +54,22 @@ std::string tfrecord(std::string_view payload) {
   return out;
 }
 
-TensorBoardWriter::TensorBoardWriter(const std::string& dir) {
+std::string events_file_name(const std::string& dir) {
   char host[256] = "localhost";
   if (::gethostname(host, sizeof host - 1) != 0) host[0] = '\0';
   const auto seconds = static_cast<long long>(now_s());
-  path_ = dir + "/events.out.tfevents." + std::to_string(seconds) + "." + host;
-  const bool fresh = !std::filesystem::exists(path_);
-  out_.open(path_, std::ios::binary | std::ios::app);
-  if (!out_) throw std::runtime_error("cannot write TensorBoard events '" + path_ + "'");
-  if (fresh) {
-    tb::Event version;
-    version.set_wall_time(now_s());
-    version.set_file_version("brain.Event:2");
-    write_event(version.SerializeAsString());
-  }
+  return dir + "/events.out.tfevents." + std::to_string(seconds) + "." + host;
 }
 
-void TensorBoardWriter::write_scalars(std::int64_t step, double wall_time,
-                                      const std::vector<std::pair<std::string, double>>& scalars) {
+std::string file_version_record() {
+  tb::Event version;
+  version.set_wall_time(now_s());
+  version.set_file_version("brain.Event:2");
+  return tfrecord(version.SerializeAsString());
+}
+
+std::string scalars_record(std::int64_t step, double wall_time,
+                           const std::vector<std::pair<std::string, double>>& scalars) {
   tb::Event event;
   event.set_wall_time(wall_time);
   event.set_step(step);
@@ -82,12 +79,24 @@ void TensorBoardWriter::write_scalars(std::int64_t step, double wall_time,
     v->set_tag(tag);
     v->set_simple_value(static_cast<float>(value));
   }
-  write_event(event.SerializeAsString());
+  return tfrecord(event.SerializeAsString());
 }
 
-void TensorBoardWriter::write_event(const std::string& serialized_event) {
-  out_ << tfrecord(serialized_event);
-  if (!out_.flush()) throw std::runtime_error("cannot write TensorBoard events '" + path_ + "'");
+std::string events_up_to(const std::string& file, std::int64_t last_step) {
+  std::string kept;
+  std::size_t at = 0;
+  while (file.size() - at >= 16) {
+    std::uint64_t length = 0;
+    for (int i = 0; i < 8; ++i)
+      length |= static_cast<std::uint64_t>(static_cast<unsigned char>(file[at + i])) << (8 * i);
+    if (length > file.size() - at - 16) break;
+    tb::Event event;
+    const bool parsed = event.ParseFromArray(file.data() + at + 12, static_cast<int>(length));
+    if (!parsed || !event.has_summary() || event.step() <= last_step)
+      kept.append(file, at, 16 + length);
+    at += 16 + length;
+  }
+  return kept;
 }
 
 }  // namespace swarmrl::learner

@@ -9,7 +9,6 @@
 #pragma once
 
 #include <cstdint>
-#include <fstream>
 #include <string>
 #include <string_view>
 #include <utility>
@@ -24,22 +23,19 @@ std::uint32_t masked_crc32c(const void* data, std::size_t size);
 // One TFRecord: the framing above around `payload`.
 std::string tfrecord(std::string_view payload);
 
-class TensorBoardWriter {
- public:
-  // Opens a new events file in `dir` (its name: the current time and this
-  // host) and writes the file_version record. Throws std::runtime_error.
-  explicit TensorBoardWriter(const std::string& dir);
-
-  const std::string& path() const { return path_; }
-  // One Event of scalars at `step`, flushed so a live TensorBoard sees it.
-  void write_scalars(std::int64_t step, double wall_time,
-                     const std::vector<std::pair<std::string, double>>& scalars);
-
- private:
-  void write_event(const std::string& serialized_event);
-
-  std::string path_;
-  std::ofstream out_;
-};
+// The records of a run's events files. RunDirectory appends them, each whole
+// or not at all (learner/append_file.h), so a full disk never leaves half a
+// record.
+// The name of a new events file in `dir`: the current time and this host.
+std::string events_file_name(const std::string& dir);
+// The first record of every events file (file_version "brain.Event:2").
+std::string file_version_record();
+// One Event of scalars at `step`.
+std::string scalars_record(std::int64_t step, double wall_time,
+                           const std::vector<std::pair<std::string, double>>& scalars);
+// `file` (the bytes of an events file) without the scalar Events of steps
+// after `last_step`; the file_version record and earlier steps stay as they
+// are. A record cut short at the end (a writer killed mid-record) is dropped.
+std::string events_up_to(const std::string& file, std::int64_t last_step);
 
 }  // namespace swarmrl::learner

@@ -61,6 +61,7 @@ TrainingSession::TrainingSession(const pb::Config& resolved, const ModelSpec& sp
       best_.restore(ckpt.best_reward());  // a checkpoint from before best_by
     }
     elapsed_before_ = ckpt.elapsed_s();
+    run_dir_->trim_after(ckpt.iteration());
     for (int i = 4; i + 4 <= ckpt.rng_state_size(); i += 4) {
       resumed_worker_rngs_.push_back(
           {ckpt.rng_state(i), ckpt.rng_state(i + 1), ckpt.rng_state(i + 2), ckpt.rng_state(i + 3)});
@@ -191,12 +192,10 @@ MetricsRow TrainingSession::train_iteration(const std::vector<TrajectoryFragment
   m.sample_time_share = std::chrono::duration<double>(t0 - iteration_start).count() / wall_s;
   m.learn_time_share = learn_s / wall_s;
   row.transport = transport;
-  run_dir_->append_metrics(row);
-
+  const std::size_t waiting = run_dir_->append_metrics(row);
   const bool is_best = best_.update();
   const auto& t = config_.trainer();
-  run_dir_->save_checkpoint(make_checkpoint(worker_rngs), iteration_, is_best, t.checkpoint_every(),
-                            t.keep_checkpoints());
+  save_run_state(waiting, make_checkpoint(worker_rngs), is_best);
 
   if (progress_) {
     ProgressInfo info;
@@ -230,6 +229,42 @@ MetricsRow TrainingSession::train_iteration(const std::vector<TrajectoryFragment
     progress_->update(info);
   }
   return row;
+}
+
+// A full disk: rows wait in memory and checkpoints pause, training goes on
+// (docs/design.md, "Run files"). A checkpoint follows only rows already on
+// disk, so one resumed from never lacks the rows before it; rows after it are
+// trimmed on resume (RunDirectory::trim_after).
+void TrainingSession::save_run_state(std::size_t rows_waiting, const pb::Checkpoint& checkpoint,
+                                     bool is_best) {
+  if (rows_waiting > 0) {
+    if (!run_files_failing_) {
+      std::fprintf(stderr,
+                   "swarmrl: %s; the run's rows wait in memory (%zu now) and checkpoints pause "
+                   "until it can be written, training goes on\n",
+                   run_dir_->write_error().c_str(), rows_waiting);
+      run_files_failing_ = true;
+    }
+    return;
+  }
+  const auto& t = config_.trainer();
+  try {
+    run_dir_->save_checkpoint(checkpoint, iteration_, is_best, t.checkpoint_every(),
+                              t.keep_checkpoints());
+  } catch (const std::exception& e) {
+    if (!run_files_failing_) {
+      std::fprintf(stderr, "swarmrl: %s; checkpoints pause until it can be written\n", e.what());
+      run_files_failing_ = true;
+    }
+    return;
+  }
+  if (run_files_failing_) {
+    std::fprintf(stderr,
+                 "swarmrl: the run directory is writable again: rows through iteration "
+                 "%d and its checkpoint written\n",
+                 iteration_);
+    run_files_failing_ = false;
+  }
 }
 
 void TrainingSession::finish() {

@@ -65,6 +65,7 @@ class TrainingSession {
 
  private:
   pb::Checkpoint make_checkpoint(const std::vector<env::Rng::State>& worker_rngs) const;
+  void save_run_state(std::size_t rows_waiting, const pb::Checkpoint& checkpoint, bool is_best);
 
   pb::Config config_;
   BestCheckpointRule best_;  // which iteration is best.ckpt
@@ -79,6 +80,7 @@ class TrainingSession {
   std::int64_t episodes_total_ = 0;
   std::deque<EpisodeStats> window_;  // last 100 episodes (RLlib's smoothing)
   std::vector<env::Rng::State> resumed_worker_rngs_;
+  bool run_files_failing_ = false;  // rows or a checkpoint not written: said once
 };
 
 }  // namespace swarmrl::learner

@@ -2,12 +2,20 @@
 
 #include <gtest/gtest.h>
 
+#include <sys/mount.h>
+
+#include <algorithm>
+#include <cerrno>
+#include <chrono>
 #include <cmath>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
+#include <thread>
 
 #include "idl/config_io.h"
+#include "idl/tensorboard.pb.h"
 #include "learner/checkpoint.h"
 #include "learner/progress_line.h"
 #include "learner/training_session.h"
@@ -141,6 +149,117 @@ TEST_F(RunDirTest, SessionResumesWhereItStopped) {
   // Another env config refuses to resume.
   config.mutable_env()->set_width(6);
   EXPECT_THROW(TrainingSession(config, toy_spec(), opts), CheckpointError);
+}
+
+// The iterations of a run's rows: progress.csv's first column, result.jsonl's
+// training_iteration, and the steps of every events file's scalar records.
+struct RunRows {
+  std::vector<int> csv, jsonl, events;
+};
+RunRows run_rows(const fs::path& dir) {
+  RunRows r;
+  std::istringstream csv(slurp(dir / "progress.csv"));
+  std::string line;
+  std::getline(csv, line);  // header
+  while (std::getline(csv, line)) r.csv.push_back(std::stoi(line));
+  std::istringstream jsonl(slurp(dir / "result.jsonl"));
+  while (std::getline(jsonl, line)) r.jsonl.push_back(std::stoi(line.substr(22)));
+  std::vector<fs::path> files;
+  for (const auto& e : fs::directory_iterator(dir)) {
+    if (e.path().filename().string().rfind("events.out.tfevents.", 0) == 0)
+      files.push_back(e.path());
+  }
+  std::sort(files.begin(), files.end());
+  for (const auto& f : files) {  // TFRecords: 8-byte length, 4-byte CRC, Event, 4-byte CRC
+    const std::string all = slurp(f);
+    for (std::size_t at = 0; at + 16 <= all.size();) {
+      std::uint64_t length = 0;
+      std::memcpy(&length, all.data() + at, 8);
+      tb::Event event;
+      EXPECT_TRUE(event.ParseFromArray(all.data() + at + 12, static_cast<int>(length)));
+      if (event.has_summary()) r.events.push_back(static_cast<int>(event.step()));
+      at += 16 + length;
+    }
+  }
+  return r;
+}
+
+MetricsRow row_of(int iteration) {
+  MetricsRow r;
+  r.training.training_iteration = iteration;
+  return r;
+}
+
+// Issue 30: a full disk. A tmpfs of 64 KiB, filled up: rows go on into the
+// pages the files already have until one cannot be written whole; from then
+// on rows wait (each file holds a prefix of the rows, none half written),
+// and once there is room they go first, so every iteration is on disk once.
+TEST_F(RunDirTest, RowsWaitWhileTheDiskIsFullAndNoneIsLostOrDoubled) {
+  const fs::path small = root_ / "small";
+  fs::create_directories(small);
+  ASSERT_EQ(::mount("swarmrl-test", small.c_str(), "tmpfs", 0, "size=64k"), 0)
+      << "mounting a tmpfs needs root, as the system tests do: " << std::strerror(errno);
+  struct Unmount {
+    fs::path p;
+    ~Unmount() { ::umount(p.c_str()); }
+  } unmount{small};
+  RunDirectory run((small / "r").string(), false);
+  EXPECT_EQ(run.append_metrics(row_of(1)), 0u);
+  {
+    std::ofstream fill(small / "fill", std::ios::binary);
+    const std::string block(4096, 'x');
+    for (int k = 0; k < 64 && fill; ++k) fill << block << std::flush;
+  }
+  int first_waiting = 0;
+  for (int i = 2; i < 100 && first_waiting == 0; ++i) {
+    if (run.append_metrics(row_of(i)) > 0) first_waiting = i;
+  }
+  ASSERT_GT(first_waiting, 0) << "the disk never filled";
+  EXPECT_EQ(run.append_metrics(row_of(first_waiting + 1)), 2u);
+  EXPECT_NE(run.write_error().find("No space left on device"), std::string::npos)
+      << run.write_error();
+  const RunRows full = run_rows(small / "r");
+  for (const auto* rows : {&full.csv, &full.jsonl, &full.events}) {
+    ASSERT_GE(rows->size(), static_cast<std::size_t>(first_waiting - 1));
+    ASSERT_LE(rows->size(), static_cast<std::size_t>(first_waiting));
+    for (std::size_t k = 0; k < rows->size(); ++k) EXPECT_EQ((*rows)[k], static_cast<int>(k) + 1);
+  }
+  fs::remove(small / "fill");
+  EXPECT_EQ(run.append_metrics(row_of(first_waiting + 2)), 0u);
+  EXPECT_TRUE(run.write_error().empty());
+  std::vector<int> all;
+  for (int i = 1; i <= first_waiting + 2; ++i) all.push_back(i);
+  const RunRows after = run_rows(small / "r");
+  EXPECT_EQ(after.csv, all);
+  EXPECT_EQ(after.jsonl, all);
+  EXPECT_EQ(after.events, all);
+}
+
+// Issue 30: a learner killed after writing the rows of iterations 4 and 5 but
+// before their checkpoints. Resumed from iteration 3, it trims them, so when
+// 4 and 5 are trained again no iteration is doubled, in any of the files.
+TEST_F(RunDirTest, AResumeTrimsTheRowsWrittenAfterItsCheckpoint) {
+  {
+    RunDirectory run((root_ / "k").string(), false);
+    for (int i = 1; i <= 5; ++i) run.append_metrics(row_of(i));
+    std::ofstream(root_ / "k/checkpoints/latest.ckpt") << "x";  // resume needs one
+  }
+  // A row cut mid-write at the end goes as well.
+  std::ofstream(root_ / "k/result.jsonl", std::ios::app) << "{\"training_iteration\":6,\"timest";
+  std::this_thread::sleep_for(std::chrono::milliseconds(1100));  // the next session's own file
+  RunDirectory resumed((root_ / "k").string(), true);
+  resumed.trim_after(3);
+  const RunRows trimmed = run_rows(root_ / "k");
+  EXPECT_EQ(trimmed.csv, (std::vector<int>{1, 2, 3}));
+  EXPECT_EQ(trimmed.jsonl, (std::vector<int>{1, 2, 3}));
+  EXPECT_EQ(trimmed.events, (std::vector<int>{1, 2, 3}));
+  for (int i = 4; i <= 6; ++i) resumed.append_metrics(row_of(i));
+  const RunRows again = run_rows(root_ / "k");
+  EXPECT_EQ(again.csv, (std::vector<int>{1, 2, 3, 4, 5, 6}));
+  EXPECT_EQ(again.jsonl, (std::vector<int>{1, 2, 3, 4, 5, 6}));
+  EXPECT_EQ(again.events, (std::vector<int>{1, 2, 3, 4, 5, 6}));
+  EXPECT_NE(slurp(root_ / "k/progress.csv").find("training_iteration,"), std::string::npos)
+      << "the header stays";
 }
 
 // A session of a 4-unit network, three iterations of one epoch, writing
