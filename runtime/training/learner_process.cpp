@@ -7,15 +7,16 @@
 #include <memory>
 #include <set>
 #include <thread>
+#include <utility>
 
 #include "env/scenario.h"
 #include "idl/config_io.h"
 #include "learner/training_session.h"
-#include "runtime/training/batch_assembler.h"
-#include "runtime/training/fragment_codec.h"
 #include "runtime/process/random_id.h"
 #include "runtime/process/shutdown_watchdog.h"
 #include "runtime/process/stop_rule.h"
+#include "runtime/training/batch_assembler.h"
+#include "runtime/training/fragment_codec.h"
 #include "runtime/transport/topics.h"
 
 namespace swarmrl::process {
@@ -217,8 +218,14 @@ class LearnerLoop {
       }
       if (fault != FragmentFault::none) {
         drops_.count(fault);
-        std::fprintf(stderr, "swarmrl learner: dropped a fragment of actor %d: %s\n",
-                     message.actor_id, fault_name(fault));
+        // Said once per actor and fault: a participant flooding the topic
+        // must not flood the log (the counts are in progress.csv).
+        if (logged_drops_.emplace(message.actor_id, static_cast<int>(fault)).second) {
+          std::fprintf(stderr,
+                       "swarmrl learner: dropped a fragment of actor %d: %s (more such are "
+                       "counted in progress.csv's dropped_%s, not printed)\n",
+                       message.actor_id, fault_name(fault), fault_name(fault));
+        }
         continue;
       }
       if (!assembler_.offer(to_learner(std::move(message)))) ++drops_.stale;
@@ -329,6 +336,7 @@ class LearnerLoop {
   DropCounts drops_;
   std::set<std::uint64_t> other_learners_;
   std::uint64_t logged_other_fragments_ = 0;
+  std::set<std::pair<int, int>> logged_drops_;  // (actor, fault) already printed
   double last_learn_s_ = 0;
 };
 
