@@ -15,6 +15,7 @@
 #include "learner/checkpoint.h"
 #include "runtime/mission/mission_codec.h"
 #include "runtime/training/weights_subscription.h"
+#include "runtime/transport/network_wait.h"
 
 namespace swarmrl::process {
 
@@ -62,7 +63,7 @@ actor::CheckpointPolicy make_policy(const pb::Config& config, const UavSettings&
 
 class Uav {
  public:
-  Uav(const pb::Config& config, const UavSettings& settings)
+  Uav(const pb::Config& config, const UavSettings& settings, const std::atomic<bool>& stop)
       : settings_(settings),
         scenario_(env::Scenario::from_config(config.env())),
         env_(scenario_),
@@ -70,7 +71,8 @@ class Uav {
         obs_(static_cast<std::size_t>(scenario_.num_uavs) * scenario_.obs_size(), 0.0f),
         config_hash_(config::config_hash(config)),
         silence_limit_(silence_limit(config, settings.transport)),
-        transport_(transport::make_transport(settings.transport)),
+        transport_(transport::make_transport(transport::wait_for_network(
+            settings.transport, stop, ("swarmrl uav " + std::to_string(settings.uav_id)).c_str()))),
         states_(transport_->make_mission_state_reader()),
         // Its own partition: the only one DDS-Security lets uav-I write to.
         commands_(transport_->make_uav_command_writer(
@@ -251,7 +253,7 @@ class Uav {
 }  // namespace
 
 int run_uav(const pb::Config& config, const UavSettings& settings, const std::atomic<bool>& stop) {
-  Uav uav(config, settings);
+  Uav uav(config, settings, stop);
   return uav.run(stop);
 }
 

@@ -12,12 +12,13 @@
 #include "idl/config_io.h"
 #include "learner/actor_critic.h"
 #include "learner/trainer.h"
+#include "runtime/process/shutdown_watchdog.h"
+#include "runtime/process/stop_rule.h"
 #include "runtime/training/batch_assembler.h"
 #include "runtime/training/fragment_codec.h"
 #include "runtime/training/learner_follower.h"
-#include "runtime/process/shutdown_watchdog.h"
-#include "runtime/process/stop_rule.h"
 #include "runtime/training/weights_subscription.h"
+#include "runtime/transport/network_wait.h"
 
 namespace swarmrl::process {
 
@@ -60,7 +61,8 @@ int run_actor(const pb::Config& resolved, const ActorSettings& settings,
       rollout.fragment_length, ppo.steps_per_env_step(scenario.num_uavs));
 
   ShutdownWatchdog watchdog;  // outlives the transport objects below
-  auto transport = transport::make_transport(settings.transport);
+  auto transport = transport::make_transport(transport::wait_for_network(
+      settings.transport, stop, ("swarmrl actor " + std::to_string(settings.actor_id)).c_str()));
   auto control = transport->make_control_reader();
   auto status_writer = transport->make_actor_status_writer();
   auto fragments = transport->make_trajectory_writer();

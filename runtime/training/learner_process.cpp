@@ -17,6 +17,7 @@
 #include "runtime/process/stop_rule.h"
 #include "runtime/training/batch_assembler.h"
 #include "runtime/training/fragment_codec.h"
+#include "runtime/transport/network_wait.h"
 #include "runtime/transport/topics.h"
 
 namespace swarmrl::process {
@@ -87,7 +88,8 @@ class LearnerLoop {
         num_actors_(std::max(1, resolved.actor().num_actors())),
         assembler_(
             assembly_rules(resolved, session_.trainer().params(), num_actors_, scenario_.num_uavs)),
-        transport_(transport::make_transport(settings.transport)),
+        transport_(transport::make_transport(
+            transport::wait_for_network(settings.transport, stop, "swarmrl learner"))),
         weights_writer_(transport_->make_weights_writer()),
         progress_writer_(transport_->make_progress_writer()),
         fragments_(transport_->make_trajectory_reader()),

@@ -53,7 +53,8 @@ ${rows}    BackendEntry{nullptr, nullptr},
 
 }  // namespace swarmrl::transport
 ")
-  add_library(swarmrl_transport STATIC ${SWARMRL_TRANSPORT_DIR}/factory.cpp ${out})
+  add_library(swarmrl_transport STATIC ${SWARMRL_TRANSPORT_DIR}/factory.cpp
+    ${SWARMRL_TRANSPORT_DIR}/network_wait.cpp ${out})
   target_link_libraries(swarmrl_transport PUBLIC swarmrl_transport_api ${targets}
     PRIVATE swarmrl_warnings)
 endfunction()

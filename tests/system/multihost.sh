@@ -11,6 +11,10 @@
 #   partition   multicast network; h3's cable is pulled for 6 s while
 #               training runs (a time budget, not an iteration count), then
 #               plugged back: actor 1 must rejoin and training must end by itself
+#   late-link   multicast network; the learner starts on h1 while h1's cable
+#               is out, which is plugged in 4 s later, then the actors start:
+#               the learner must wait for its link and then train (a DDS
+#               participant made without a link never meets the others)
 #   secure      multicast network, DDS-Security: `swarmrl security init --hosts
 #               h1,h2,h3` on the operator's side, each host sees only its own
 #               bundle (NETNS_KEYS, netns.sh) and runs with --security on it
@@ -29,7 +33,7 @@ source "$here/netns.sh"
 # shellcheck source=events.sh
 source "$here/events.sh"
 
-scenario=${1:?usage: multihost.sh multicast|discovery|cyclone-peers|partition|secure|secure-peers SWARMRL OUT}
+scenario=${1:?usage: multihost.sh multicast|discovery|cyclone-peers|partition|late-link|secure|secure-peers SWARMRL OUT}
 swarmrl=${2:?swarmrl binary}
 out=${3:?output directory}
 events_begin
@@ -99,6 +103,11 @@ case "$scenario" in
     # Train for a time, not a count: the partition must fall inside training.
     learner_sets=(--set trainer.iterations=0 --set trainer.time_budget_s=20)
     ;;
+  late-link)
+    netns_up "$P" 3 || exit 1
+    netns_cable "$P" 1 down
+    event "h1 cable down before the learner starts"
+    ;;
   secure)
     netns_up "$P" 3 || exit 1
     secure_bundles
@@ -124,6 +133,11 @@ netns_exec "$P" 1 timeout $limit "$swarmrl" learner "${common[@]}" --runs-dir "$
   "${learner_sets[@]}" "${net_flags[@]}" >"$out/learner.log" 2>&1 &
 learner=$!
 event "learner on h1 $(netns_addr 1)"
+if [ "$scenario" = late-link ]; then
+  sleep 4
+  netns_cable "$P" 1 up
+  event "h1 cable up"
+fi
 for a in 0 1; do
   security=()
   [ ${#actor_security[@]} -gt 0 ] && security=("${actor_security[0]}" "${actor_security[1]}$((a + 2))")

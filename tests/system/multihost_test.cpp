@@ -82,6 +82,21 @@ TEST_F(MultiHost, CycloneStaticPeersWithoutMulticast) {
   expect_two_actor_iterations(s, 3);
 }
 
+// Issue 30 (found by the soak): a learner started while its host's link is
+// down waits for it, then trains with both actors. Before, its participant
+// was made on loopback only and never met the actors once the link was back.
+TEST_F(MultiHost, ALearnerStartedBeforeItsLinkWaitsForItThenTrains) {
+  const Scenario s = run_scenario("late-link");
+  expect_event(s, "h1 cable up");
+  expect_two_actor_iterations(s, 3);
+  const std::string learner = read_text(s.out + "/learner.log");
+  EXPECT_NE(learner.find("swarmrl learner: no network interface but loopback is up; waiting"),
+            std::string::npos)
+      << learner;
+  EXPECT_NE(learner.find("swarmrl learner: a network interface is up; joining"), std::string::npos)
+      << learner;
+}
+
 // DDS-Security across hosts: each host holds only the bundle `security init
 // --hosts` made for it (the CA keys and the other identities' keys are not
 // there) and the swarm trains over it; an actor without credentials on h3
