@@ -15,13 +15,21 @@ pb::Checkpoint fit_for(pb::Checkpoint ckpt, const std::string& what,
     throw std::invalid_argument(
         what + " was trained on observations of size " + std::to_string(ckpt.obs_size()) +
         "; this scenario's are " + std::to_string(scenario.obs_size()) +
-        " (width*height + 31 + 4*(num_uavs-1)): evaluate it with its run's config");
+        " (PAPER: width*height + 31 + 4*(num_uavs-1); LOCAL: the same for every grid and "
+        "swarm, (2*view_radius+1)^2 + coarse_blocks^2 + 4*neighbours + 30): evaluate it with "
+        "its run's observation settings");
   }
   return ckpt;
 }
 
-learner::ModelSpec spec_of(const pb::Checkpoint& ckpt) {
-  return learner::ModelSpec::from_config(ckpt.config());
+// The checkpoint's network, with the action mask of the scenario it flies:
+// LOCAL's neighbour offsets are divided by the flown grid's width - 1 and
+// height - 1 (docs/environment.md, "observation: LOCAL"), so a shield read
+// with the trained grid's layout misjudges who is next to whom on another.
+learner::ModelSpec spec_of(const pb::Checkpoint& ckpt, const env::Scenario& scenario) {
+  learner::ModelSpec spec = learner::ModelSpec::from_config(ckpt.config());
+  spec.mask = learner::ActionMask::from_config(ckpt.config().model(), env::ObsLayout::of(scenario));
+  return spec;
 }
 
 }  // namespace
@@ -35,10 +43,11 @@ CheckpointPolicy::CheckpointPolicy(const std::string& path, const env::Scenario&
 CheckpointPolicy::CheckpointPolicy(pb::Checkpoint checkpoint, const env::Scenario& scenario,
                                    bool deterministic, std::uint64_t seed)
     : checkpoint_(fit_for(std::move(checkpoint), "the policy", scenario)),
-      model_(spec_of(checkpoint_), scenario.num_uavs),
+      model_(spec_of(checkpoint_, scenario), scenario.num_uavs),
       deterministic_(deterministic),
       rng_(env::derive_seed(seed, 0xC4E7)) {
-  model_.set_weights(checkpoint_.weights().data(), checkpoint_.weights_size(), checkpoint_.policy_version());
+  model_.set_weights(checkpoint_.weights().data(), checkpoint_.weights_size(),
+                     checkpoint_.policy_version());
 }
 
 void CheckpointPolicy::set_weights(std::span<const float> weights, std::int64_t version) {

@@ -37,6 +37,9 @@ class CheckpointPolicy final : public env::Policy {
   std::int32_t act_one(const float* obs, int num_uavs, int uav);
 
   const pb::Checkpoint& checkpoint() const { return checkpoint_; }
+  // The action mask it acts under: the checkpoint's rule, read with the
+  // layout of the scenario it flies.
+  const learner::ActionMask& mask() const { return model_.model().spec().mask; }
   // Replaces the weights (as many as the model has) and their policy version.
   void set_weights(std::span<const float> weights, std::int64_t version);
   std::int64_t policy_version() const { return model_.version(); }
