@@ -36,13 +36,20 @@ void LearnerFollower::follow(const transport::PolicyWeights& w, Clock::time_poin
 }
 
 bool LearnerFollower::followed_gone(int matched_learners, Clock::time_point now) const {
-  return followed_ == 0 || (matched_learners <= 1 && now - last_heard_ > silence_);
+  if (followed_ == 0) return true;
+  int invalid = 0;
+  for (const auto& [id, heard] : invalid_learners_) {
+    if (now - heard <= silence_) ++invalid;
+  }
+  return matched_learners - invalid <= 1 && now - last_heard_ > silence_;
 }
 
 WeightsVerdict LearnerFollower::offer(transport::PolicyWeights& w, int matched_learners,
                                       Clock::time_point now) {
   if (!valid(w)) {
     ++dropped_;
+    if (w.run_id == identity_.run_id && w.learner_id != 0 && w.learner_id != followed_)
+      invalid_learners_[w.learner_id] = now;
     return WeightsVerdict::invalid;
   }
   if (w.learner_id != followed_ && followed_gone(matched_learners, now)) {

@@ -9,11 +9,16 @@
 // second learner (started by mistake or by an intruder) never takes the actors
 // over. Once only one writer is matched and the followed learner has been
 // silent for longer, it is gone (a learner restarted after a crash): the
-// newest held sample is adopted and its learner followed from then on.
+// newest held sample is adopted and its learner followed from then on. A
+// writer whose samples are invalid for this actor (a learner of the same run
+// name but another config, heard within `silence`) does not count as matched:
+// such a learner, a mistake or a rogue, must not keep a restarted learner from
+// its actors (found by bench/soak.sh).
 #pragma once
 
 #include <chrono>
 #include <cstdint>
+#include <map>
 #include <optional>
 
 #include "runtime/training/fragment_codec.h"
@@ -54,6 +59,8 @@ class LearnerFollower {
   std::uint64_t followed_ = 0;
   std::uint64_t last_version_ = 0;
   std::optional<transport::PolicyWeights> held_;
+  // Learners of this run name whose samples were invalid, when last heard.
+  std::map<std::uint64_t, Clock::time_point> invalid_learners_;
   std::uint64_t dropped_ = 0;
   std::uint64_t other_learner_ = 0;
 };

@@ -52,10 +52,14 @@ std::optional<transport::PolicyWeights> WeightsSubscription::poll(
                      static_cast<unsigned long long>(follower_.followed()));
         logged_other_learner_ = sender;
       }
-    } else {
-      std::fprintf(stderr, "%s: dropped weights (run '%s', %zu params, version %llu: %s)\n",
+    } else if (logged_drops_.emplace(sender, static_cast<int>(verdict)).second) {
+      // Once per sender and reason: a flooding writer must not flood the log.
+      std::fprintf(stderr,
+                   "%s: dropped weights (run '%s', %zu params, version %llu: %s); more such from "
+                   "learner %016llx are counted (dropped_weights), not printed\n",
                    who_.c_str(), w.run_id.c_str(), w.params.size(),
-                   static_cast<unsigned long long>(w.policy_version), verdict_name(verdict));
+                   static_cast<unsigned long long>(w.policy_version), verdict_name(verdict),
+                   static_cast<unsigned long long>(sender));
     }
   }
   if (!newest) {

@@ -9,7 +9,9 @@
 #include <cstdint>
 #include <memory>
 #include <optional>
+#include <set>
 #include <string>
+#include <utility>
 
 #include "runtime/training/fragment_codec.h"
 #include "runtime/training/learner_follower.h"
@@ -41,6 +43,7 @@ class WeightsSubscription {
   LearnerFollower follower_;
   std::uint64_t latest_seen_ = 0;
   std::uint64_t logged_other_learner_ = 0;
+  std::set<std::pair<std::uint64_t, int>> logged_drops_;  // (sender, verdict) printed
   transport::PolicyWeights scratch_;
 };
 

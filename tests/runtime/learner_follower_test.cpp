@@ -110,6 +110,32 @@ TEST_F(LearnerFollowerTest, ARestartedLearnerIsAdoptedOnceTheFirstIsGone) {
   EXPECT_EQ(offer(weights(kFirst, 4), 2), WeightsVerdict::other_learner);
 }
 
+// Issue 30 (found by the soak): a learner of the same run name but another
+// config publishes weights this actor cannot use. Its writer is matched, but
+// it must not keep the restarted learner from the actors.
+TEST_F(LearnerFollowerTest, ALearnerOfAnotherConfigDoesNotBlockTheTakeOver) {
+  constexpr std::uint64_t kRogue = 0xBAD;
+  ASSERT_EQ(offer(weights(kFirst, 3), 2), WeightsVerdict::use);
+  auto rogue = weights(kRogue, 7);
+  rogue.config_hash ^= 1;
+  now_ += 1s;  // the first was killed; the restarted learner and the rogue publish
+  EXPECT_EQ(offer(rogue, 3), WeightsVerdict::invalid);
+  EXPECT_EQ(offer(weights(kSecond, 2), 3), WeightsVerdict::other_learner);
+  EXPECT_FALSE(follower_.take_over(3, now_)) << "the first's writer is still matched (lease)";
+  now_ += kSilence;
+  EXPECT_EQ(offer(rogue, 2), WeightsVerdict::invalid);
+  const auto adopted = follower_.take_over(2, now_);  // the restarted learner and the rogue
+  ASSERT_TRUE(adopted);
+  EXPECT_EQ(adopted->learner_id, kSecond);
+  // A second learner of this config still counts: two valid ones, no take-over.
+  LearnerFollower other{kRun, kParams, kSilence};
+  auto first = weights(kFirst, 3);
+  ASSERT_EQ(other.offer(first, 1, now_), WeightsVerdict::use);
+  auto second = weights(kSecond, 1);
+  EXPECT_EQ(other.offer(second, 2, now_), WeightsVerdict::other_learner);
+  EXPECT_FALSE(other.take_over(2, now_ + 2 * kSilence));
+}
+
 TEST_F(LearnerFollowerTest, ANewSampleOfTheOnlyLearnerLeftIsUsedAtOnce) {
   ASSERT_EQ(offer(weights(kFirst, 3), 1), WeightsVerdict::use);
   now_ += kSilence + 1s;
