@@ -2,9 +2,14 @@
 // batches of observations: the same InferenceModel the actors and
 // `swarmrl eval --policy checkpoint:PATH` act with, and its action mask.
 #include <memory>
+#include <optional>
+#include <stdexcept>
 #include <string>
+#include <vector>
 
+#include "env/obs_layout.h"
 #include "env/rng.h"
+#include "env/scenario.h"
 #include "idl/config_io.h"
 #include "learner/actor_critic.h"
 #include "learner/categorical.h"
@@ -16,11 +21,33 @@ namespace {
 
 using FloatRows = py::array_t<float, py::array::c_style | py::array::forcecast>;
 
+// The checkpoint's network with the action mask of the env it flies: LOCAL's
+// neighbour offsets are divided by the flown grid's width - 1 and height - 1
+// (docs/environment.md, "observation: LOCAL"), so a shield read with the
+// trained grid's layout misjudges who is next to whom on another grid (the
+// same as actor/checkpoint_policy.cpp).
+learner::ModelSpec spec_for(const pb::Checkpoint& ckpt, const std::string& path,
+                            const std::optional<std::string>& config,
+                            const std::vector<std::string>& overrides) {
+  learner::ModelSpec spec = learner::ModelSpec::from_config(ckpt.config());
+  if (!config && overrides.empty()) return spec;
+  const env::Scenario flown = env::Scenario::from_config(resolve(config, overrides).env());
+  if (flown.obs_size() != spec.obs_size) {
+    throw std::invalid_argument("checkpoint '" + path + "' was trained on observations of size " +
+                                std::to_string(spec.obs_size) + "; the config's env has " +
+                                std::to_string(flown.obs_size()) +
+                                ": fly it on an env of its observation settings");
+  }
+  spec.mask = learner::ActionMask::from_config(ckpt.config().model(), env::ObsLayout::of(flown));
+  return spec;
+}
+
 class Policy {
  public:
-  Policy(const std::string& path, std::uint64_t seed)
+  Policy(const std::string& path, std::uint64_t seed, const std::optional<std::string>& config,
+         const std::vector<std::string>& overrides)
       : checkpoint_(learner::read_checkpoint(path)),
-        spec_(learner::ModelSpec::from_config(checkpoint_.config())),
+        spec_(spec_for(checkpoint_, path, config, overrides)),
         rng_(env::derive_seed(seed, 0xC4E7)) {
     const learner::ActorCritic model(spec_);
     if (checkpoint_.weights_size() != model.num_params()) {
@@ -119,11 +146,19 @@ void bind_policy(py::module_& m) {
   py::class_<Policy>(m, "Policy", R"doc(
 A checkpoint written by the C++ trainer (runs/NAME/checkpoints/*.ckpt).
 
+Policy(path, seed=0, config=None, overrides=[]): with a config (as VecEnv's:
+a configs/*.pbtxt path and --set-style overrides) the action mask reads that
+env's grid, for a checkpoint flown on another grid or swarm than it trained
+on (LOCAL observations); without one, the checkpoint's own env.
+
 act(obs, mask=None, deterministic=False) -> (actions int32 [n], logp float32 [n])
 for float32 observations [n, obs_size]; deterministic takes the most probable
 action (as `swarmrl eval --deterministic`), else samples with the policy's
 own PRNG (seeded `seed`). values(obs) -> float32 [n]; logits(obs) -> [n, 4].)doc")
-      .def(py::init<const std::string&, std::uint64_t>(), py::arg("path"), py::arg("seed") = 0)
+      .def(py::init<const std::string&, std::uint64_t, const std::optional<std::string>&,
+                    const std::vector<std::string>&>(),
+           py::arg("path"), py::arg("seed") = 0, py::arg("config") = py::none(),
+           py::arg("overrides") = std::vector<std::string>{})
       .def("act", &Policy::act, py::arg("obs"), py::arg("mask") = py::none(),
            py::arg("deterministic") = false)
       .def("values", &Policy::values, py::arg("obs"))

@@ -412,6 +412,36 @@ class Checkpoints(unittest.TestCase):
         with self.assertRaisesRegex(ValueError, "no/such.ckpt"):
             swarmrl.Policy("no/such.ckpt")
 
+    def test_a_local_checkpoint_on_another_grid_masks_with_that_grid(self):
+        # Trained (here: written) for 8 UAVs on 20 x 20, flown on 12 x 12: LOCAL's
+        # neighbour offsets are divided by the flown grid's width - 1, so the
+        # SHIELD must read them with the flown grid's layout.
+        local = self.overrides + ["env.observation=LOCAL", "env.num_uavs=8"]
+        trained = local + ["env.width=20", "env.height=20"]
+        flown = local + ["env.width=12", "env.height=12"]
+        zeros = [(np.zeros((16, 227), np.float32), np.zeros(16, np.float32)),
+                 (np.zeros((16, 16), np.float32), np.zeros(16, np.float32))]
+        path = os.path.join(self.tmp.name, "local20.ckpt")
+        swarmrl.write_checkpoint(path, QUICKSTART, trained,
+                                 policy=zeros + [(np.zeros((4, 16), np.float32), np.zeros(4, np.float32))],
+                                 value=zeros + [(np.zeros((1, 16), np.float32), np.zeros(1, np.float32))])
+        on_flown = swarmrl.Policy(path, config=QUICKSTART, overrides=flown)
+        on_trained = swarmrl.Policy(path)
+        env = swarmrl.VecEnv(QUICKSTART, num_envs=8, seed=4, overrides=flown)
+        obs, info = env.reset()
+        rng = np.random.default_rng(5)
+        differ = 0
+        for _ in range(30):
+            masked = on_flown.logits(obs) < -1e3  # zero weights: only the mask sets a logit
+            np.testing.assert_array_equal(masked, ~info["action_mask"])
+            differ += int(((on_trained.logits(obs) < -1e3) != masked).any(axis=1).sum())
+            allowed = info["action_mask"]
+            actions = np.array([rng.choice(np.flatnonzero(row)) for row in allowed], np.int64)
+            obs, _, _, _, info = env.step(actions)
+        self.assertGreater(differ, 0, "the trained grid's layout never misread a neighbour")
+        with self.assertRaisesRegex(ValueError, "trained on observations of size 227"):
+            swarmrl.Policy(path, config=QUICKSTART, overrides=self.overrides)  # PAPER: 135
+
     def test_write_checkpoint_round_trip(self):
         rng = np.random.default_rng(7)
         sizes = [135, 16, 16]
