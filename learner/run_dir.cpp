@@ -33,16 +33,19 @@ std::string number(double v) {
 // JSON has no NaN/Infinity: write null.
 std::string json_number(double v) { return std::isfinite(v) ? number(v) : "null"; }
 
-void write_text_atomically(const std::string& path, const std::string& text) {
-  std::string error;
-  if (!replace_whole(path, text, error)) throw std::runtime_error(error);
-}
-
 std::string slurp(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
   std::ostringstream text;
   text << in.rdbuf();
   return text.str();
+}
+
+// A file already holding `text` is left as it is: a resumed learner then
+// needs no space for its config (a full disk, docs/design.md "Run files").
+void write_text_atomically(const std::string& path, const std::string& text) {
+  if (fs::exists(path) && slurp(path) == text) return;
+  std::string error;
+  if (!replace_whole(path, text, error)) throw std::runtime_error(error);
 }
 
 // The training_iteration of one progress.csv row (column `column`) or
@@ -184,10 +187,18 @@ std::size_t RunDirectory::flush_pending() {
 
 void RunDirectory::trim_after(std::int64_t iteration) {
   std::string error;
+  // What is dropped is the end of the file (rows and records in order): cut
+  // it off, which needs no free space; otherwise rewrite the file.
   const auto rewrite = [&](const std::string& path, const std::string& kept,
                            const std::string& text) {
-    if (kept.size() != text.size() && !replace_whole(path, kept, error))
+    if (kept.size() == text.size()) return;
+    if (text.compare(0, kept.size(), kept) == 0) {
+      std::error_code ec;
+      fs::resize_file(path, kept.size(), ec);
+      if (ec) throw std::runtime_error("--resume: cannot cut '" + path + "': " + ec.message());
+    } else if (!replace_whole(path, kept, error)) {
       throw std::runtime_error("--resume: " + error);
+    }
   };
   const std::string csv_path = path_ + "/progress.csv";
   if (fs::exists(csv_path)) {

@@ -69,9 +69,13 @@ TrainingSession::TrainingSession(const pb::Config& resolved, const ModelSpec& sp
   }
   run_dir_->write_config(config_);
   const auto limit = available_memory();
-  run_dir_->write_resources(resources_json(estimate_memory(config_, spec, options.memory_plan),
-                                           limit ? limit->bytes : -1,
-                                           limit ? limit->source : "unknown"));
+  try {  // informational: a full disk must not keep a resumed learner from starting
+    run_dir_->write_resources(resources_json(estimate_memory(config_, spec, options.memory_plan),
+                                             limit ? limit->bytes : -1,
+                                             limit ? limit->source : "unknown"));
+  } catch (const std::runtime_error& e) {
+    std::fprintf(stderr, "swarmrl: %s; resources.json not updated, training goes on\n", e.what());
+  }
   if (options.progress) progress_ = std::make_unique<ProgressLine>(stderr);
   start_ = std::chrono::steady_clock::now();
   last_iteration_end_ = start_;

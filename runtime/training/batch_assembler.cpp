@@ -5,12 +5,13 @@
 
 namespace swarmrl::process {
 
-int fragments_per_actor(std::int64_t train_batch_size, int num_actors, int num_envs, int fragment_length,
-                        int steps_per_env_step) {
-  const std::int64_t per_fragment =
-      std::max<std::int64_t>(1, static_cast<std::int64_t>(num_envs) * fragment_length * steps_per_env_step);
+int fragments_per_actor(std::int64_t train_batch_size, int num_actors, int num_envs,
+                        int fragment_length, int steps_per_env_step) {
+  const std::int64_t per_fragment = std::max<std::int64_t>(
+      1, static_cast<std::int64_t>(num_envs) * fragment_length * steps_per_env_step);
   const std::int64_t per_round = per_fragment * std::max(1, num_actors);
-  return static_cast<int>(std::max<std::int64_t>(1, (train_batch_size + per_round - 1) / per_round));
+  return static_cast<int>(
+      std::max<std::int64_t>(1, (train_batch_size + per_round - 1) / per_round));
 }
 
 void BatchAssembler::begin(std::int64_t version, const std::set<int>& expected) {
@@ -78,7 +79,8 @@ std::vector<learner::TrajectoryFragment> BatchAssembler::take_batch(VersionDiff&
     sum += d;
     batch.push_back(std::move(f));
   }
-  diff = batch.empty() ? VersionDiff{} : VersionDiff{lo, sum / static_cast<double>(batch.size()), hi};
+  diff =
+      batch.empty() ? VersionDiff{} : VersionDiff{lo, sum / static_cast<double>(batch.size()), hi};
   fragments_.clear();
   per_actor_.clear();
   transitions_ = 0;

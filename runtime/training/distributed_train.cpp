@@ -46,8 +46,8 @@ int run_distributed_training(const DistributedTrainRequest& r, const std::atomic
     actor.args.insert(actor.args.end(), {"--actor-id", std::to_string(k)});
     supervisor.add(actor);
   }
-  std::fprintf(stderr, "swarmrl train: learner pid %d, %d actor(s), run '%s'\n", supervisor.pid(learner_index),
-               r.actors, r.run.c_str());
+  std::fprintf(stderr, "swarmrl train: learner pid %d, %d actor(s), run '%s'\n",
+               supervisor.pid(learner_index), r.actors, r.run.c_str());
   return supervisor.run(learner_index, stop);
 }
 

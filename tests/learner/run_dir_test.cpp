@@ -190,26 +190,44 @@ MetricsRow row_of(int iteration) {
   return r;
 }
 
+// A 64 KiB tmpfs at `path` for as long as it lives (mounting needs root, as
+// the system tests do), and a way to fill it up.
+class SmallDisk {
+ public:
+  explicit SmallDisk(fs::path path) : path_(std::move(path)) {
+    fs::create_directories(path_);
+    mounted_ = ::mount("swarmrl-test", path_.c_str(), "tmpfs", 0, "size=64k") == 0;
+    error_ = mounted_ ? "" : std::strerror(errno);
+  }
+  ~SmallDisk() {
+    if (mounted_) ::umount(path_.c_str());
+  }
+  bool mounted() const { return mounted_; }
+  const std::string& error() const { return error_; }
+  void fill() const {
+    std::ofstream out(path_ / "fill", std::ios::binary);
+    const std::string block(4096, 'x');
+    for (int k = 0; k < 64 && out; ++k) out << block << std::flush;
+  }
+  void free() const { fs::remove(path_ / "fill"); }
+
+ private:
+  fs::path path_;
+  bool mounted_ = false;
+  std::string error_;
+};
+
 // Issue 30: a full disk. A tmpfs of 64 KiB, filled up: rows go on into the
 // pages the files already have until one cannot be written whole; from then
 // on rows wait (each file holds a prefix of the rows, none half written),
 // and once there is room they go first, so every iteration is on disk once.
 TEST_F(RunDirTest, RowsWaitWhileTheDiskIsFullAndNoneIsLostOrDoubled) {
   const fs::path small = root_ / "small";
-  fs::create_directories(small);
-  ASSERT_EQ(::mount("swarmrl-test", small.c_str(), "tmpfs", 0, "size=64k"), 0)
-      << "mounting a tmpfs needs root, as the system tests do: " << std::strerror(errno);
-  struct Unmount {
-    fs::path p;
-    ~Unmount() { ::umount(p.c_str()); }
-  } unmount{small};
+  const SmallDisk disk(small);
+  ASSERT_TRUE(disk.mounted()) << "mounting a tmpfs needs root: " << disk.error();
   RunDirectory run((small / "r").string(), false);
   EXPECT_EQ(run.append_metrics(row_of(1)), 0u);
-  {
-    std::ofstream fill(small / "fill", std::ios::binary);
-    const std::string block(4096, 'x');
-    for (int k = 0; k < 64 && fill; ++k) fill << block << std::flush;
-  }
+  disk.fill();
   int first_waiting = 0;
   for (int i = 2; i < 100 && first_waiting == 0; ++i) {
     if (run.append_metrics(row_of(i)) > 0) first_waiting = i;
@@ -224,7 +242,7 @@ TEST_F(RunDirTest, RowsWaitWhileTheDiskIsFullAndNoneIsLostOrDoubled) {
     ASSERT_LE(rows->size(), static_cast<std::size_t>(first_waiting));
     for (std::size_t k = 0; k < rows->size(); ++k) EXPECT_EQ((*rows)[k], static_cast<int>(k) + 1);
   }
-  fs::remove(small / "fill");
+  disk.free();
   EXPECT_EQ(run.append_metrics(row_of(first_waiting + 2)), 0u);
   EXPECT_TRUE(run.write_error().empty());
   std::vector<int> all;
@@ -233,6 +251,31 @@ TEST_F(RunDirTest, RowsWaitWhileTheDiskIsFullAndNoneIsLostOrDoubled) {
   EXPECT_EQ(after.csv, all);
   EXPECT_EQ(after.jsonl, all);
   EXPECT_EQ(after.events, all);
+}
+
+// Issue 30: a learner killed while the disk is full resumes on it: its config
+// is already there, and trimming the rows after its checkpoint cuts the files
+// short, which needs no space.
+TEST_F(RunDirTest, AResumeStartsOnAFullDisk) {
+  const fs::path small = root_ / "full";
+  const SmallDisk disk(small);
+  ASSERT_TRUE(disk.mounted()) << "mounting a tmpfs needs root: " << disk.error();
+  pb::Config config;
+  config::resolve_defaults(config);
+  {
+    RunDirectory run((small / "r").string(), false);
+    run.write_config(config);
+    for (int i = 1; i <= 4; ++i) ASSERT_EQ(run.append_metrics(row_of(i)), 0u);
+    std::ofstream(small / "r/checkpoints/latest.ckpt") << "x";
+  }
+  disk.fill();
+  RunDirectory resumed((small / "r").string(), true);
+  EXPECT_NO_THROW(resumed.write_config(config));
+  EXPECT_NO_THROW(resumed.trim_after(2));
+  const RunRows rows = run_rows(small / "r");
+  EXPECT_EQ(rows.csv, (std::vector<int>{1, 2}));
+  EXPECT_EQ(rows.jsonl, (std::vector<int>{1, 2}));
+  EXPECT_EQ(rows.events, (std::vector<int>{1, 2}));
 }
 
 // Issue 30: a learner killed after writing the rows of iterations 4 and 5 but
