@@ -37,6 +37,30 @@ std::size_t guid_at(std::string_view s, std::size_t i, char sep, std::size_t wid
   return n >= groups ? j - i : 0;
 }
 
+// What a message says without what varies between its repeats (numbers,
+// addresses, ids, a hex dump after '<'): a flood of malformed packets, each
+// logged with its own bytes, is one kind of message, not one per packet.
+std::string text_kind(std::string_view message) {
+  message = message.substr(0, message.find('<'));
+  std::string kind;
+  std::size_t i = 0;
+  while (i < message.size() && kind.size() < 80) {
+    while (i < message.size() && message[i] == ' ') ++i;
+    std::size_t j = i;
+    while (j < message.size() && message[j] != ' ') ++j;
+    const std::string_view word = message.substr(i, j - i);
+    if (!word.empty() && std::none_of(word.begin(), word.end(), [](char c) {
+          return std::isdigit(static_cast<unsigned char>(c)) != 0 || c == ':' || c == '(' ||
+                 c == '/';
+        })) {
+      if (!kind.empty()) kind += ' ';
+      kind.append(word);
+    }
+    i = j;
+  }
+  return kind;
+}
+
 }  // namespace
 
 std::string remote_participant_of(std::string_view message) {
@@ -105,11 +129,13 @@ bool VendorLog::due(const std::string& key, int& held_back) {
 void VendorLog::report(std::string_view message, bool security) {
   security = security || looks_like_security(message);
   const std::string remote = security ? remote_participant_of(message) : std::string();
-  std::string key = security ? "security " + remote : "text " + std::string(message);
+  std::string key = security ? "security " + remote : "text " + text_kind(message);
   std::string line;
   {
     std::lock_guard lock(mutex_);
     int held_back = 0;
+    // Bounded whatever a flood sends: past kMaxKinds every new kind is one.
+    if (seen_.size() >= kMaxKinds && !seen_.count(key)) key = "more kinds";
     if (!due(key, held_back)) return;
     const std::string more =
         held_back > 0 ? " (" + std::to_string(held_back) + " more since the last line)" : "";
@@ -118,7 +144,8 @@ void VendorLog::report(std::string_view message, bool security) {
              (remote.empty() ? "" : "; remote participant " + remote) + " [" + vendor_ +
              "; repeats hidden for " + std::to_string(kQuietPeriod.count()) + " s]" + more + "\n";
     } else {
-      std::string text(message);
+      // Without a vendor's dump of the packet's bytes.
+      std::string text(message.substr(0, std::min<std::size_t>(message.find('<'), 240)));
       while (!text.empty() && (text.back() == '\n' || text.back() == ' ')) text.pop_back();
       line = process_ + ": " + vendor_ + ": " + text + more + "\n";
     }

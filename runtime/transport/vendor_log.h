@@ -29,10 +29,12 @@ class VendorLog {
   // their text. Security messages become one summary per remote
   // participant (its GUID in the message, else one key for all) per
   // kQuietPeriod, counting what was held back; others are passed on once
-  // per text and kQuietPeriod, prefixed with us and the vendor.
+  // per kind (the text without its numbers and hex dump) and kQuietPeriod,
+  // prefixed with us and the vendor. At most kMaxKinds keys are kept.
   void report(std::string_view message, bool security);
 
   static constexpr std::chrono::seconds kQuietPeriod{60};
+  static constexpr std::size_t kMaxKinds = 256;
 
  private:
   struct Seen {

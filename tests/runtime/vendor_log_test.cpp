@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cstdio>
 #include <string>
 #include <vector>
 
@@ -107,6 +108,36 @@ TEST(VendorLog, OtherMessagesPassOnceWithOurPrefix) {
   EXPECT_EQ(c.lines[0],
             "swarmrl learner: cyclonedds: ddsi_udp_conn_write to udp/10.0.0.9:7410 failed with "
             "retcode -1\n");
+}
+
+// Found by `swarmrl flood` (issue 30): Cyclone logs every malformed packet
+// with its address and bytes, so each line was new, printed, and kept.
+TEST(VendorLog, AFloodOfMalformedPacketsIsOneLineAMinuteAndBoundedMemory) {
+  Captured c;
+  VendorLog log = c.log("cyclonedds");
+  for (int i = 0; i < 2000; ++i) {
+    char packet[160];
+    std::snprintf(packet, sizeof packet,
+                  "malformed packet received from vendor %d.%d state parse:DATA_FRAG <52545053 "
+                  "0203eeee %08x @0x14 %08x>\n",
+                  i % 250, i % 7, i * 7919, i * 104729);
+    log.report(packet, false);
+  }
+  ASSERT_EQ(c.lines.size(), 1u);
+  EXPECT_EQ(c.lines[0],
+            "swarmrl learner: cyclonedds: malformed packet received from vendor 0.0 state "
+            "parse:DATA_FRAG\n");
+  c.now += VendorLog::kQuietPeriod;
+  log.report("malformed packet received from vendor 1.1 state parse:UNKNOWN(8a) <00>\n", false);
+  ASSERT_EQ(c.lines.size(), 2u);
+  EXPECT_NE(c.lines[1].find("(1999 more since the last line)"), std::string::npos) << c.lines[1];
+  // Distinct kinds beyond kMaxKinds share one key: at most kMaxKinds + 1 lines.
+  for (std::size_t i = 0; i < 2 * VendorLog::kMaxKinds; ++i) {
+    log.report("message kind " + std::string(1, static_cast<char>('a' + i % 26)) +
+                   std::string(i / 26 + 1, 'x') + "\n",
+               false);
+  }
+  EXPECT_LE(c.lines.size(), 2 + VendorLog::kMaxKinds + 1);
 }
 
 TEST(VendorLog, ProcessNameDropsTheRun) {
