@@ -24,6 +24,7 @@ add_library(swarmrl_app STATIC
   commands/bench_mission_command.cpp
   commands/bench_transport_command.cpp
   commands/eval_command.cpp
+  commands/flood_command.cpp
   commands/learner_command.cpp
   commands/mission_command.cpp
   commands/monitor_command.cpp
@@ -43,7 +44,7 @@ add_library(swarmrl_app STATIC
 set_target_properties(swarmrl_app PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 13)
 target_link_libraries(swarmrl_app
   PUBLIC swarmrl_app_config CLI11::CLI11 swarmrl_config swarmrl_env
-  PRIVATE swarmrl_training swarmrl_mission swarmrl_monitor swarmrl_process swarmrl_security swarmrl_actor swarmrl_learner nlohmann_json::nlohmann_json swarmrl_warnings)
+  PRIVATE swarmrl_chaos swarmrl_training swarmrl_mission swarmrl_monitor swarmrl_process swarmrl_security swarmrl_actor swarmrl_learner nlohmann_json::nlohmann_json swarmrl_warnings)
 target_compile_definitions(swarmrl_app PRIVATE SWARMRL_VERSION="${PROJECT_VERSION}")
 if(SWARMRL_WITH_FASTDDS)
   target_compile_definitions(swarmrl_app PRIVATE SWARMRL_HAVE_FASTDDS

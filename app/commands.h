@@ -23,5 +23,6 @@ Command add_bench_learner_command(CLI::App& bench);
 Command add_bench_mission_command(CLI::App& bench);
 Command add_report_command(CLI::App& parent);
 Command add_security_command(CLI::App& parent);
+Command add_flood_command(CLI::App& parent);
 
 }  // namespace swarmrl::cli

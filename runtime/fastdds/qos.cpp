@@ -49,6 +49,13 @@ dds::DataWriterQos writer_qos(TopicKind kind, const transport::TransportOptions&
   qos.reliability().max_blocking_time =
       seconds(std::chrono::duration<double>(options.max_blocking).count());
   if (topic.keep_last == 0) qos.resource_limits().allocated_samples = topic.max_samples;
+  if (topic.max_instances > 0) {
+    // The few keys a process writes under (topics.h, kMaxWriterInstances).
+    qos.resource_limits().max_instances = topic.max_instances;
+    qos.resource_limits().max_samples_per_instance = topic.keep_last;
+    qos.resource_limits().max_samples = topic.max_instances * topic.keep_last;
+    qos.resource_limits().allocated_samples = topic.max_instances * topic.keep_last;
+  }
   // Repair lost fragments of large samples quickly.
   qos.reliable_writer_qos().times.heartbeatPeriod = seconds(0.1);
   if (kind == TopicKind::trajectories) {

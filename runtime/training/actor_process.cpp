@@ -108,10 +108,19 @@ int run_actor(const pb::Config& resolved, const ActorSettings& settings,
   learner::TrajectoryFragment fragment;
   bool have_weights = false;
   int remaining = 0;  // sync: fragments left in the current work order
+  // The learner republishes its weights while it waits for a batch (a flood
+  // may have replaced them before this actor took them): the same learner's
+  // same version again is no new work order.
+  std::uint64_t acting_for = 0;
+  const auto is_new = [&](const std::optional<transport::PolicyWeights>& w) {
+    return w && !(have_weights && w->learner_id == acting_for &&
+                  static_cast<std::int64_t>(w->policy_version) == worker.policy_version());
+  };
   while (!should_stop()) {
     publish_status(false);
     auto fresh = weights.poll(have_weights && (!sync || remaining > 0) ? 0ms : 100ms);
-    if (fresh) {
+    if (is_new(fresh)) {
+      acting_for = fresh->learner_id;
       worker.set_weights(fresh->params, static_cast<std::int64_t>(fresh->policy_version));
       have_weights = true;
       remaining = quota;
@@ -136,7 +145,8 @@ int run_actor(const pb::Config& resolved, const ActorSettings& settings,
       publish_status(false);
       if (sync) {
         auto newer = weights.poll(0ms);
-        if (newer) {
+        if (is_new(newer)) {
+          acting_for = newer->learner_id;
           worker.set_weights(newer->params, static_cast<std::int64_t>(newer->policy_version));
           remaining = quota + 1;  // this fragment is abandoned below
           break;

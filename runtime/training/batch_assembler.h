@@ -56,6 +56,11 @@ class BatchAssembler {
   std::int64_t transitions() const { return transitions_; }
   std::int64_t counted_steps() const { return rules_.count_env_steps ? env_steps_ : transitions_; }
   const std::set<int>& expected() const { return expected_; }
+  // Fragments of `actor_id` in the batch so far.
+  int fragments_of(int actor_id) const {
+    const auto it = per_actor_.find(actor_id);
+    return it == per_actor_.end() ? 0 : it->second;
+  }
   // The batch in (actor id, fragment seq) order, and the version differences
   // of its fragments; resets the assembler.
   std::vector<learner::TrajectoryFragment> take_batch(VersionDiff& diff);

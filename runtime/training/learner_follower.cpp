@@ -2,6 +2,7 @@
 
 #include <array>
 #include <cmath>
+#include <iterator>
 #include <utility>
 
 #include "runtime/transport/enum_name.h"
@@ -44,12 +45,24 @@ bool LearnerFollower::followed_gone(int matched_learners, Clock::time_point now)
   return matched_learners - invalid <= 1 && now - last_heard_ > silence_;
 }
 
+// Only those heard within the silence count, so older ones are forgotten: a
+// flood of ever new learner ids keeps at most kMaxInvalidLearners.
+void LearnerFollower::note_invalid(std::uint64_t learner_id, Clock::time_point now) {
+  for (auto it = invalid_learners_.begin(); it != invalid_learners_.end();) {
+    it = now - it->second > silence_ ? invalid_learners_.erase(it) : std::next(it);
+  }
+  if (invalid_learners_.size() >= kMaxInvalidLearners && !invalid_learners_.count(learner_id)) {
+    return;  // enough to know the matched writers include invalid ones
+  }
+  invalid_learners_[learner_id] = now;
+}
+
 WeightsVerdict LearnerFollower::offer(transport::PolicyWeights& w, int matched_learners,
                                       Clock::time_point now) {
   if (!valid(w)) {
     ++dropped_;
     if (w.run_id == identity_.run_id && w.learner_id != 0 && w.learner_id != followed_)
-      invalid_learners_[w.learner_id] = now;
+      note_invalid(w.learner_id, now);
     return WeightsVerdict::invalid;
   }
   if (w.learner_id != followed_ && followed_gone(matched_learners, now)) {

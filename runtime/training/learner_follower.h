@@ -51,6 +51,8 @@ class LearnerFollower {
   bool valid(const transport::PolicyWeights& w) const;
   void follow(const transport::PolicyWeights& w, Clock::time_point now);
   bool followed_gone(int matched_learners, Clock::time_point now) const;
+  void note_invalid(std::uint64_t learner_id, Clock::time_point now);
+  static constexpr std::size_t kMaxInvalidLearners = 64;
 
   RunIdentity identity_;
   std::int64_t num_params_;

@@ -13,6 +13,7 @@
 #include "idl/config_io.h"
 #include "learner/training_session.h"
 #include "runtime/process/random_id.h"
+#include "runtime/process/said_once.h"
 #include "runtime/process/shutdown_watchdog.h"
 #include "runtime/process/stop_rule.h"
 #include "runtime/training/batch_assembler.h"
@@ -38,10 +39,16 @@ std::string hex_id(std::uint64_t id) {
 }
 
 // Which actors are alive: seen on actor_status, not reported lost since.
+// Only a status that could be an actor's counts (its state one of
+// ActorState's, its num_envs the config's, a pid), and only actors that have
+// delivered a valid fragment to this learner are waited for, except in its
+// first batch: a participant announcing actors that never deliver (a broken
+// or hostile one) cannot keep a batch from completing (docs/design.md,
+// "Error policy").
 class ActorRoster {
  public:
-  ActorRoster(transport::ActorStatusReader& reader, const RunIdentity& identity)
-      : reader_(reader), identity_(identity) {}
+  ActorRoster(transport::ActorStatusReader& reader, const RunIdentity& identity, int num_envs)
+      : reader_(reader), identity_(identity), num_envs_(num_envs) {}
 
   // Drains pending statuses and losses; calls on_lost for each lost actor.
   template <class OnLost>
@@ -53,15 +60,27 @@ class ActorRoster {
         if (alive_.erase(s.actor_id)) on_lost(s.actor_id);
         continue;
       }
-      alive_[s.actor_id] = s;
+      if (static_cast<int>(s.state) > static_cast<int>(transport::ActorState::stopping) ||
+          s.num_envs != num_envs_ || s.pid <= 0 || s.actor_id < 0) {
+        continue;  // not a status an actor of this config sends
+      }
+      alive_.insert(s.actor_id);
     }
     for (const int id : reader_.take_lost_actors()) {
       if (alive_.erase(id)) on_lost(id);
     }
   }
-  std::set<int> ids() const {
+  // A valid fragment of `id` arrived: it is an actor of the run.
+  void delivered(int id) { delivered_.insert(id); }
+  bool anyone_delivered() const { return !delivered_.empty(); }
+  // The actors a batch waits for: the alive ones that have delivered before
+  // (every alive one while none has).
+  std::set<int> expected() const {
+    if (delivered_.empty()) return alive_;
     std::set<int> out;
-    for (const auto& [id, s] : alive_) out.insert(id);
+    for (const int id : alive_) {
+      if (delivered_.count(id)) out.insert(id);
+    }
     return out;
   }
   int count() const { return static_cast<int>(alive_.size()); }
@@ -69,7 +88,9 @@ class ActorRoster {
  private:
   transport::ActorStatusReader& reader_;
   RunIdentity identity_;
-  std::map<int, transport::ActorStatus> alive_;
+  int num_envs_;
+  std::set<int> alive_;
+  std::set<int> delivered_;  // real actors only: at most the run's
 };
 
 // One distributed learner: its session, its DDS endpoints, and the stages
@@ -99,7 +120,7 @@ class LearnerLoop {
         // keys exchanged before readers can decode it, longer than end_run() waits.
         control_writer_(transport_->make_control_writer()),
         other_progress_(transport_->make_progress_reader()),
-        roster_(*statuses_, identity_),
+        roster_(*statuses_, identity_, resolved.actor().num_envs()),
         should_stop_(*control_, identity_.run_id, stop, [id = learner_id_] { return id; }) {}
 
   int run() {
@@ -164,8 +185,47 @@ class LearnerLoop {
                      roster_.count(), num_actors_);
         last_log = Clock::now();
       }
-      std::this_thread::sleep_for(50ms);
+      // The fragments that come meanwhile are taken too: a reader left full
+      // (KEEP_ALL, reliable) can hold up the vendor's delivery of the
+      // statuses waited for here (Cyclone DDS under `swarmrl flood`).
+      transport::TrajectoryFragment message;
+      const auto until = Clock::now() + 50ms;
+      while (Clock::now() < until && fragments_->take(message, 10ms)) {
+        if (!admit(message)) continue;
+        if (early_.size() >= kMaxEarlyFragments) {
+          early_.erase(early_.begin());
+          ++drops_.stale;
+        }
+        early_.push_back(to_learner(std::move(message)));
+      }
     }
+  }
+
+  // Validates a fragment; one that fails is counted (and said once per
+  // sender and fault). True: a valid fragment of one of this run's actors.
+  bool admit(const transport::TrajectoryFragment& message) {
+    const FragmentFault fault = validator_.check(message);
+    if (fault == FragmentFault::other_learner) {
+      drops_.count(fault);
+      say(logged_other_fragments_.say(message.learner_id),
+          "swarmrl learner: actor %d samples for learner %s, not this one (%s): a second "
+          "learner of run '%s' is on the domain; its actors do not follow this learner\n",
+          message.actor_id, hex_id(message.learner_id).c_str(), hex_id(learner_id_).c_str(),
+          identity_.run_id.c_str());
+      return false;
+    }
+    if (fault != FragmentFault::none) {
+      drops_.count(fault);
+      // Said once per actor and fault: a participant flooding the topic
+      // must not flood the log (the counts are in progress.csv).
+      say(logged_drops_.say({message.actor_id, static_cast<int>(fault)}),
+          "swarmrl learner: dropped a fragment of actor %d: %s (more such are counted in "
+          "progress.csv's dropped_%s, not printed)\n",
+          message.actor_id, fault_name(fault), fault_name(fault));
+      return false;
+    }
+    roster_.delivered(message.actor_id);
+    return true;
   }
 
   // The run header every message of this learner carries.
@@ -183,6 +243,7 @@ class LearnerLoop {
     w.iteration = static_cast<std::uint64_t>(session_.iteration());
     w.params.assign(session_.weights().begin(), session_.weights().end());
     w.checksum = weights_checksum(w.params);
+    last_weights_ = Clock::now();
     return weights_writer_->write(w);
   }
 
@@ -192,7 +253,13 @@ class LearnerLoop {
   // batch was complete: a budget holds even when no actor delivers.
   bool collect_batch(double& wait_s) {
     roster_.poll([](int) {});
-    assembler_.begin(session_.policy_version(), roster_.ids());
+    assembler_.begin(session_.policy_version(), roster_.expected());
+    for (auto& f : early_) {
+      if (!assembler_.offer(std::move(f))) ++drops_.stale;
+    }
+    early_.clear();
+    const bool first_batch = !roster_.anyone_delivered();
+    const auto batch_start = Clock::now();
     transport::TrajectoryFragment message;
     while (!assembler_.complete() && !should_stop_() && !session_.done()) {
       roster_.poll([&](int id) {
@@ -200,39 +267,47 @@ class LearnerLoop {
                      "swarmrl learner: actor %d lost; completing the batch from the others\n", id);
         assembler_.actor_lost(id);
       });
+      if (first_batch && seconds_since(batch_start) > kFirstFragmentTimeoutS) {
+        give_up_on_silent_actors();
+      }
+      // Again while it waits: an actor may have missed them (a flood of
+      // samples under this learner's id can replace them in its reader).
+      if (seconds_since(last_weights_) > kRepublishS) publish_weights();
       const auto wait_start = Clock::now();
       const bool got = fragments_->take(message, 100ms);
       wait_s += seconds_since(wait_start);
-      if (!got) continue;
-      const FragmentFault fault = validator_.check(message);
-      if (fault == FragmentFault::other_learner) {
-        drops_.count(fault);
-        if (message.learner_id != logged_other_fragments_) {
-          std::fprintf(stderr,
-                       "swarmrl learner: actor %d samples for learner %s, not this one (%s): a "
-                       "second learner "
-                       "of run '%s' is on the domain; its actors do not follow this learner\n",
-                       message.actor_id, hex_id(message.learner_id).c_str(),
-                       hex_id(learner_id_).c_str(), identity_.run_id.c_str());
-          logged_other_fragments_ = message.learner_id;
-        }
-        continue;
-      }
-      if (fault != FragmentFault::none) {
-        drops_.count(fault);
-        // Said once per actor and fault: a participant flooding the topic
-        // must not flood the log (the counts are in progress.csv).
-        if (logged_drops_.emplace(message.actor_id, static_cast<int>(fault)).second) {
-          std::fprintf(stderr,
-                       "swarmrl learner: dropped a fragment of actor %d: %s (more such are "
-                       "counted in progress.csv's dropped_%s, not printed)\n",
-                       message.actor_id, fault_name(fault), fault_name(fault));
-        }
-        continue;
-      }
+      if (!got || !admit(message)) continue;
       if (!assembler_.offer(to_learner(std::move(message)))) ++drops_.stale;
     }
     return assembler_.complete();
+  }
+
+  // The first batch waits for every actor announced; one that announced
+  // itself and has sent nothing after kFirstFragmentTimeoutS is not waited
+  // for (its fragments still count when they come).
+  void give_up_on_silent_actors() {
+    const std::set<int> expected = assembler_.expected();  // actor_lost() changes it
+    for (const int id : expected) {
+      if (assembler_.fragments_of(id) > 0) continue;
+      assembler_.actor_lost(id);
+      say(logged_silent_.say(id),
+          "swarmrl learner: actor %d announced itself but sent no fragment in %.0f s; the batch "
+          "completes without it\n",
+          id, kFirstFragmentTimeoutS);
+    }
+  }
+
+  // Prints a line of a SaidOnce kind: the first of its key, or once that
+  // further ones are only counted.
+  template <class... Args>
+  static void say(Say verdict, const char* format, Args... args) {
+    if (verdict == Say::first) {
+      std::fprintf(stderr, format, args...);
+    } else if (verdict == Say::last) {
+      std::fprintf(stderr,
+                   "swarmrl learner: more senders of such samples; they are counted in "
+                   "progress.csv, not printed\n");
+    }
   }
 
   void train(Clock::time_point iteration_start, double wait_s) {
@@ -265,14 +340,11 @@ class LearnerLoop {
     transport::TrainingProgress p;
     while (other_progress_->take(p, 0ms)) {
       if (p.run_id != identity_.run_id || p.learner_id == learner_id_) continue;
-      if (other_learners_.insert(p.learner_id).second) {
-        std::fprintf(stderr,
-                     "swarmrl learner: a second learner of run '%s' (id %s) is on the domain; this "
-                     "learner (%s) "
-                     "goes on, and its actors keep following it\n",
-                     identity_.run_id.c_str(), hex_id(p.learner_id).c_str(),
-                     hex_id(learner_id_).c_str());
-      }
+      if (other_learners_.size() < kMaxOtherLearners) other_learners_.insert(p.learner_id);
+      say(logged_other_learners_.say(p.learner_id),
+          "swarmrl learner: a second learner of run '%s' (id %s) is on the domain; this learner "
+          "(%s) goes on, and its actors keep following it\n",
+          identity_.run_id.c_str(), hex_id(p.learner_id).c_str(), hex_id(learner_id_).c_str());
     }
   }
 
@@ -336,9 +408,20 @@ class LearnerLoop {
   ActorRoster roster_;
   StopRule should_stop_;
   DropCounts drops_;
+  // Learner ids of this run heard besides this one (at most kMaxOtherLearners
+  // are kept: progress.csv's other_learners says "at least").
+  static constexpr std::size_t kMaxOtherLearners = transport::kMaxKeyedLearners;
+  static constexpr double kFirstFragmentTimeoutS = 30;
+  static constexpr double kRepublishS = 1;
+  // Valid fragments taken while waiting for the actors, for the first batch.
+  static constexpr std::size_t kMaxEarlyFragments = 64;
+  std::vector<learner::TrajectoryFragment> early_;
+  Clock::time_point last_weights_{};
   std::set<std::uint64_t> other_learners_;
-  std::uint64_t logged_other_fragments_ = 0;
-  std::set<std::pair<int, int>> logged_drops_;  // (actor, fault) already printed
+  SaidOnce<std::uint64_t> logged_other_learners_;
+  SaidOnce<std::uint64_t> logged_other_fragments_;
+  SaidOnce<std::pair<int, int>> logged_drops_;  // (actor, fault)
+  SaidOnce<int> logged_silent_;
   double last_learn_s_ = 0;
 };
 

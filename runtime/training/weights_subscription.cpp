@@ -44,22 +44,34 @@ std::optional<transport::PolicyWeights> WeightsSubscription::poll(
       latest_seen_ = std::max(latest_seen_, w.policy_version);
       newest = std::move(w);
     } else if (verdict == WeightsVerdict::other_learner) {
-      if (sender != logged_other_learner_) {
+      const Say say = logged_other_learners_.say(sender);
+      if (say == Say::first) {
         std::fprintf(stderr,
                      "%s: a second learner of run '%s' (id %016llx) publishes weights; "
                      "following learner %016llx, which is still alive\n",
                      who_.c_str(), run_.c_str(), static_cast<unsigned long long>(sender),
                      static_cast<unsigned long long>(follower_.followed()));
-        logged_other_learner_ = sender;
+      } else if (say == Say::last) {
+        std::fprintf(stderr,
+                     "%s: more learners of run '%s' publish weights; counted, not printed\n",
+                     who_.c_str(), run_.c_str());
       }
-    } else if (logged_drops_.emplace(sender, static_cast<int>(verdict)).second) {
+    } else {
       // Once per sender and reason: a flooding writer must not flood the log.
-      std::fprintf(stderr,
-                   "%s: dropped weights (run '%s', %zu params, version %llu: %s); more such from "
-                   "learner %016llx are counted (dropped_weights), not printed\n",
-                   who_.c_str(), w.run_id.c_str(), w.params.size(),
-                   static_cast<unsigned long long>(w.policy_version), verdict_name(verdict),
-                   static_cast<unsigned long long>(sender));
+      const Say say = logged_drops_.say({sender, static_cast<int>(verdict)});
+      if (say == Say::first) {
+        std::fprintf(stderr,
+                     "%s: dropped weights (run '%s', %zu params, version %llu: %s); more such "
+                     "from learner %016llx are counted (dropped_weights), not printed\n",
+                     who_.c_str(), w.run_id.c_str(), w.params.size(),
+                     static_cast<unsigned long long>(w.policy_version), verdict_name(verdict),
+                     static_cast<unsigned long long>(sender));
+      } else if (say == Say::last) {
+        std::fprintf(stderr,
+                     "%s: more senders of dropped weights; counted (dropped_weights), not "
+                     "printed\n",
+                     who_.c_str());
+      }
     }
   }
   if (!newest) {

@@ -9,10 +9,10 @@
 #include <cstdint>
 #include <memory>
 #include <optional>
-#include <set>
 #include <string>
 #include <utility>
 
+#include "runtime/process/said_once.h"
 #include "runtime/training/fragment_codec.h"
 #include "runtime/training/learner_follower.h"
 #include "runtime/transport/transport.h"
@@ -42,8 +42,8 @@ class WeightsSubscription {
   std::unique_ptr<transport::Reader<transport::PolicyWeights>> reader_;
   LearnerFollower follower_;
   std::uint64_t latest_seen_ = 0;
-  std::uint64_t logged_other_learner_ = 0;
-  std::set<std::pair<std::uint64_t, int>> logged_drops_;  // (sender, verdict) printed
+  SaidOnce<std::uint64_t> logged_other_learners_;
+  SaidOnce<std::pair<std::uint64_t, int>> logged_drops_;  // (sender, verdict)
   transport::PolicyWeights scratch_;
 };
 

@@ -57,7 +57,12 @@ struct TopicQos {
 // Ids a reader keeps apart: every actor or UAV of a run; learners of a run
 // (one, a second by mistake, a restarted one while the old is still matched).
 inline constexpr int kMaxKeyedMembers = 4096;
-inline constexpr int kMaxKeyedLearners = 8;
+inline constexpr int kMaxKeyedLearners = 64;
+// Instances one writer may key: a process writes under its own id only, so a
+// participant writing under ever new ids (a broken or hostile one, `swarmrl
+// flood`) fills at most this share of a reader's instances and cannot crowd
+// out a learner or actor that comes later (docs/design.md, "Topics and QoS").
+inline constexpr int kMaxWriterInstances = 8;
 
 // Fragments the learner's trajectory reader holds before it stops
 // acknowledging (and the actors' writes block): bounded memory at the learner.
@@ -72,18 +77,24 @@ inline TopicQos topic_qos(TopicKind kind, Endpoint side, const TransportOptions&
       // Keyed by learner_id: with one keyless KEEP_LAST 1 instance a second
       // learner's sample could replace the followed learner's newest one
       // before an actor took it, and a sync actor would wait for it forever.
-      return {.transient_local = true, .keep_last = 1, .max_instances = kMaxKeyedLearners};
+      return {.transient_local = true,
+              .keep_last = 1,
+              .max_instances = side == Endpoint::writer ? kMaxWriterInstances : kMaxKeyedLearners};
     case TopicKind::progress:
       return {.transient_local = true, .keep_last = kProgressHistoryDepth};
     case TopicKind::actor_status:
     case TopicKind::uav_health:
-      return {.keep_last = 1, .liveliness = true, .max_instances = kMaxKeyedMembers};
+      return {.keep_last = 1,
+              .liveliness = true,
+              .max_instances = side == Endpoint::writer ? kMaxWriterInstances : kMaxKeyedMembers};
     case TopicKind::mission_state:
       // The UAVs need only the newest picture; the mission republishes it
       // while it waits, so a lost sample costs one deadline, not the mission.
       return {.keep_last = 1};
     case TopicKind::uav_command:
-      return {.keep_last = 1, .deadline = true, .max_instances = kMaxKeyedMembers};
+      return {.keep_last = 1,
+              .deadline = true,
+              .max_instances = side == Endpoint::writer ? kMaxWriterInstances : kMaxKeyedMembers};
     case TopicKind::trajectories:
       // Back-pressure: at most trajectory_history_depth fragments
       // unacknowledged at an actor; a full learner reader stops

@@ -16,7 +16,7 @@ struct Layer {
   const char* folder;
   int rank;
 };
-constexpr std::array<Layer, 16> kLayers{{
+constexpr std::array<Layer, 17> kLayers{{
     {"idl/", 0},
     {"env/", 1},
     {"learner/", 2},
@@ -35,6 +35,8 @@ constexpr std::array<Layer, 16> kLayers{{
     {"runtime/training/", 8},
     {"runtime/mission/", 9},
     {"runtime/monitor/", 10},
+    // A rogue participant for chaos tests (swarmrl flood): over the transport.
+    {"runtime/chaos/", 10},
     {"app/", 11},
     // The Python module: the env and the policy, read with the command
     // line's config options (app/config_options.h).

@@ -263,6 +263,58 @@ TEST_P(DistributedTest, BadFragmentsAreDroppedAndCounted) {
   }
 }
 
+// `swarmrl flood` on the run for the whole of it (issue 30): random samples on
+// every topic, half of them under the run's own header, and RTPS garbage,
+// while the learner is killed and resumed. Nothing of it is trained on or
+// counted as an actor, the resumed learner is still heard by its actors
+// (the flood's ever new learner ids fill at most a writer's share of their
+// readers), and the log says each kind of drop a bounded number of times.
+// Fast DDS only: over Cyclone DDS such a flood of fragments still starves the
+// run's actors (docs/results.md, "Faults survived"; not fixed yet).
+class FastDdsFloodTest : public DistributedTest {};
+TEST_P(FastDdsFloodTest, AFloodOfWrongSamplesIsDroppedWhileTheLearnerRestarts) {
+  const std::vector<std::string> sets{"trainer.iterations=30"};
+  auto flood_args = common("flood", 184, sets, testing::actor_vendor(GetParam()));
+  flood_args.insert(flood_args.begin(), "flood");
+  flood_args.insert(flood_args.end(),
+                    {"--rate", "300", "--seconds", "300", "--garbage-to", "127.0.0.1"});
+  ChildProcess flood(flood_args, log_path("flood_rogue"));
+  auto l = learner("flood", 184, sets);
+  auto a0 = actor("flood", 184, 0, sets);
+  auto a1 = actor("flood", 184, 1, sets);
+  ASSERT_TRUE(wait_for_rows(progress("flood"), 3, 60s)) << l->log();
+  l->kill(SIGKILL);
+  std::this_thread::sleep_for(1500ms);
+  auto resumed = learner("flood", 184, sets, /*resume=*/true);
+  ASSERT_EQ(resumed->wait(90s), 0) << resumed->log();
+  EXPECT_EQ(a0->wait(15s), 0) << a0->log();
+  EXPECT_EQ(a1->wait(15s), 0) << a1->log();
+  flood.kill(SIGINT);
+  ASSERT_TRUE(flood.wait(15s).has_value()) << flood.log();
+  EXPECT_NE(flood.log().find("the run's weights were heard"), std::string::npos) << flood.log();
+
+  const auto csv = read_progress(progress("flood"));
+  ASSERT_EQ(csv.rows.size(), 30u);
+  for (std::size_t i = 0; i < csv.rows.size(); ++i) {
+    EXPECT_EQ(csv.at(i, "training_iteration"), i + 1);
+    EXPECT_EQ(csv.at(i, "alive_actors"), 2) << "row " << i;
+    EXPECT_TRUE(std::isfinite(csv.at(i, "policy_loss"))) << "row " << i;
+  }
+  const std::size_t last = csv.rows.size() - 1;
+  // Under the run's own header the flood's fragments meet the shape check.
+  EXPECT_GT(csv.at(last, "dropped_bad_shape"), 0);
+  EXPECT_GT(csv.at(last, "dropped_config_hash") + csv.at(last, "dropped_foreign_run"), 0);
+  for (const auto* p : {l.get(), resumed.get()}) {
+    const std::string log = p->log();
+    std::size_t lines = 0;
+    for (std::size_t at = log.find("dropped a fragment"); at != std::string::npos;
+         at = log.find("dropped a fragment", at + 1)) {
+      ++lines;
+    }
+    EXPECT_LE(lines, 9u) << log;  // 8 senders and faults, then one "more such" line
+  }
+}
+
 TEST_P(DistributedTest, TwoRunsOnOneDomainDoNotMix) {
   const std::vector<std::string> sets{"actor.num_actors=1", "trainer.iterations=5"};
   auto la = learner("run_a", 180, sets);
@@ -442,6 +494,8 @@ TEST(DistributedTrain, EvaluatesEvenWhenTheBinaryIsReplacedMidRun) {
   std::filesystem::remove_all(dir);
 }
 
+INSTANTIATE_TEST_SUITE_P(Vendors, FastDdsFloodTest, ::testing::Values(std::string("fastdds")),
+                         [](const auto& info) { return testing::pairing_name(info.param); });
 INSTANTIATE_TEST_SUITE_P(Vendors, DistributedTest, ::testing::ValuesIn(testing::pairings()),
                          [](const auto& info) { return testing::pairing_name(info.param); });
 
