@@ -29,7 +29,9 @@
 #   neither delay jitter nor reordering), the run directory's file system full
 #   for 30-120 s (a 256 MiB tmpfs), and a rogue swarm on h4 for the whole run:
 #   a learner and an actor of another config on the same run name, whose
-#   fragments, weights, progress and stop are well formed but not this run's.
+#   fragments, weights, progress and stop are well formed but not this run's;
+#   and `swarmrl flood` on h4 (random samples on every topic at
+#   SOAK_FLOOD_RATE per topic, default 50 Hz, and RTPS garbage to h1-h3).
 # Every fault is written to OUT/chaos.tsv as it happens.
 # Checks (bench/soak_check.py): every checkpoint loads with `swarmrl eval`;
 # progress.csv, result.jsonl and the TensorBoard events hold iterations 1..N
@@ -178,6 +180,14 @@ rogue_loop() {
   done
 }
 rogue_loop &
+# And a flood from h4 (swarmrl flood): random samples on every topic of the
+# run, half under its own header, and RTPS garbage to the learner's and
+# actors' hosts, for the whole run. With security its keys are another CA's.
+flood_rate=${SOAK_FLOOD_RATE:-50}
+netns_exec "$P" 4 "$swarmrl" flood --config "$config" --run "$run" --rate "$flood_rate" \
+  --transport "$actor_transport" --garbage-to "$(netns_addr 1)" "$(netns_addr 2)" "$(netns_addr 3)" \
+  "${rogue_sec[@]}" ${rogue_sec:+--identity actor-0} >"$out/flood.log" 2>&1 &
+echo $! >"$out/flood.pid"
 note "started: learner on h1 ($transport), actors on h2, h3 ($actor_transport), rogue on h4;" \
   "$minutes min, chaos seed $seed, faults $([ $faults = 1 ] && echo on || echo off)"
 

@@ -7,3 +7,8 @@ swarmrl_add_test(episode_render_test SOURCES episode_render_test.cpp LIBS swarmr
 # bench/seeds.sh end to end on a tiny config (trains and evaluates: a process test).
 swarmrl_add_test(seeds_script_test SOURCES seeds_script_test.cpp LABELS process TIMEOUT 300)
 add_dependencies(seeds_script_test swarmrl)
+# Every kind of bad input tried against the binary (bench/bad_inputs.sh):
+# each one refused with a message and an exit code below 128, no hang.
+add_test(NAME bad_inputs COMMAND bash ${PROJECT_SOURCE_DIR}/bench/bad_inputs.sh)
+set_tests_properties(bad_inputs PROPERTIES LABELS process TIMEOUT 300
+  ENVIRONMENT "SWARMRL=$<TARGET_FILE:swarmrl>")
