@@ -80,6 +80,9 @@ done
 [ -z "$reference" ] || [[ "$reference" =~ ^[0-9.]+$ ]] || die "--reference-coverage '$reference': expected a number"
 [ -x "$swarmrl" ] || die "no swarmrl binary at $swarmrl (make build, or SWARMRL=...)"
 [ "$(id -u)" = 0 ] || die "needs root (network namespaces, mounts)"
+for tool in ip tc iptables; do
+  command -v "$tool" >/dev/null || die "needs $tool for its faults (deploy/bootstrap.sh installs it)"
+done
 config=$(realpath "$config")
 out=${out:-$root/runs/soak-$transport-$actor_transport-$(date +%Y%m%d-%H%M%S)}
 mkdir -p "$out" || die "cannot make $out"

@@ -16,8 +16,9 @@ packages=(
   # DDS-Security files (swarmrl security); openssl: a test's expired certificate
   libssl-dev openssl
   # tests and benchmarks; iproute2 for the multi-host tests in network namespaces;
-  # time (GNU time) for the CPU use in bench/sync_vs_async.sh
-  libgtest-dev libgmock-dev libbenchmark-dev iproute2 time
+  # time (GNU time) for the CPU use in bench/sync_vs_async.sh; iptables for
+  # bench/soak.sh's lossy links
+  libgtest-dev libgmock-dev libbenchmark-dev iproute2 time iptables
   # python3: the summaries of bench/seeds.sh; the swarmrl Python module
   # (python/, tests/python) builds with its headers, NumPy and pybind11
   python3 python3-dev python3-numpy pybind11-dev
