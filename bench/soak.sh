@@ -313,7 +313,7 @@ done
 if [ -z "$reference" ]; then
   steps=$(tail -1 "$out/run/progress.csv" | cut -d, -f2)
   note "the undisturbed reference: --local, $steps agent-steps"
-  "$swarmrl" train --config "$config" --local --run reference --runs-dir "$out" --quiet \
+  "$swarmrl" train --config "$config" --local --run reference --runs-dir "$out" \
     --timesteps "$steps" --set trainer.time_budget_s=0 --set trainer.iterations=0 >"$out/reference.log" 2>&1 &&
     "$swarmrl" eval --config "$config" --policy "checkpoint:$out/reference/checkpoints/best.ckpt" \
       --episodes 100 --seed 1000 --out "$out/reference-eval" >>"$out/reference.log" 2>&1 ||
