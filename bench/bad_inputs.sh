@@ -8,7 +8,7 @@
 # A row passes when the command ended by itself (no hang: 60 s), with a
 # nonzero exit below 128 (no crash, no signal), one message that is not a
 # raw library or C++ runtime line ("terminate called", "Aborted",
-# "Segmentation"). Paths under the scratch directory read <tmp>.
+# "Segmentation", or a sanitizer's report under the asan preset). Paths under the scratch directory read <tmp>.
 # Exit 0 only when every row passed (docs/results.md, "Faults survived").
 #
 #   bench/bad_inputs.sh [--out FILE]   (SWARMRL=path/to/swarmrl)
@@ -53,7 +53,7 @@ try() {
     verdict="ACCEPTED"
   elif [ "$rc" -ge 128 ]; then
     verdict="CRASH"
-  elif grep -qE "terminate called|Aborted|Segmentation|core dumped|what\(\):" "$log"; then
+  elif grep -qE "terminate called|Aborted|Segmentation|core dumped|what\(\):|AddressSanitizer|runtime error:" "$log"; then
     verdict="RAW"
   elif [ -z "$first" ]; then
     verdict="SILENT"

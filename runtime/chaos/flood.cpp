@@ -25,8 +25,15 @@ struct Heard {
 
 class Flood {
  public:
+  // The garbage sender first: a bad host is refused before any DDS entity exists.
   explicit Flood(const FloodSettings& s)
-      : settings_(s), fill_(s.seed, s.max_elements), transport_(make(s)) {
+      : settings_(s),
+        fill_(s.seed, s.max_elements),
+        garbage_(s.garbage_hosts.empty()
+                     ? nullptr
+                     : std::make_unique<RtpsGarbage>(s.garbage_hosts, s.transport.domain,
+                                                     s.seed ^ 0x6A5BA6EULL)),
+        transport_(make(s)) {
     auto& t = *transport_;
     weights_ = t.make_weights_writer();
     fragments_ = t.make_trajectory_writer();
@@ -40,9 +47,6 @@ class Flood {
         commands_.push_back(t.make_uav_command_writer(transport::uav_partition(s.mission, i)));
         health_.push_back(t.make_uav_health_writer(transport::uav_partition(s.mission, i)));
       }
-    }
-    if (!s.garbage_hosts.empty()) {
-      garbage_.emplace(s.garbage_hosts, s.transport.domain, s.seed ^ 0x6A5BA6EULL);
     }
   }
 
@@ -139,6 +143,7 @@ class Flood {
 
   FloodSettings settings_;
   RandomFill fill_;
+  std::unique_ptr<RtpsGarbage> garbage_;
   std::unique_ptr<transport::Transport> transport_;
   std::unique_ptr<transport::Writer<transport::PolicyWeights>> weights_;
   std::unique_ptr<transport::Writer<transport::TrajectoryFragment>> fragments_;
@@ -149,7 +154,6 @@ class Flood {
   std::vector<std::unique_ptr<transport::Writer<transport::UavCommand>>> commands_;
   std::vector<std::unique_ptr<transport::Writer<transport::UavHealth>>> health_;
   std::unique_ptr<transport::Reader<transport::PolicyWeights>> run_weights_;
-  std::optional<RtpsGarbage> garbage_;
   std::optional<Heard> heard_;
   FloodCounts counts_;
 };
