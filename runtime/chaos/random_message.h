@@ -7,6 +7,7 @@
 #include <cmath>
 #include <concepts>
 #include <cstdint>
+#include <iterator>
 #include <limits>
 #include <string>
 #include <type_traits>
@@ -34,26 +35,14 @@ class RandomFill {
   bool chance(double p) { return rng_.uniform01() < p; }
 
  private:
+  // One of a few kinds of value, drawn alike: the type's bounds (and NaN and
+  // the infinities) as often as plausible values.
   template <std::integral T>
   void draw(T& v) {
     using L = std::numeric_limits<T>;
-    switch (rng_.uniform_int(5)) {
-      case 0:
-        v = 0;
-        break;
-      case 1:
-        v = L::max();
-        break;
-      case 2:
-        v = L::min();
-        break;
-      case 3:
-        v = static_cast<T>(rng_.uniform_int(64));
-        break;  // plausible ids and sizes
-      default:
-        v = static_cast<T>(rng_.next());
-        break;
-    }
+    const T picks[] = {0, L::max(), L::min(), static_cast<T>(rng_.uniform_int(64)),
+                       static_cast<T>(rng_.next())};  // uniform_int(64): plausible ids and sizes
+    v = picks[rng_.uniform_int(std::size(picks))];
   }
   template <class T>
   requires std::is_enum_v<T>
@@ -63,23 +52,10 @@ class RandomFill {
   template <std::floating_point T>
   void draw(T& v) {
     using L = std::numeric_limits<T>;
-    switch (rng_.uniform_int(8)) {
-      case 0:
-        v = L::quiet_NaN();
-        break;
-      case 1:
-        v = L::infinity();
-        break;
-      case 2:
-        v = -L::infinity();
-        break;
-      case 3:
-        v = L::max();
-        break;
-      default:
-        v = static_cast<T>(rng_.normal() * 1e3);
-        break;
-    }
+    const T plausible = static_cast<T>(rng_.normal() * 1e3);
+    const T picks[] = {L::quiet_NaN(), L::infinity(), -L::infinity(), L::max(),
+                       plausible,      plausible,     plausible,      plausible};
+    v = picks[rng_.uniform_int(std::size(picks))];
   }
   void draw(std::string& s) {
     s.resize(length(256));

@@ -8,6 +8,7 @@
 #include <cmath>
 #include <csignal>
 #include <filesystem>
+#include <initializer_list>
 #include <memory>
 #include <thread>
 
@@ -63,6 +64,23 @@ class DistributedTest : public ::testing::TestWithParam<std::string> {
     args.insert(args.end(), {"--transport", testing::learner_vendor(GetParam()),
                              "--actor-transport", testing::actor_vendor(GetParam()), "--domain",
                              std::to_string(testing::test_domain(base, GetParam()))});
+  }
+  // A learner and actors 0 and 1 of `run`, started in that order.
+  struct Trio {
+    std::unique_ptr<ChildProcess> learner, actor0, actor1;
+  };
+  Trio start_trio(const std::string& run, int base, const std::vector<std::string>& sets) {
+    return {learner(run, base, sets), actor(run, base, 0, sets), actor(run, base, 1, sets)};
+  }
+  // SIGKILL of the learner, a pause in which its actors wait for a learner,
+  // then the learner again with --resume.
+  std::unique_ptr<ChildProcess> kill_and_resume(ChildProcess& l, const std::string& run, int base,
+                                                const std::vector<std::string>& sets,
+                                                std::initializer_list<ChildProcess*> actors) {
+    l.kill(SIGKILL);
+    std::this_thread::sleep_for(1500ms);
+    for (ChildProcess* a : actors) EXPECT_TRUE(a->running()) << a->log();
+    return learner(run, base, sets, /*resume=*/true);
   }
   std::string log_path(const std::string& name) const {
     return (runs_dir_ / (name + ".log")).string();
@@ -185,15 +203,9 @@ TEST_P(DistributedTest, ActorKilledMidIterationDoesNotStopTraining) {
 
 TEST_P(DistributedTest, LearnerKilledThenResumedWithTheSameActors) {
   const std::vector<std::string> sets{"trainer.iterations=40"};
-  auto l = learner("kill_learner", 172, sets);
-  auto a0 = actor("kill_learner", 172, 0, sets);
-  auto a1 = actor("kill_learner", 172, 1, sets);
+  auto [l, a0, a1] = start_trio("kill_learner", 172, sets);
   ASSERT_TRUE(wait_for_rows(progress("kill_learner"), 3, 30s)) << l->log();
-  l->kill(SIGKILL);
-  std::this_thread::sleep_for(1500ms);
-  EXPECT_TRUE(a0->running()) << a0->log();  // actors wait for a learner
-  EXPECT_TRUE(a1->running()) << a1->log();
-  auto resumed = learner("kill_learner", 172, sets, /*resume=*/true);
+  auto resumed = kill_and_resume(*l, "kill_learner", 172, sets, {a0.get(), a1.get()});
   ASSERT_EQ(resumed->wait(60s), 0) << resumed->log();
   const auto csv = read_progress(progress("kill_learner"));
   ASSERT_FALSE(csv.rows.empty());
@@ -279,13 +291,9 @@ TEST_P(FastDdsFloodTest, AFloodOfWrongSamplesIsDroppedWhileTheLearnerRestarts) {
   flood_args.insert(flood_args.end(),
                     {"--rate", "300", "--seconds", "300", "--garbage-to", "127.0.0.1"});
   ChildProcess flood(flood_args, log_path("flood_rogue"));
-  auto l = learner("flood", 184, sets);
-  auto a0 = actor("flood", 184, 0, sets);
-  auto a1 = actor("flood", 184, 1, sets);
+  auto [l, a0, a1] = start_trio("flood", 184, sets);
   ASSERT_TRUE(wait_for_rows(progress("flood"), 3, 60s)) << l->log();
-  l->kill(SIGKILL);
-  std::this_thread::sleep_for(1500ms);
-  auto resumed = learner("flood", 184, sets, /*resume=*/true);
+  auto resumed = kill_and_resume(*l, "flood", 184, sets, {a0.get(), a1.get()});
   ASSERT_EQ(resumed->wait(90s), 0) << resumed->log();
   EXPECT_EQ(a0->wait(15s), 0) << a0->log();
   EXPECT_EQ(a1->wait(15s), 0) << a1->log();
