@@ -404,23 +404,27 @@ std::vector<EpisodeTrace> read_episodes(std::istream& in, const std::string& sou
   return read_traces(in, source, -1);
 }
 
+// A script's terminal (with its options and font), size and output file.
+std::string output_setup(const std::string& terminal, const std::string& font, const FrameLayout& l,
+                         const std::string& path) {
+  std::ostringstream g;
+  g << "set terminal " << terminal << " size " << l.width_px << "," << l.height_px << " " << font
+    << "\nset output " << quoted(path) << "\n";
+  return g.str();
+}
+
 std::string png_script(const EpisodeTrace& t, const std::string& png_path) {
   const FrameLayout l = layout_of(t, 1.0);
   std::ostringstream g;
-  g << "set terminal pngcairo size " << l.width_px << "," << l.height_px
-    << " enhanced font 'Sans,11'\n"
-    << "set output " << quoted(png_path) << "\n"
-    << common_setup(t, l) << frame_commands(t, static_cast<int>(t.steps.size()), l)
-    << "unset output\n";
+  g << output_setup("pngcairo", "enhanced font 'Sans,11'", l, png_path) << common_setup(t, l)
+    << frame_commands(t, static_cast<int>(t.steps.size()), l) << "unset output\n";
   return g.str();
 }
 
 std::string gif_script(const EpisodeTrace& t, const std::string& gif_path) {
   const FrameLayout l = layout_of(t, 0.9);
   std::ostringstream g;
-  g << "set terminal gif animate delay 25 loop 0 size " << l.width_px << "," << l.height_px
-    << " font 'Sans,10'\n"
-    << "set output " << quoted(gif_path) << "\n"
+  g << output_setup("gif animate delay 25 loop 0", "font 'Sans,10'", l, gif_path)
     << common_setup(t, l);
   for (int frame = 0; frame <= static_cast<int>(t.steps.size()); ++frame)
     g << frame_commands(t, frame, l);
