@@ -404,6 +404,8 @@ std::vector<EpisodeTrace> read_episodes(std::istream& in, const std::string& sou
   return read_traces(in, source, -1);
 }
 
+namespace {
+
 // A script's terminal (with its options and font), size and output file.
 std::string output_setup(const std::string& terminal, const std::string& font, const FrameLayout& l,
                          const std::string& path) {
@@ -412,6 +414,8 @@ std::string output_setup(const std::string& terminal, const std::string& font, c
     << "\nset output " << quoted(path) << "\n";
   return g.str();
 }
+
+}  // namespace
 
 std::string png_script(const EpisodeTrace& t, const std::string& png_path) {
   const FrameLayout l = layout_of(t, 1.0);
