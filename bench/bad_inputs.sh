@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Every kind of bad input a user or a file can give swarmrl, tried against the
-# binary (issue 30, "Bad input at the edges"): config fields at their bounds
-# and one past, command-line options, checkpoints and episode logs cut at many
+# binary (issue 30, "Bad input at the edges"): config fields one past their
+# bounds, command-line options, checkpoints and episode logs cut at many
 # lengths, DDS-Security files missing or of the wrong kind, a run directory
 # that is a file or read-only. Prints one Markdown row per input: what was
 # given, the exit code, the first line of the message; then a summary line.
@@ -62,7 +62,7 @@ try() {
   rows+=("| $what | $rc | $first | $verdict |")
 }
 
-# --- config fields: the bound (accepted, checked by rollout) and one past
+# --- config fields one past their bounds
 for f in "env.num_uavs=65" "env.num_uavs=0" "env.width=0" "env.width=1001" "env.num_obstacles=-1" \
   "env.max_visits=0" "env.condition_min=-0.1" "env.condition_max=1.5" "env.view_radius=-1" \
   "ppo.lr=-1" "ppo.lr=nan" "ppo.clip_param=0" "ppo.num_epochs=0" "ppo.minibatch_size=0" \
