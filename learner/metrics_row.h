@@ -88,6 +88,24 @@ struct DroppedFragments {
   }
 };
 
+// Agent-steps the distributed learner accounted for, cumulative over the run
+// and its resumes (runtime/training/step_ledger.h; docs/design.md,
+// "Agent-steps accounted").
+struct StepCounts {
+  std::int64_t received = 0;               // valid fragments of this run's actors
+  std::int64_t trained = 0;
+  std::int64_t dropped_stale = 0;          // too old for the batch, or beyond its quota
+  std::int64_t dropped_other_learner = 0;  // sampled with a previous learner's weights
+  std::int64_t dropped_duplicate = 0;      // already accounted for (not in received)
+  std::int64_t lost_in_transit = 0;        // a gap between two fragments heard
+  std::int64_t lost_before_heard = 0;      // published before this learner process heard it
+  std::int64_t lost_in_restart = 0;        // held by a killed learner since its checkpoint
+  std::int64_t senders_forgotten = 0;      // incarnations beyond StepLedger::kMaxSenders
+  std::int64_t pending() const {
+    return received - trained - dropped_stale - dropped_other_learner;
+  }
+};
+
 // What the distributed learner adds: its batch, its actors and what it
 // dropped (cumulative counts).
 struct TransportMetrics {
@@ -100,6 +118,7 @@ struct TransportMetrics {
   int version_diff_max = 0;
   double transport_wait_s = 0;
   double transport_wait_share = 0;  // of the iteration's wall time, waiting for fragments
+  StepCounts steps;
 
   template <class F>
   void visit(F&& column) const {
@@ -117,6 +136,16 @@ struct TransportMetrics {
     column("version_diff_max", version_diff_max);
     column("transport_wait_s", transport_wait_s);
     column("transport_wait_share", transport_wait_share);
+    column("steps_received", steps.received);
+    column("steps_trained", steps.trained);
+    column("steps_pending", steps.pending());
+    column("steps_dropped_stale", steps.dropped_stale);
+    column("steps_dropped_other_learner", steps.dropped_other_learner);
+    column("steps_dropped_duplicate", steps.dropped_duplicate);
+    column("steps_lost_in_transit", steps.lost_in_transit);
+    column("steps_lost_before_heard", steps.lost_before_heard);
+    column("steps_lost_in_restart", steps.lost_in_restart);
+    column("steps_senders_forgotten", steps.senders_forgotten);
   }
 };
 

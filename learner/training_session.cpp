@@ -61,6 +61,7 @@ TrainingSession::TrainingSession(const pb::Config& resolved, const ModelSpec& sp
       best_.restore(ckpt.best_reward());  // a checkpoint from before best_by
     }
     elapsed_before_ = ckpt.elapsed_s();
+    resumed_step_ledger_ = ckpt.step_ledger();
     run_dir_->trim_after(ckpt.iteration());
     for (int i = 4; i + 4 <= ckpt.rng_state_size(); i += 4) {
       resumed_worker_rngs_.push_back(
@@ -94,8 +95,8 @@ bool TrainingSession::done() const {
   return false;
 }
 
-pb::Checkpoint TrainingSession::make_checkpoint(
-    const std::vector<env::Rng::State>& worker_rngs) const {
+pb::Checkpoint TrainingSession::make_checkpoint(const std::vector<env::Rng::State>& worker_rngs,
+                                                const pb::StepLedger* step_ledger) const {
   pb::Checkpoint ckpt;
   *ckpt.mutable_config() = config_;
   ckpt.set_config_hash(config::config_hash(config_));
@@ -110,12 +111,14 @@ pb::Checkpoint TrainingSession::make_checkpoint(
   for (const auto& s : worker_rngs) {
     for (std::uint64_t w : s) ckpt.add_rng_state(w);
   }
+  if (step_ledger) *ckpt.mutable_step_ledger() = *step_ledger;
   return ckpt;
 }
 
 MetricsRow TrainingSession::train_iteration(const std::vector<TrajectoryFragment>& fragments,
                                             const std::optional<TransportMetrics>& transport,
-                                            const std::vector<env::Rng::State>& worker_rngs) {
+                                            const std::vector<env::Rng::State>& worker_rngs,
+                                            const pb::StepLedger* step_ledger) {
   const auto t0 = std::chrono::steady_clock::now();
   const std::int64_t trained_version = trainer_->policy_version();
   // RLlib sets the lr from the steps sampled before this batch (lr_schedule).
@@ -199,7 +202,7 @@ MetricsRow TrainingSession::train_iteration(const std::vector<TrajectoryFragment
   const std::size_t waiting = run_dir_->append_metrics(row);
   const bool is_best = best_.update();
   const auto& t = config_.trainer();
-  save_run_state(waiting, make_checkpoint(worker_rngs), is_best);
+  save_run_state(waiting, make_checkpoint(worker_rngs, step_ledger), is_best);
 
   if (progress_) {
     ProgressInfo info;

@@ -52,19 +52,25 @@ class TrainingSession {
   const RunDirectory& run_dir() const { return *run_dir_; }
   // Rollout RNG states stored by the checkpoint resumed from (empty if fresh).
   const std::vector<env::Rng::State>& resumed_worker_rngs() const { return resumed_worker_rngs_; }
+  // The distributed learner's step ledger stored by the checkpoint resumed
+  // from (empty if fresh, or resumed from a checkpoint without one).
+  const pb::StepLedger& resumed_step_ledger() const { return resumed_step_ledger_; }
 
   // Trains one iteration on `fragments`; `transport` (the DDS learner's
   // batch, actor and drop counts) joins the row; `worker_rngs` go into the
-  // checkpoint. Returns the row written.
+  // checkpoint, and so does `step_ledger` (the DDS learner's, if any).
+  // Returns the row written.
   MetricsRow train_iteration(const std::vector<TrajectoryFragment>& fragments,
                              const std::optional<TransportMetrics>& transport,
-                             const std::vector<env::Rng::State>& worker_rngs);
+                             const std::vector<env::Rng::State>& worker_rngs,
+                             const pb::StepLedger* step_ledger = nullptr);
 
   // Ends the progress line; prints where the run is.
   void finish();
 
  private:
-  pb::Checkpoint make_checkpoint(const std::vector<env::Rng::State>& worker_rngs) const;
+  pb::Checkpoint make_checkpoint(const std::vector<env::Rng::State>& worker_rngs,
+                                 const pb::StepLedger* step_ledger) const;
   void save_run_state(std::size_t rows_waiting, const pb::Checkpoint& checkpoint, bool is_best);
 
   pb::Config config_;
@@ -80,6 +86,7 @@ class TrainingSession {
   std::int64_t episodes_total_ = 0;
   std::deque<EpisodeStats> window_;  // last 100 episodes (RLlib's smoothing)
   std::vector<env::Rng::State> resumed_worker_rngs_;
+  pb::StepLedger resumed_step_ledger_;
   bool run_files_failing_ = false;  // rows or a checkpoint not written: said once
 };
 

@@ -15,6 +15,7 @@ Command add_actor_command(CLI::App& parent) {
   struct Options : RunOptions {
     int actor_id = -1;
     int envs = 0;
+    std::string step_counts;
   };
   auto o = std::make_shared<Options>();
   Command command = make_command(parent, "actor", "Run one actor of a distributed run (DDS)");
@@ -25,6 +26,9 @@ Command add_actor_command(CLI::App& parent) {
       ->check(CLI::Range(0, 1 << 20));
   app.add_option("--envs", o->envs, "Environments this actor steps (actor.num_envs)")
       ->check(CLI::Range(1, 4096));
+  app.add_option("--step-counts", o->step_counts,
+                 "Directory to write this actor's agent-step counts to after every fragment "
+                 "(bench/soak.sh's accounting)");
   command.run = [o] {
     o->config.memory_role = MemoryRole::kActor;
     return run_process(*o, "swarmrl actor " + std::to_string(o->actor_id),
@@ -35,6 +39,7 @@ Command add_actor_command(CLI::App& parent) {
                          settings.run = o->run;
                          settings.actor_id = o->actor_id;
                          settings.num_envs = o->envs;
+                         settings.step_counts_dir = o->step_counts;
                          settings.transport = std::move(t);
                          return process::run_actor(config, settings, stop);
                        });

@@ -1,10 +1,12 @@
 # Distributed training over the vendor-free transport: the learner and actor
 # loops, fragment validation, batch assembly, following one learner's weights.
 add_library(swarmrl_training_core STATIC
+  actor_step_file.cpp
   batch_assembler.cpp
   distributed_train.cpp
   fragment_codec.cpp
   learner_follower.cpp
+  step_ledger.cpp
   weights_subscription.cpp
 )
 target_link_libraries(swarmrl_training_core

@@ -12,8 +12,10 @@
 #include "idl/config_io.h"
 #include "learner/actor_critic.h"
 #include "learner/trainer.h"
+#include "runtime/process/random_id.h"
 #include "runtime/process/shutdown_watchdog.h"
 #include "runtime/process/stop_rule.h"
+#include "runtime/training/actor_step_file.h"
 #include "runtime/training/batch_assembler.h"
 #include "runtime/training/fragment_codec.h"
 #include "runtime/training/learner_follower.h"
@@ -52,6 +54,11 @@ int run_actor(const pb::Config& resolved, const ActorSettings& settings,
   const learner::PpoParams ppo = learner::PpoParams::from_config(resolved.ppo());
   rollout.max_steps_terminal = ppo.max_steps_terminal;
   actor::RolloutWorker worker(scenario, spec, rollout);
+  // This process's id on its fragments: the learner's step ledger counts
+  // each (re)start of an actor apart.
+  const std::uint64_t incarnation = random_process_id();
+  ActorStepFile step_file(settings.step_counts_dir, settings.actor_id, incarnation);
+  ActorStepCounts steps;
 
   const RunIdentity identity{settings.run, config::config_hash(resolved)};
   const bool sync = resolved.trainer().mode() == pb::SYNC;
@@ -134,8 +141,12 @@ int run_actor(const pb::Config& resolved, const ActorSettings& settings,
     }
     worker.sample(fragment);
     status.steps_total += static_cast<std::uint64_t>(fragment.env_steps);
+    const auto fragment_steps = static_cast<std::int64_t>(fragment.size());
+    steps.sampled += fragment_steps;
     auto message = to_message(fragment, identity);
     message.learner_id = follower.followed();
+    message.incarnation = incarnation;
+    message.published_before = static_cast<std::uint64_t>(steps.published);
     // Retry a blocked write (back-pressure, learner restarting) until it goes
     // through, newer weights start a new order (sync), or we are told to stop.
     bool sent = false;
@@ -153,6 +164,8 @@ int run_actor(const pb::Config& resolved, const ActorSettings& settings,
         }
       }
     }
+    (sent ? steps.published : steps.abandoned) += fragment_steps;
+    step_file.write(steps);
     if (remaining > 0) --remaining;
   }
   watchdog.arm(10s, 0, "actor");  // never hang while leaving

@@ -23,6 +23,7 @@ struct ActorSettings {
   std::string run;
   int actor_id = 0;
   int num_envs = 0;  // 0: config actor.num_envs
+  std::string step_counts_dir;  // --step-counts: where ActorStepFile writes (empty: nowhere)
   transport::TransportOptions transport;
 };
 

@@ -14,8 +14,9 @@ int fragments_per_actor(std::int64_t train_batch_size, int num_actors, int num_e
       std::max<std::int64_t>(1, (train_batch_size + per_round - 1) / per_round));
 }
 
-void BatchAssembler::begin(std::int64_t version, const std::set<int>& expected) {
+std::int64_t BatchAssembler::begin(std::int64_t version, const std::set<int>& expected) {
   version_ = version;
+  std::int64_t dropped = 0;
   expected_ = expected;
   // Async keeps what it holds if still fresh enough; sync starts empty.
   for (auto it = fragments_.begin(); it != fragments_.end();) {
@@ -23,12 +24,14 @@ void BatchAssembler::begin(std::int64_t version, const std::set<int>& expected) 
     if (keep) {
       ++it;
     } else {
+      dropped += static_cast<std::int64_t>(it->second.size());
       transitions_ -= static_cast<std::int64_t>(it->second.size());
       env_steps_ -= it->second.env_steps;
       per_actor_[it->first.first]--;
       it = fragments_.erase(it);
     }
   }
+  return dropped;
 }
 
 bool BatchAssembler::offer(learner::TrajectoryFragment&& f) {

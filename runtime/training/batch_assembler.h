@@ -45,7 +45,9 @@ class BatchAssembler {
   explicit BatchAssembler(const AssemblyRules& rules) : rules_(rules) {}
 
   // Starts collecting for `version`; `expected` are the actors alive now.
-  void begin(std::int64_t version, const std::set<int>& expected);
+  // Returns the transitions of the fragments it held that are now too old
+  // (async), which the caller counts as stale.
+  std::int64_t begin(std::int64_t version, const std::set<int>& expected);
   // Offers a validated fragment. False: too old (or, in sync, not of this
   // version / beyond the quota) and not used; the caller counts it as stale.
   bool offer(learner::TrajectoryFragment&& fragment);

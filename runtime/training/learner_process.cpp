@@ -11,6 +11,7 @@
 
 #include "env/scenario.h"
 #include "idl/config_io.h"
+#include "learner/append_file.h"
 #include "learner/training_session.h"
 #include "runtime/process/random_id.h"
 #include "runtime/process/said_once.h"
@@ -18,6 +19,7 @@
 #include "runtime/process/stop_rule.h"
 #include "runtime/training/batch_assembler.h"
 #include "runtime/training/fragment_codec.h"
+#include "runtime/training/step_ledger.h"
 #include "runtime/transport/network_wait.h"
 #include "runtime/transport/topics.h"
 
@@ -121,7 +123,9 @@ class LearnerLoop {
         control_writer_(transport_->make_control_writer()),
         other_progress_(transport_->make_progress_reader()),
         roster_(*statuses_, identity_, resolved.actor().num_envs()),
-        should_stop_(*control_, identity_.run_id, stop, [id = learner_id_] { return id; }) {}
+        should_stop_(*control_, identity_.run_id, stop, [id = learner_id_] { return id; }),
+        ledger_(StepLedger::resumed(session_.resumed_step_ledger())),
+        ledger_path_(session_options(settings).run_dir + "/step_ledger.csv") {}
 
   int run() {
     std::fprintf(stderr, "swarmrl learner: learner id %s\n", hex_id(learner_id_).c_str());
@@ -140,6 +144,7 @@ class LearnerLoop {
     }
     session_.finish();
     watchdog_.arm(10s, 0, "learner");  // training is recorded: never hang from here on
+    write_ledger();
     if (session_.done()) end_run();
     return 0;
   }
@@ -193,6 +198,7 @@ class LearnerLoop {
       while (Clock::now() < until && fragments_->take(message, 10ms)) {
         if (!admit(message)) continue;
         if (early_.size() >= kMaxEarlyFragments) {
+          ledger_.stale(static_cast<std::int64_t>(early_.front().size()));
           early_.erase(early_.begin());
           ++drops_.stale;
         }
@@ -205,7 +211,11 @@ class LearnerLoop {
   // sender and fault). True: a valid fragment of one of this run's actors.
   bool admit(const transport::TrajectoryFragment& message) {
     const FragmentFault fault = validator_.check(message);
+    const auto steps = static_cast<std::int64_t>(message.actions.size());
+    const auto published_before = static_cast<std::int64_t>(message.published_before);
     if (fault == FragmentFault::other_learner) {
+      // Valid but for its learner: this run's actor's steps, in the ledger.
+      ledger_.other_learner(message.incarnation, message.actor_id, published_before, steps);
       drops_.count(fault);
       say(logged_other_fragments_.say(message.learner_id),
           "swarmrl learner: actor %d samples for learner %s, not this one (%s): a second "
@@ -224,8 +234,40 @@ class LearnerLoop {
           message.actor_id, fault_name(fault), fault_name(fault));
       return false;
     }
+    if (!ledger_.heard(message.incarnation, message.actor_id, published_before, steps)) {
+      ++drops_.stale;  // its steps were accounted for already: a duplicate
+      return false;
+    }
     roster_.delivered(message.actor_id);
     return true;
+  }
+
+  // Offers a received fragment to the batch; one it refuses is stale.
+  void offer(learner::TrajectoryFragment&& f) {
+    const auto steps = static_cast<std::int64_t>(f.size());
+    if (assembler_.offer(std::move(f))) return;
+    ++drops_.stale;
+    ledger_.stale(steps);
+  }
+
+  // The ledger's senders, for bench/soak.sh's accounting: what a sender
+  // published beyond heard_until never reached a learner. Written when the
+  // learner ends (its counts are in progress.csv's last row and the checkpoint).
+  void write_ledger() const {
+    std::string text = "incarnation,actor_id,heard_until\n";
+    const pb::StepLedger saved = ledger_.to_proto();  // outlives the loop
+    for (const auto& s : saved.senders()) {
+      char line[96];
+      std::snprintf(line, sizeof line, "%016llx,%d,%lld\n",
+                    static_cast<unsigned long long>(s.incarnation()), s.actor_id(),
+                    static_cast<long long>(s.heard_until()));
+      text += line;
+    }
+    std::string error;
+    if (!learner::replace_whole(ledger_path_, text, error)) {
+      std::fprintf(stderr, "swarmrl learner: %s not written: %s\n", ledger_path_.c_str(),
+                   error.c_str());
+    }
   }
 
   // The run header every message of this learner carries.
@@ -253,10 +295,12 @@ class LearnerLoop {
   // batch was complete: a budget holds even when no actor delivers.
   bool collect_batch(double& wait_s) {
     roster_.poll([](int) {});
-    assembler_.begin(session_.policy_version(), roster_.expected());
-    for (auto& f : early_) {
-      if (!assembler_.offer(std::move(f))) ++drops_.stale;
+    const std::int64_t too_old = assembler_.begin(session_.policy_version(), roster_.expected());
+    if (too_old > 0) {
+      ++drops_.stale;
+      ledger_.stale(too_old);
     }
+    for (auto& f : early_) offer(std::move(f));
     early_.clear();
     const bool first_batch = !roster_.anyone_delivered();
     const auto batch_start = Clock::now();
@@ -277,7 +321,7 @@ class LearnerLoop {
       const bool got = fragments_->take(message, 100ms);
       wait_s += seconds_since(wait_start);
       if (!got || !admit(message)) continue;
-      if (!assembler_.offer(to_learner(std::move(message)))) ++drops_.stale;
+      offer(to_learner(std::move(message)));
     }
     return assembler_.complete();
   }
@@ -313,6 +357,7 @@ class LearnerLoop {
   void train(Clock::time_point iteration_start, double wait_s) {
     VersionDiff diff;
     const auto batch = assembler_.take_batch(diff);
+    for (const auto& f : batch) ledger_.trained(static_cast<std::int64_t>(f.size()));
     const double iteration_s = std::max(seconds_since(iteration_start), 1e-9);
     learner::TransportMetrics t;
     t.num_fragments = static_cast<int>(batch.size());
@@ -328,7 +373,9 @@ class LearnerLoop {
     // is written before this iteration's training is timed, so the previous
     // iteration's learn time stands in for it (the progress message is exact).
     t.transport_wait_share = wait_s / (iteration_s + last_learn_s_);
-    const auto row = session_.train_iteration(batch, t, {});
+    t.steps = ledger_.counts();
+    const pb::StepLedger saved = ledger_.to_proto();
+    const auto row = session_.train_iteration(batch, t, {}, &saved);
     last_learn_s_ = row.training.learn_time_s;
     publish_progress(transport::LearnerState::training, &row.training, diff,
                      wait_s / std::max(seconds_since(iteration_start), 1e-9));
@@ -408,6 +455,8 @@ class LearnerLoop {
   ActorRoster roster_;
   StopRule should_stop_;
   DropCounts drops_;
+  StepLedger ledger_;
+  const std::string ledger_path_;
   // Learner ids of this run heard besides this one (at most kMaxOtherLearners
   // are kept: progress.csv's other_learners says "at least").
   static constexpr std::size_t kMaxOtherLearners = transport::kMaxKeyedLearners;

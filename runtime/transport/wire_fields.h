@@ -45,6 +45,8 @@
   SWARMRL_WIRE_RUN_HEADER(X)                                     \
   X(std::int32_t, actor_id)                                      \
   X(std::uint64_t, fragment_seq)                                 \
+  X(std::uint64_t, incarnation) /* the actor process's id */     \
+  X(std::uint64_t, published_before) /* its agent-steps so far */ \
   X(std::int32_t, obs_size)                                      \
   X(std::int32_t, num_actions)                                   \
   X(std::uint64_t, env_steps)                                    \

@@ -9,7 +9,9 @@
 #include <csignal>
 #include <filesystem>
 #include <initializer_list>
+#include <map>
 #include <memory>
+#include <sstream>
 #include <thread>
 
 #include "env/scenario.h"
@@ -54,9 +56,10 @@ class DistributedTest : public ::testing::TestWithParam<std::string> {
   }
   std::unique_ptr<ChildProcess> actor(const std::string& run, int base, int id,
                                       const std::vector<std::string>& sets) {
+    std::filesystem::create_directories(step_counts(run));
     return testing::spawn_role(
         "actor", common(run, base, sets, testing::actor_vendor(GetParam())),
-        {"--actor-id", std::to_string(id)},
+        {"--actor-id", std::to_string(id), "--step-counts", step_counts(run)},
         log_path(run + "_actor" + std::to_string(id) + "_" + std::to_string(++spawned_)));
   }
   // `swarmrl train`'s vendors (the actors' own with --actor-transport) and domain.
@@ -87,6 +90,50 @@ class DistributedTest : public ::testing::TestWithParam<std::string> {
   }
   std::string progress(const std::string& run) const {
     return (runs_dir_ / run / "progress.csv").string();
+  }
+  std::string step_counts(const std::string& run) const {
+    return (runs_dir_ / (run + "_steps")).string();
+  }
+  // Every agent-step the run's actors published is accounted for by the
+  // learner's step ledger (trained, dropped or lost, by reason), across
+  // actor and learner restarts: the actors' own counts against the
+  // learner's last progress.csv row and step_ledger.csv.
+  void expect_steps_accounted(const std::string& run) const {
+    std::map<std::string, std::int64_t> published;  // incarnation -> steps
+    for (const auto& e : std::filesystem::directory_iterator(step_counts(run))) {
+      std::istringstream in(testing::slurp(e.path().string()));
+      std::string incarnation;
+      std::int64_t actor = 0, sampled = 0, sent = 0, abandoned = 0;
+      ASSERT_TRUE(in >> incarnation >> actor >> sampled >> sent >> abandoned) << e.path();
+      EXPECT_EQ(sampled, sent + abandoned) << e.path();
+      published[incarnation] = sent;
+    }
+    ASSERT_FALSE(published.empty());
+    std::istringstream ledger(testing::slurp((runs_dir_ / run / "step_ledger.csv").string()));
+    std::string line;
+    std::getline(ledger, line);
+    EXPECT_EQ(line, "incarnation,actor_id,heard_until");
+    std::int64_t heard = 0;
+    while (std::getline(ledger, line)) {
+      const std::string incarnation = line.substr(0, line.find(','));
+      const std::int64_t until = std::stoll(line.substr(line.rfind(',') + 1));
+      ASSERT_TRUE(published.count(incarnation)) << "ledger sender " << incarnation
+                                                << " is none of the run's actors";
+      EXPECT_LE(until, published[incarnation]) << incarnation;
+      heard += until;
+    }
+    const auto csv = read_progress(progress(run));
+    ASSERT_FALSE(csv.rows.empty());
+    const std::size_t last = csv.rows.size() - 1;
+    const auto at = [&](const char* column) {
+      return static_cast<std::int64_t>(csv.at(last, column));
+    };
+    EXPECT_EQ(at("steps_trained"), at("timesteps_total"));
+    EXPECT_EQ(at("steps_received"), at("steps_trained") + at("steps_dropped_stale") +
+                                        at("steps_dropped_other_learner") + at("steps_pending"));
+    EXPECT_EQ(heard, at("steps_received") + at("steps_lost_in_transit") +
+                         at("steps_lost_before_heard") + at("steps_lost_in_restart"));
+    EXPECT_EQ(at("steps_senders_forgotten"), 0);
   }
 
   testing::ScratchDir scratch_{"it", /*keep_on_failure=*/true};
@@ -199,6 +246,7 @@ TEST_P(DistributedTest, ActorKilledMidIterationDoesNotStopTraining) {
     EXPECT_EQ(csv.at(i, "training_iteration"), static_cast<double>(i + 1));
   }
   EXPECT_TRUE(std::filesystem::exists(runs_dir_ / "kill_actor" / "checkpoints" / "latest.ckpt"));
+  expect_steps_accounted("kill_actor");  // the killed actor's unsent tail included
 }
 
 TEST_P(DistributedTest, LearnerKilledThenResumedWithTheSameActors) {
@@ -212,6 +260,9 @@ TEST_P(DistributedTest, LearnerKilledThenResumedWithTheSameActors) {
   EXPECT_EQ(csv.at(csv.rows.size() - 1, "training_iteration"), 40);
   EXPECT_EQ(a0->wait(10s), 0) << a0->log();
   EXPECT_EQ(a1->wait(10s), 0) << a1->log();
+  // What the killed learner held since its checkpoint, or was sent while it
+  // was down, is counted as lost, not trained.
+  expect_steps_accounted("kill_learner");
 }
 
 // Fragments of another run, another config, the wrong observation size and a
@@ -312,6 +363,7 @@ TEST_P(FastDdsFloodTest, AFloodOfWrongSamplesIsDroppedWhileTheLearnerRestarts) {
   // Under the run's own header the flood's fragments meet the shape check.
   EXPECT_GT(csv.at(last, "dropped_bad_shape"), 0);
   EXPECT_GT(csv.at(last, "dropped_config_hash") + csv.at(last, "dropped_foreign_run"), 0);
+  expect_steps_accounted("flood");  // and no rogue fragment in the ledger
   for (const auto* p : {l.get(), resumed.get()}) {
     const std::string log = p->log();
     std::size_t lines = 0;

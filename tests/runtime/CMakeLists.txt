@@ -13,6 +13,7 @@ if(SWARMRL_WITH_CYCLONEDDS)
 endif()
 # Pure pieces of runtime/training, process and monitor (no DDS traffic).
 swarmrl_add_test(process_test SOURCES batch_assembler_test.cpp fragment_codec_test.cpp
+  step_ledger_test.cpp actor_step_file_test.cpp
   transport_config_test.cpp monitor_view_test.cpp mission_view_test.cpp
   LIBS swarmrl_training_core swarmrl_monitor LABELS unit)
 # runtime/process: pieces that start or signal processes.

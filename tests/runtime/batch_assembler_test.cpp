@@ -87,8 +87,12 @@ TEST(BatchAssemblerTest, AsyncKeepsLeftoversThatAreStillFreshEnough) {
   a.begin(4, {});
   EXPECT_TRUE(a.offer(fragment(0, 0, 4)));
   EXPECT_TRUE(a.offer(fragment(0, 1, 3)));
-  a.begin(5, {});  // the version-3 fragment is now 2 old: dropped
+  EXPECT_TRUE(a.offer(fragment(1, 0, 3, 7)));
+  // The version-3 fragments are now 2 old: dropped, and their steps reported
+  // so that the learner's step ledger counts them as stale.
+  EXPECT_EQ(a.begin(5, {}), 17);
   EXPECT_EQ(a.transitions(), 10);
+  EXPECT_EQ(a.begin(5, {}), 0);
 }
 
 }  // namespace
