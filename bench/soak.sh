@@ -35,7 +35,9 @@
 # Every fault is written to OUT/chaos.tsv as it happens.
 # Checks (bench/soak_check.py): every checkpoint loads with `swarmrl eval`;
 # progress.csv, result.jsonl and the TensorBoard events hold iterations 1..N
-# once each; the learner's and actors' resident memory, open files and
+# once each; every agent-step the actors sampled is trained or dropped by a
+# counted reason (their --step-counts files against the learner's step
+# ledger); the learner's and actors' resident memory, open files and
 # threads grow by at most 10% from the first to the last quarter; the end's
 # full coverage is within 0.03 of the undisturbed run's; nothing of the
 # rogue's was trained on (dropped_config_hash counts it); every process ended
@@ -96,6 +98,7 @@ now() { echo $(($(date +%s) - t0)); }
 note() { echo "[soak $(date +%H:%M:%S)] $*" | tee -a "$out/soak.log"; }
 chaos() { printf '%s\t%s\n' "$(now)" "$*" >>"$out/chaos.tsv"; note "chaos: $*"; }
 printf 'time_s\tfault\n' >"$out/chaos.tsv"
+mkdir -p "$out/steps"  # each actor process's own agent-step counts (off the small mount)
 printf 'time_s\trole\tpid\trss_kb\tthreads\tfds\n' >"$out/resources.tsv"
 : >"$out/soak.log"
 
@@ -163,7 +166,7 @@ for a in 0 1; do
   sec=()
   [ ${#actor_sec[@]} -gt 0 ] && sec=("${actor_sec[0]}" "${actor_sec[1]}$((a + 2))")
   supervise "actor$a" $((a + 2)) "$swarmrl" actor --config "$config" --run "$run" --actor-id "$a" \
-    --transport "$actor_transport" "${sec[@]}" &
+    --transport "$actor_transport" --step-counts "$out/steps" "${sec[@]}" &
 done
 # The rogue on h4: a learner and an actor of another config (another config
 # hash) on the same run name, so on the same partition and topics: its actor's

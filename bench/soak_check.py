@@ -4,7 +4,7 @@
 Prints one line per check (ok / FAIL and the figures), then the last line,
 `soak: PASS ...` or `soak: FAIL ...`; exit 0 only on PASS. The checks:
 rows (progress.csv, result.jsonl, TensorBoard events: iterations 1..N, each
-once), checkpoints (each loads: counted by soak.sh with `swarmrl eval`),
+once), agent-steps (sampled = trained + dropped by reason), checkpoints (each loads: counted by soak.sh with `swarmrl eval`),
 resources (learner and actors: resident memory, threads and open files, the
 last quarter's median at most 10% above the first quarter's), coverage
 (within 0.03 of the undisturbed run's), the rogue (its fragments dropped,
@@ -101,6 +101,65 @@ def growth(rows, role, column):
     return statistics.median(last) / statistics.median(first) - 1
 
 
+def step_accounting(out, progress):
+    """ok, text: every agent-step the actors sampled is trained on or dropped
+    for a reason (docs/design.md, "Agent-steps accounted"): each actor
+    process's own counts (OUT/steps/*.steps) against the learner's step
+    ledger (the last progress.csv row and run/step_ledger.csv)."""
+    actors = {}  # incarnation -> (sampled, published, abandoned)
+    for path in glob.glob(os.path.join(out, "steps", "*.steps")):
+        with open(path) as f:
+            fields = f.read().split()
+        if len(fields) != 5:
+            return False, f"agent-steps: {path} is not a whole count"
+        actors[fields[0]] = tuple(int(x) for x in fields[2:])
+    heard = {}
+    try:
+        with open(os.path.join(out, "run", "step_ledger.csv")) as f:
+            for r in csv.DictReader(f):
+                heard[r["incarnation"]] = int(r["heard_until"])
+    except (OSError, KeyError, ValueError) as e:
+        return False, f"agent-steps: run/step_ledger.csv: {e}"
+    if not progress or "steps_trained" not in progress[-1]:
+        return False, "agent-steps: no steps_* columns in progress.csv"
+    last = {k: int(float(v)) for k, v in progress[-1].items() if k.startswith("steps_") or k == "timesteps_total"}
+    problems = []
+    strangers = sorted(set(heard) - set(actors))
+    if strangers:
+        problems.append(f"{len(strangers)} ledger sender(s) none of the actors")
+    over = [i for i in heard if i in actors and heard[i] > actors[i][1]]
+    if over:
+        problems.append(f"{len(over)} sender(s) accounted beyond what they published")
+    sampled = sum(a[0] for a in actors.values())
+    published = sum(a[1] for a in actors.values())
+    abandoned = sum(a[2] for a in actors.values())
+    if sampled != published + abandoned:
+        problems.append(f"sampled {sampled} != published {published} + abandoned {abandoned}")
+    undelivered = sum(a[1] - heard.get(i, 0) for i, a in actors.items())
+    reasons = {
+        "trained": last["steps_trained"],
+        "stale": last["steps_dropped_stale"],
+        "other_learner": last["steps_dropped_other_learner"],
+        "pending_at_end": last["steps_pending"],
+        "lost_in_transit": last["steps_lost_in_transit"],
+        "lost_before_heard": last["steps_lost_before_heard"],
+        "lost_in_restart": last["steps_lost_in_restart"],
+        "in_flight_at_exit": undelivered,
+    }
+    if published != sum(reasons.values()):
+        problems.append(f"published {published} != the reasons' sum {sum(reasons.values())}")
+    if last["steps_trained"] != last["timesteps_total"]:
+        problems.append(f"steps_trained {last['steps_trained']} != timesteps_total {last['timesteps_total']}")
+    if last["steps_senders_forgotten"]:
+        problems.append(f"{last['steps_senders_forgotten']} senders forgotten")
+    text = (f"agent-steps: sampled {sampled} by {len(actors)} actor processes = trained {reasons['trained']} + "
+            + " + ".join(f"{k} {v}" for k, v in reasons.items() if k != "trained")
+            + f" + abandoned {abandoned}; duplicates dropped {last['steps_dropped_duplicate']}")
+    if problems:
+        text += " (" + "; ".join(problems) + ")"
+    return not problems, text
+
+
 def main():
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--out", required=True)
@@ -139,6 +198,8 @@ def main():
         checks.append((ok, text))
     except (OSError, ValueError) as e:
         checks.append((False, f"TensorBoard: {e}"))
+
+    checks.append(step_accounting(out, progress))
 
     # Checkpoints.
     loaded, total = (int(x) for x in a.checkpoints.split("/"))

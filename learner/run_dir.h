@@ -46,6 +46,8 @@ class RunDirectory {
   std::size_t append_metrics(const MetricsRow& row);
   // Why the last waiting row could not be written.
   const std::string& write_error() const { return write_error_; }
+  // Tries the waiting rows again; returns how many still wait.
+  std::size_t flush() { return flush_pending(); }
   // On resume from the checkpoint of iteration `iteration`: drops the rows
   // and events of later iterations, written by a learner that was killed
   // before it checkpointed them, so that none is doubled when they are

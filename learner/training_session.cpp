@@ -5,6 +5,7 @@
 #include <limits>
 #include <stdexcept>
 #include <string>
+#include <thread>
 
 #include "env/scenario.h"
 #include "idl/config_io.h"
@@ -245,6 +246,8 @@ MetricsRow TrainingSession::train_iteration(const std::vector<TrajectoryFragment
 void TrainingSession::save_run_state(std::size_t rows_waiting, const pb::Checkpoint& checkpoint,
                                      bool is_best) {
   if (rows_waiting > 0) {
+    unsaved_ = checkpoint;
+    unsaved_is_best_ = unsaved_is_best_ || is_best;
     if (!run_files_failing_) {
       std::fprintf(stderr,
                    "swarmrl: %s; the run's rows wait in memory (%zu now) and checkpoints pause "
@@ -259,12 +262,16 @@ void TrainingSession::save_run_state(std::size_t rows_waiting, const pb::Checkpo
     run_dir_->save_checkpoint(checkpoint, iteration_, is_best, t.checkpoint_every(),
                               t.keep_checkpoints());
   } catch (const std::exception& e) {
+    unsaved_ = checkpoint;
+    unsaved_is_best_ = unsaved_is_best_ || is_best;
     if (!run_files_failing_) {
       std::fprintf(stderr, "swarmrl: %s; checkpoints pause until it can be written\n", e.what());
       run_files_failing_ = true;
     }
     return;
   }
+  unsaved_.reset();
+  unsaved_is_best_ = false;
   if (run_files_failing_) {
     std::fprintf(stderr,
                  "swarmrl: the run directory is writable again: rows through iteration "
@@ -274,8 +281,47 @@ void TrainingSession::save_run_state(std::size_t rows_waiting, const pb::Checkpo
   }
 }
 
-void TrainingSession::finish() {
+bool TrainingSession::try_unsaved() {
+  if (run_dir_->flush() > 0) return false;
+  if (!unsaved_) return true;
+  const auto& t = config_.trainer();
+  try {
+    run_dir_->save_checkpoint(*unsaved_, unsaved_->iteration(), unsaved_is_best_,
+                              t.checkpoint_every(), t.keep_checkpoints());
+  } catch (const std::exception&) {
+    return false;
+  }
+  unsaved_.reset();
+  return true;
+}
+
+// A run that ends while its disk is full must not lose the rows it held
+// (docs/design.md, "Run files"): it waits a while for the disk, then says
+// what is lost and fails.
+bool TrainingSession::finish(std::chrono::milliseconds wait) {
   if (progress_) progress_->finish();
+  if (!run_files_failing_) return true;
+  std::fprintf(stderr,
+               "swarmrl: the run ends with rows or a checkpoint not yet written (%s); trying "
+               "for up to %lld s\n",
+               run_dir_->write_error().c_str(),
+               static_cast<long long>(std::chrono::duration_cast<std::chrono::seconds>(wait).count()));
+  const auto until = std::chrono::steady_clock::now() + wait;
+  while (!try_unsaved()) {
+    if (std::chrono::steady_clock::now() >= until) {
+      std::fprintf(stderr,
+                   "swarmrl: %s: rows after the last checkpoint were not written and are lost; "
+                   "`--resume` trains them again from checkpoints/latest.ckpt\n",
+                   run_dir_->write_error().empty() ? "the checkpoint could not be written"
+                                                   : run_dir_->write_error().c_str());
+      return false;
+    }
+    std::this_thread::sleep_for(std::chrono::seconds(1));
+  }
+  std::fprintf(stderr, "swarmrl: the run directory is writable again: every row and the last "
+                       "checkpoint written\n");
+  run_files_failing_ = false;
+  return true;
 }
 
 }  // namespace swarmrl::learner

@@ -65,8 +65,12 @@ class TrainingSession {
                              const std::vector<env::Rng::State>& worker_rngs,
                              const pb::StepLedger* step_ledger = nullptr);
 
-  // Ends the progress line; prints where the run is.
-  void finish();
+  // Ends the progress line, and the run's files: rows still waiting for a
+  // full disk, and the checkpoint they held back, are tried again every
+  // second for up to `wait`. False if they could not be written (said on
+  // stderr, with what a resume starts from): the caller exits nonzero.
+  bool finish(std::chrono::milliseconds wait = kFinishWait);
+  static constexpr std::chrono::milliseconds kFinishWait{120'000};
 
  private:
   pb::Checkpoint make_checkpoint(const std::vector<env::Rng::State>& worker_rngs,
@@ -88,6 +92,11 @@ class TrainingSession {
   std::vector<env::Rng::State> resumed_worker_rngs_;
   pb::StepLedger resumed_step_ledger_;
   bool run_files_failing_ = false;  // rows or a checkpoint not written: said once
+  // The newest checkpoint not written while the run files fail, and whether
+  // it was best: finish() writes it.
+  std::optional<pb::Checkpoint> unsaved_;
+  bool unsaved_is_best_ = false;
+  bool try_unsaved();
 };
 
 }  // namespace swarmrl::learner

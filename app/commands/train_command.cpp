@@ -136,7 +136,7 @@ int run_local(const TrainOptions& o) {
     for (const auto& w : workers) rngs.push_back(w->rng().state());
     session.train_iteration(fragments, std::nullopt, rngs);
   }
-  session.finish();
+  if (!session.finish()) return 1;  // rows a full disk kept from being written: said
   std::cerr << "done: " << session.iteration() << " iterations, " << session.timesteps_total()
             << " agent-steps in " << static_cast<long>(session.elapsed_s()) << " s; run directory "
             << session_options.run_dir << "\n";

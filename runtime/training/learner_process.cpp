@@ -142,11 +142,11 @@ class LearnerLoop {
       if (!collect_batch(wait_s)) break;  // stopped mid-iteration
       train(iteration_start, wait_s);
     }
-    session_.finish();
+    const bool recorded = session_.finish();  // waits a while for a full disk
     watchdog_.arm(10s, 0, "learner");  // training is recorded: never hang from here on
-    write_ledger();
+    const bool ledger_written = write_ledger();
     if (session_.done()) end_run();
-    return 0;
+    return recorded && ledger_written ? 0 : 1;
   }
 
  private:
@@ -253,7 +253,7 @@ class LearnerLoop {
   // The ledger's senders, for bench/soak.sh's accounting: what a sender
   // published beyond heard_until never reached a learner. Written when the
   // learner ends (its counts are in progress.csv's last row and the checkpoint).
-  void write_ledger() const {
+  bool write_ledger() const {
     std::string text = "incarnation,actor_id,heard_until\n";
     const pb::StepLedger saved = ledger_.to_proto();  // outlives the loop
     for (const auto& s : saved.senders()) {
@@ -264,10 +264,10 @@ class LearnerLoop {
       text += line;
     }
     std::string error;
-    if (!learner::replace_whole(ledger_path_, text, error)) {
-      std::fprintf(stderr, "swarmrl learner: %s not written: %s\n", ledger_path_.c_str(),
-                   error.c_str());
-    }
+    if (learner::replace_whole(ledger_path_, text, error)) return true;
+    std::fprintf(stderr, "swarmrl learner: %s not written: %s\n", ledger_path_.c_str(),
+                 error.c_str());
+    return false;
   }
 
   // The run header every message of this learner carries.

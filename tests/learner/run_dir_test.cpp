@@ -321,6 +321,62 @@ TrainingSession three_iteration_session(const fs::path& root, const std::string&
   return TrainingSession(config, toy_spec(), opts);
 }
 
+// Issue 30 (found by bench/soak.sh): a run whose last iterations met a full
+// disk ended with their rows and checkpoint still in memory, and lost them.
+// Now the end waits for the disk a while: every row lands once, and the last
+// checkpoint is the last iteration's; if the disk stays full, the end says
+// so and fails.
+TEST_F(RunDirTest, ARunThatEndsOnAFullDiskWaitsForItAndLosesNoRow) {
+  const fs::path small = root_ / "end";
+  const SmallDisk disk(small);
+  ASSERT_TRUE(disk.mounted()) << "mounting a tmpfs needs root: " << disk.error();
+  pb::Config config;
+  config::resolve_defaults(config);
+  config.mutable_model()->clear_hidden_sizes();
+  config.mutable_model()->add_hidden_sizes(4);
+  config.mutable_trainer()->set_iterations(0);
+  config.mutable_ppo()->set_minibatch_size(2);
+  config.mutable_ppo()->set_num_epochs(1);
+  SessionOptions opts;
+  opts.run_dir = (small / "r").string();
+  opts.progress = false;
+  const auto iterate = [&](TrainingSession& s) {
+    s.train_iteration({testing::learner_fragment({.obs_size = 3, .num_actions = 4}, 2)},
+                      std::nullopt, {});
+  };
+  {
+    TrainingSession s(config, toy_spec(), opts);
+    iterate(s);
+    disk.fill();
+    for (int i = 2; i <= 8; ++i) iterate(s);
+    EXPECT_FALSE(s.finish(std::chrono::milliseconds(1500))) << "the disk is still full";
+  }
+  disk.free();
+  {
+    opts.resume = true;
+    TrainingSession s(config, toy_spec(), opts);
+    const int resumed_at = s.iteration();
+    iterate(s);
+    disk.fill();
+    for (int i = 0; i < 8; ++i) iterate(s);  // rows wait: 64 KiB holds them once freed
+    std::thread freer([&disk] {
+      std::this_thread::sleep_for(std::chrono::milliseconds(1500));
+      disk.free();
+    });
+    const bool written = s.finish(std::chrono::seconds(20));
+    freer.join();
+    EXPECT_TRUE(written);
+    const int last = resumed_at + 9;
+    EXPECT_EQ(read_checkpoint(opts.run_dir + "/checkpoints/latest.ckpt").iteration(), last);
+    std::vector<int> all;
+    for (int i = 1; i <= last; ++i) all.push_back(i);
+    const RunRows rows = run_rows(small / "r");
+    EXPECT_EQ(rows.csv, all);
+    EXPECT_EQ(rows.jsonl, all);
+    EXPECT_EQ(rows.events, all);
+  }
+}
+
 // full_coverage_rate and crash_rate over the last 100 episodes, by hand: a
 // mission with one or two crashed UAVs counts once, as in eval's crash_rate.
 TEST_F(RunDirTest, SessionCountsCrashedMissionsOverTheLast100Episodes) {
