@@ -99,7 +99,7 @@ note() { echo "[soak $(date +%H:%M:%S)] $*" | tee -a "$out/soak.log"; }
 chaos() { printf '%s\t%s\n' "$(now)" "$*" >>"$out/chaos.tsv"; note "chaos: $*"; }
 printf 'time_s\tfault\n' >"$out/chaos.tsv"
 mkdir -p "$out/steps"  # each actor process's own agent-step counts (off the small mount)
-printf 'time_s\trole\tpid\trss_kb\tthreads\tfds\n' >"$out/resources.tsv"
+printf 'time_s\trole\tpid\trss_kb\tthreads\tfds\tanon_kb\tfile_kb\tshmem_kb\n' >"$out/resources.tsv"
 : >"$out/soak.log"
 
 # --- hosts, file system, keys
@@ -204,10 +204,14 @@ sample_resources() {
     [ -f "$out/$role.pid" ] || continue
     pid=$(cat "$out/$role.pid" 2>/dev/null) || continue
     [ -r "/proc/$pid/status" ] || continue
-    printf '%s\t%s\t%s\t%s\t%s\t%s\n' "$(now)" "$role" "$pid" \
+    # VmRSS, and its parts: the heap (RssAnon), mapped files, shared memory
+    # (Fast DDS's shared-memory transport segments count here).
+    printf '%s\t%s\t%s\t%s\t%s\t%s\t%s\n' "$(now)" "$role" "$pid" \
       "$(awk '/^VmRSS:/ {print $2}' "/proc/$pid/status")" \
       "$(awk '/^Threads:/ {print $2}' "/proc/$pid/status")" \
-      "$(find "/proc/$pid/fd" -mindepth 1 -maxdepth 1 2>/dev/null | wc -l)" >>"$out/resources.tsv"
+      "$(find "/proc/$pid/fd" -mindepth 1 -maxdepth 1 2>/dev/null | wc -l)" \
+      "$(awk '/^RssAnon:/ {a=$2} /^RssFile:/ {f=$2} /^RssShmem:/ {s=$2} END {print a "\t" f "\t" s}' \
+        "/proc/$pid/status")" >>"$out/resources.tsv"
   done
 }
 
