@@ -9,8 +9,10 @@
 
 #include "app/commands.h"
 #include "app/version.h"
+#include "runtime/process/memory_policy.h"
 
 int main(int argc, char** argv) {
+  swarmrl::process::return_large_blocks_when_freed();
   using namespace swarmrl::cli;
   CLI::App app{"swarmrl: multi-agent PPO for a condition-aware UAV swarm, over DDS"};
   app.require_subcommand(1);

@@ -77,6 +77,14 @@ dds::DataReaderQos reader_qos(TopicKind kind, const transport::TransportOptions&
   common(qos, topic, options);
   if (topic.keep_last == 0)
     qos.resource_limits().allocated_samples = std::min(topic.max_samples, 8);
+  if (kind == TopicKind::trajectories) {
+    // Fragments are large (about 1 MB for the quickstart) and come in bursts
+    // (a resumed learner meets its actors' queued fragments): a payload per
+    // sample, freed when taken, so the learner's memory follows what it
+    // holds rather than the largest burst it ever met (docs/results.md,
+    // "Faults survived").
+    qos.endpoint().history_memory_policy = eprosima::fastrtps::rtps::DYNAMIC_RESERVE_MEMORY_MODE;
+  }
   if (topic.max_instances > 0) {
     // One sample per key (actor, UAV, learner), bounded, little preallocated.
     qos.resource_limits().max_instances = topic.max_instances;

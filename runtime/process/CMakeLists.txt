@@ -2,6 +2,7 @@
 # `swarmrl train`, the stop rule and signals, the shutdown watchdog, process
 # ids, and transport options from flags, environment and config.
 add_library(swarmrl_process STATIC
+  memory_policy.cpp
   random_id.cpp
   shutdown_watchdog.cpp
   stop_rule.cpp

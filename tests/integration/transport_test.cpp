@@ -5,12 +5,14 @@
 
 #include <chrono>
 #include <cmath>
+#include <fstream>
 #include <functional>
 #include <map>
 #include <memory>
 #include <ostream>
 #include <thread>
 
+#include "runtime/process/memory_policy.h"
 #include "runtime/transport/transport.h"
 #include "tests/integration/dds_test_util.h"
 #include "tests/integration/wire_samples.h"
@@ -178,6 +180,56 @@ TEST_P(TransportTest, TrajectoryWriterBlocksWhenTheLearnerStopsTaking) {
   transport::TrajectoryFragment g;
   ASSERT_TRUE(reader->take(g, 2s));
   EXPECT_EQ(g.fragment_seq, 0u);
+}
+
+long rss_anon_kb() {
+  std::ifstream status("/proc/self/status");
+  std::string key;
+  long kb = -1;
+  while (status >> key) {
+    if (key == "RssAnon:") {
+      status >> kb;
+      break;
+    }
+  }
+  return kb;
+}
+
+// Issue 30 (found by bench/soak.sh): a learner that once held a burst of
+// fragments kept that memory resident for good, so a resumed learner ran
+// 12 MB above a fresh one. A reader that held 30 fragments of 1 MB returns
+// them when they are taken.
+TEST_P(TransportTest, AReaderThatHeldABurstOfFragmentsReturnsTheirMemory) {
+  process::return_large_blocks_when_freed();  // as main() does
+  auto options = test_options(GetParam(), 114, "burst");
+  options.trajectory_history_depth = 2;  // the reader holds 32
+  auto learner = make_transport(options);
+  auto reader = learner->make_trajectory_reader();
+  auto actor = make_transport(options);
+  auto writer = actor->make_trajectory_writer();
+  ASSERT_TRUE(writer->wait_for_matched(1, 5s));
+  transport::TrajectoryFragment f;
+  f.run_id = options.partition;
+  f.obs.assign(250'000, 0.5f);
+  transport::TrajectoryFragment g;
+  ASSERT_TRUE(writer->write(f));  // one first: what a learner holds at steady state
+  ASSERT_TRUE(reader->take(g, 5s));
+  const long before = rss_anon_kb();
+  constexpr int kBurst = 30;
+  for (int i = 0; i < kBurst; ++i) {
+    f.fragment_seq = static_cast<std::uint64_t>(i);
+    ASSERT_TRUE(writer->write(f)) << "fragment " << i;
+  }
+  std::this_thread::sleep_for(500ms);  // all delivered into the reader
+  const long held = rss_anon_kb();
+  int taken = 0;
+  while (taken < kBurst && reader->take(g, 2s)) ++taken;
+  ASSERT_EQ(taken, kBurst);
+  g = {};
+  const long after = rss_anon_kb();
+  EXPECT_GT(held - before, 20'000) << "the burst was not held (kB)";
+  EXPECT_LT(after - before, 8'000) << "kB still resident after the burst was taken (before "
+                                   << before << ", holding " << held << ", after " << after << ")";
 }
 
 // The keyed liveliness reader reports `id` lost once (within 10 s), then
