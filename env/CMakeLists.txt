@@ -10,6 +10,7 @@ add_library(swarmrl_env STATIC
   wind_load.cpp
   lane_planner.cpp
   layout.cpp
+  log_replay.cpp
   random_policy.cpp
   region_partition.cpp
   replan_planner.cpp

@@ -1,8 +1,6 @@
 #include "env/episode_log.h"
 
 namespace swarmrl::env {
-namespace {
-
 void write_scenario(JsonWriter& j, const Scenario& s) {
   j.key("scenario").begin_object();
   j.field("width", s.width).field("height", s.height).field("num_uavs", s.num_uavs);
@@ -30,6 +28,8 @@ void write_scenario(JsonWriter& j, const Scenario& s) {
       .field("neighbours", s.neighbours);
   j.end_object();
 }
+
+namespace {
 
 void write_xy(JsonWriter& j, std::pair<int, int> p) {
   j.begin_array().value(p.first).value(p.second).end_array();

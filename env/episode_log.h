@@ -11,6 +11,10 @@
 
 namespace swarmrl::env {
 
+// The "scenario" key and object of an episode line (also what a replay
+// compares a given scenario with).
+void write_scenario(JsonWriter& j, const Scenario& s);
+
 class EpisodeLogWriter final : public EpisodeSink {
  public:
   // log_obs: include the "obs" arrays (`--log-obs`).

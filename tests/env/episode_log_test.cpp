@@ -11,6 +11,7 @@
 #include <string>
 
 #include "env/baseline_policy.h"
+#include "env/log_replay.h"
 #include "env/random_policy.h"
 
 namespace swarmrl::env {
@@ -96,77 +97,19 @@ TEST(EpisodeLog, FloatsPrintShortestAndRoundTrip) {
   EXPECT_EQ(j.str(), "[0.1,0.33333334,0.55,-0,2]");
 }
 
-// Replays every step of the log on a fresh env built from the logged setup and
-// checks positions, activity, crashes, rewards, ends and observations.
+// Replays every step of the log on a fresh env built from the logged setup
+// (env::replay_log: positions, activity, crashes, rewards, ends and
+// observations); a rollout fails no UAV from outside.
 void replay(const Scenario& s, const std::string& text) {
-  CoverageEnv env(s);
-  std::vector<float> obs(s.num_uavs * s.obs_size()), rewards(s.num_uavs);
-  double logged_return = 0;
-  int episodes = 0;
-  for (const Json& j : lines(text)) {
-    const std::string type = j["type"];
-    if (type == "episode") {
-      EpisodeSetup setup;
-      for (const auto& o : j["obstacles"]) setup.obstacles.push_back({o[0], o[1]});
-      for (const auto& o : j["starts"]) setup.starts.push_back({o[0], o[1]});
-      setup.conditions = j["conditions"].get<std::vector<double>>();
-      setup.wind = {j["wind"][0], j["wind"][1]};
-      setup.thresholds = j["thresholds"].get<std::vector<double>>();
-      if (!j["sudden_failure"].empty())
-        setup.sudden_failure = SuddenFailure{j["sudden_failure"][0], j["sudden_failure"][1]};
-      if (!j["wind_shift"].empty()) {
-        setup.wind_shift = WindShift{j["wind_shift"][0], {j["wind_shift"][1], j["wind_shift"][2]}};
-      }
-      env.reset(setup, obs.data());
-      logged_return = 0;
-      // The logged setup is the seed's: resetting from the seed agrees.
-      CoverageEnv by_seed(s);
-      std::vector<float> obs_seed(obs.size());
-      by_seed.reset(j["seed"].get<std::uint64_t>(), obs_seed.data());
-      ASSERT_EQ(obs, obs_seed);
-      const auto& logged = j["obs"];
-      for (int i = 0; i < s.num_uavs; ++i) {
-        for (int k = 0; k < s.obs_size(); ++k)
-          ASSERT_EQ(logged[i][k].get<float>(), obs[i * s.obs_size() + k]);
-      }
-      ++episodes;
-    } else if (type == "step") {
-      std::vector<std::int32_t> actions(s.num_uavs);
-      for (int i = 0; i < s.num_uavs; ++i) {
-        const int a = j["actions"][i];
-        ASSERT_EQ(a < 0, !env.active(i)) << "an inactive UAV logs action -1";
-        actions[i] = a < 0 ? 0 : a;
-      }
-      const StepResult r = env.step(actions.data(), obs.data(), rewards.data());
-      ASSERT_EQ(j["t"].get<int>(), env.steps());
-      for (int i = 0; i < s.num_uavs; ++i) {
-        ASSERT_EQ(j["positions"][i][0].get<int>(), env.position(i).first);
-        ASSERT_EQ(j["positions"][i][1].get<int>(), env.position(i).second);
-        ASSERT_EQ(j["active"][i].get<bool>(), env.active(i));
-        ASSERT_EQ(j["crashed"][i].get<bool>(), env.crashed_last_step(i));
-        ASSERT_EQ(j["rewards"][i].get<double>(), env.last_reward(i));
-        ASSERT_EQ(j["conditions"][i].get<double>(), env.condition(i));
-        ASSERT_EQ(j["failed"][i].get<bool>(), env.failed_last_step(i));
-        logged_return += j["rewards"][i].get<double>();
-        for (int k = 0; k < s.obs_size(); ++k) {
-          ASSERT_EQ(j["obs"][i][k].get<float>(), obs[i * s.obs_size() + k])
-              << "uav " << i << " entry " << k;
-        }
-      }
-      ASSERT_EQ(j["terminated"].get<bool>(), r.terminated);
-      ASSERT_EQ(j["truncated"].get<bool>(), r.truncated);
-      ASSERT_EQ(j["reason"].get<std::string>(), end_reason_name(r.reason));
-    } else {
-      ASSERT_TRUE(env.done());
-      ASSERT_EQ(j["reason"].get<std::string>(), end_reason_name(env.end_reason()));
-      ASSERT_EQ(j["steps"].get<int>(), env.steps());
-      ASSERT_DOUBLE_EQ(j["return"].get<double>(), logged_return);
-      ASSERT_EQ(j["coverage"].get<double>(), env.coverage());
-      ASSERT_EQ(j["visit_histogram"].get<std::vector<int>>(), env.visit_histogram());
-      for (int i = 0; i < s.num_uavs; ++i) ASSERT_EQ(j["failed"][i].get<bool>(), env.failed(i));
-    }
-  }
-  EXPECT_GT(episodes, 0);
+  std::istringstream in(text);
+  const LogReplay r = replay_log(in, &s);
+  ASSERT_TRUE(r.exact()) << r.error
+                         << (r.mismatch ? r.mismatch->field + " logged " + r.mismatch->logged +
+                                              ", replayed " + r.mismatch->replayed
+                                        : "");
+  EXPECT_FALSE(r.cut) << r.cut_detail;
+  EXPECT_GT(r.episodes.size(), 0u);
+  for (const auto& e : r.episodes) EXPECT_TRUE(e.lost.empty()) << "episode " << e.episode;
 }
 
 TEST(EpisodeLog, RandomPolicyLogReplaysExactly) {
