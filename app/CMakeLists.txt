@@ -29,6 +29,7 @@ add_library(swarmrl_app STATIC
   commands/mission_command.cpp
   commands/monitor_command.cpp
   commands/render_command.cpp
+  commands/replay_command.cpp
   commands/report_command.cpp
   commands/report_figures.cpp
   commands/rollout_command.cpp

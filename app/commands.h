@@ -13,6 +13,7 @@ Command add_train_command(CLI::App& parent);
 Command add_rollout_command(CLI::App& parent);
 Command add_eval_command(CLI::App& parent);
 Command add_render_command(CLI::App& parent);
+Command add_replay_command(CLI::App& parent);
 Command add_mission_command(CLI::App& parent);
 Command add_uav_command(CLI::App& parent);
 // `swarmrl bench`: a group; each area adds its subcommand to it (bench_command.cpp).

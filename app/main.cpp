@@ -18,10 +18,11 @@ int main(int argc, char** argv) {
 
   // In the order --help lists them.
   std::vector<Command> commands;
-  for (auto* add : {add_version_command, add_learner_command, add_actor_command,
-                    add_monitor_command, add_train_command, add_rollout_command, add_eval_command,
-                    add_render_command, add_mission_command, add_uav_command, add_report_command,
-                    add_bench_command, add_security_command, add_flood_command}) {
+  for (auto* add :
+       {add_version_command, add_learner_command, add_actor_command, add_monitor_command,
+        add_train_command, add_rollout_command, add_eval_command, add_render_command,
+        add_replay_command, add_mission_command, add_uav_command, add_report_command,
+        add_bench_command, add_security_command, add_flood_command}) {
     commands.push_back(add(app));
   }
 

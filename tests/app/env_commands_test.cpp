@@ -214,3 +214,45 @@ TEST_F(EnvCommands, BadDynamicsFieldIsNamed) {
 }
 
 }  // namespace
+
+namespace {
+
+// `swarmrl replay` (docs/commands.md): exit 0 when every episode replays, 1
+// for a mismatch, 3 for a log that is unreadable, garbled or cut (0 for a
+// cut one with --allow-cut-end).
+TEST_F(EnvCommands, ReplayChecksALogAndSaysWhatIsWrong) {
+  ASSERT_EQ(
+      run("rollout --policy baseline --episodes 2 --seed 4 --log " + path("a.jsonl")).exit_code, 0);
+  Result r = run("replay --log " + path("a.jsonl"));
+  EXPECT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_NE(r.output.find("episode 1: replays exactly"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("replay: 2 episode(s) replay exactly"), std::string::npos) << r.output;
+
+  std::string text = slurp(path("a.jsonl"));
+  const std::size_t second = text.find("{\"type\":\"episode\",\"episode\":1");
+  std::ofstream(path("cut.jsonl")) << text.substr(0, second + 30);
+  r = run("replay --log " + path("cut.jsonl"));
+  EXPECT_EQ(r.exit_code, 3) << r.output;
+  EXPECT_NE(r.output.find("cut after episode 0"), std::string::npos) << r.output;
+  r = run("replay --allow-cut-end --log " + path("cut.jsonl"));
+  EXPECT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_NE(r.output.find("replay: 1 episode(s) replay exactly"), std::string::npos) << r.output;
+
+  // The second step's "t" is 2: logged as 3 it is a mismatch named by field.
+  const std::size_t t2 = text.find("\"t\":2,");
+  std::ofstream(path("bad.jsonl")) << text.replace(t2, 6, "\"t\":3,");
+  r = run("replay --log " + path("bad.jsonl"));
+  EXPECT_EQ(r.exit_code, 1) << r.output;
+  EXPECT_NE(r.output.find("MISMATCH at step 2 (line 3): t logged 3, replayed 2"), std::string::npos)
+      << r.output;
+
+  r = run("replay --log " + path("missing.jsonl"));
+  EXPECT_EQ(r.exit_code, 3);
+  EXPECT_NE(r.output.find("cannot read episode log"), std::string::npos) << r.output;
+  std::ofstream(path("junk.jsonl")) << "{\"type\":\"episode\"}\n";
+  r = run("replay --log " + path("junk.jsonl"));
+  EXPECT_EQ(r.exit_code, 3);
+  EXPECT_NE(r.output.find("line 1: key \"episode\""), std::string::npos) << r.output;
+}
+
+}  // namespace
