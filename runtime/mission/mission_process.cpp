@@ -37,8 +37,8 @@ class Mission {
         refused_pid_(scenario_.num_uavs, 0),
         lost_after_(config.mission().lost_after_missed()),
         join_timeout_(std::chrono::duration<double>(config.mission().join_timeout_s())),
-        transport_(transport::make_transport(
-            transport::wait_for_network(settings.transport, stop, "swarmrl mission"))),
+        transport_(
+            transport::make_transport_on_network(settings.transport, stop, "swarmrl mission")),
         state_writer_(transport_->make_mission_state_writer()) {
     // One reader per UAV, in that UAV's own partition: with DDS-Security only
     // uav-I may write there, so what reader I takes comes from UAV I.

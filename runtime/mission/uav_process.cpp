@@ -71,8 +71,8 @@ class Uav {
         obs_(static_cast<std::size_t>(scenario_.num_uavs) * scenario_.obs_size(), 0.0f),
         config_hash_(config::config_hash(config)),
         silence_limit_(silence_limit(config, settings.transport)),
-        transport_(transport::make_transport(transport::wait_for_network(
-            settings.transport, stop, ("swarmrl uav " + std::to_string(settings.uav_id)).c_str()))),
+        transport_(transport::make_transport_on_network(
+            settings.transport, stop, ("swarmrl uav " + std::to_string(settings.uav_id)).c_str())),
         states_(transport_->make_mission_state_reader()),
         // Its own partition: the only one DDS-Security lets uav-I write to.
         commands_(transport_->make_uav_command_writer(

@@ -68,8 +68,8 @@ int run_actor(const pb::Config& resolved, const ActorSettings& settings,
       rollout.fragment_length, ppo.steps_per_env_step(scenario.num_uavs));
 
   ShutdownWatchdog watchdog;  // outlives the transport objects below
-  auto transport = transport::make_transport(transport::wait_for_network(
-      settings.transport, stop, ("swarmrl actor " + std::to_string(settings.actor_id)).c_str()));
+  auto transport = transport::make_transport_on_network(
+      settings.transport, stop, ("swarmrl actor " + std::to_string(settings.actor_id)).c_str());
   auto control = transport->make_control_reader();
   auto status_writer = transport->make_actor_status_writer();
   auto fragments = transport->make_trajectory_writer();

@@ -111,8 +111,8 @@ class LearnerLoop {
         num_actors_(std::max(1, resolved.actor().num_actors())),
         assembler_(
             assembly_rules(resolved, session_.trainer().params(), num_actors_, scenario_.num_uavs)),
-        transport_(transport::make_transport(
-            transport::wait_for_network(settings.transport, stop, "swarmrl learner"))),
+        transport_(
+            transport::make_transport_on_network(settings.transport, stop, "swarmrl learner")),
         weights_writer_(transport_->make_weights_writer()),
         progress_writer_(transport_->make_progress_writer()),
         fragments_(transport_->make_trajectory_reader()),
