@@ -213,6 +213,12 @@ TEST_P(MissionKillTest, KilledUavIsFailedAtItsStepAndTheSurvivorFliesOn) {
   EXPECT_GE(flown_after, 1) << "UAV 0 flies on after UAV 1 is lost";
   ASSERT_EQ(lines.back()["type"], "end");
   EXPECT_EQ(lines.back()["failed"][1], true);
+  // The log replays exactly, UAV 1 failed from outside at its step
+  // (docs/environment.md "Replaying a log").
+  const auto replay = testing::run_swarmrl("replay --log " + log);
+  EXPECT_EQ(replay.exit_code, 0) << replay.output;
+  EXPECT_NE(replay.output.find("episode 0: replays exactly, "), std::string::npos) << replay.output;
+  EXPECT_NE(replay.output.find(", lost UAV(s) 1\n"), std::string::npos) << replay.output;
 }
 
 // A UAV process started again with the id of a UAV the mission has lost is
@@ -252,6 +258,15 @@ TEST_P(MissionKillTest, AUavRestartedAfterBeingLostIsRefusedForTheMission) {
   const auto mission_code = mission.wait(20s);
   ASSERT_TRUE(mission_code.has_value()) << mission.log();
   EXPECT_EQ(*mission_code, 130) << mission.log();
+  // Stopped (most likely mid-episode: its log is then cut): what is there
+  // replays, UAV 1 lost in episode 0 and failed before step 1 of every later one.
+  const std::string log = dir.file("mission.jsonl");
+  const auto replay = testing::run_swarmrl("replay --allow-cut-end --log " + log);
+  EXPECT_EQ(replay.exit_code, 0) << replay.output;
+  EXPECT_NE(replay.output.find("episode 1: replays exactly, "), std::string::npos) << replay.output;
+  EXPECT_NE(replay.output.find(", lost UAV(s) 1\n"), std::string::npos) << replay.output;
+  const bool cut = replay.output.find("; cut after episode ") != std::string::npos;
+  EXPECT_EQ(testing::run_swarmrl("replay --log " + log).exit_code, cut ? 3 : 0) << replay.output;
 }
 
 // The mission process SIGKILLed mid-mission (it cannot say `finished`): each
