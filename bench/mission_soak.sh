@@ -275,23 +275,30 @@ if [ "$hangs" = 0 ] && [ "$end_hang" = 0 ] && [ -z "$others" ]; then
 else
   check FAIL "hang: watchdog $hangs, the last mission $([ $end_hang = 1 ] && echo did not end after SIGTERM || echo ended), unexpected exits:${others:- none}"
 fi
-# A UAV alive (started 10 s or more earlier) when its mission was killed must
-# stop by itself within 20 s (docs/missions.md: after the silence limit).
+# A UAV alive when its flying mission was killed has heard it (a mission
+# flies once every UAV joined; one restarted since hears it at once): it
+# must stop by itself within 20 s (docs/missions.md: after its silence
+# limit). Flying: the mission's log is not empty; a UAV started in the last
+# 2 s may not have heard it yet and is left out.
 gone=$(python3 - "$out" <<'EOF'
-import sys
+import os, re, sys
 out = sys.argv[1]
 events = [l.rstrip("\n").split("\t") for l in open(f"{out}/events.tsv")][1:]
-kills = [int(l.split("\t")[0]) for l in open(f"{out}/chaos.tsv") if "\tmission_kill " in l or "\tHANG " in l]
+kills = []
+for line in open(f"{out}/chaos.tsv"):
+    m = re.match(r"(\d+)\t(?:mission_kill |HANG )mission(\d+)", line)
+    if m and os.path.getsize(f"{out}/missions/m{m.group(2)}.jsonl") > 0:
+        kills.append(int(m.group(1)))
 late, alive_total = [], 0
 for t in kills:
     last = {}
     for ts, proc, ev in events:
         if int(ts) <= t and proc.startswith("uav"):
             last[proc] = (int(ts), ev)
-    alive = [p for p, (ts, ev) in last.items() if ev == "started" and ts <= t - 10]
+    alive = [p for p, (ts, ev) in last.items() if ev == "started" and ts <= t - 2]
     alive_total += len(alive)
     for p in alive:
-        ended = [int(ts) for ts, proc, ev in events if proc == p and ev.startswith("exited") and t < int(ts)]
+        ended = [int(ts) for ts, proc, ev in events if proc == p and ev.startswith("exited") and t <= int(ts)]
         if not ended or ended[0] > t + 20:
             late.append(f"{p}@{t}s")
 print(len(kills), alive_total, " ".join(late) or "-")
@@ -301,10 +308,15 @@ read -r kills_seen alive_at_kills late_uavs <<<"$gone"
 uav_exits=$(grep -c $'\tuav[0-9]*\texited' "$out/events.tsv")
 uav_kills=$(grep -c $'\tuav_kill ' "$out/chaos.tsv")
 exit_codes=$(awk -F'\t' '$2 ~ /^uav/ && $3 ~ /^exited/ {split($3, a, " "); n[a[2]]++} END {for (c in n) printf " %s:%d", c, n[c]}' "$out/events.tsv")
-if [ "$late_uavs" = - ] && [ -z "$end_killed" ]; then
-  check ok "UAVs stop by themselves: $alive_at_kills UAV processes alive at $kills_seen mission kills all stopped within 20 s; $uav_exits UAV exits (status:count$exit_codes), $uav_kills killed by the schedule, 0 killed at the end"
+# Exit statuses as docs/missions.md says: 0 (its mission finished), 1 (its
+# mission gone, or it was lost or refused), 137 only for the schedule's kills.
+n137=$(grep -c $'\tuav[0-9]*\texited 137$' "$out/events.tsv")
+strange=$(awk -F'\t' '$2 ~ /^uav/ && $3 ~ /^exited/ && $3 != "exited 0" && $3 != "exited 1" && $3 != "exited 137" {printf " %s@%ss:%s", $2, $1, $3}' "$out/events.tsv")
+[ "$n137" = "$uav_kills" ] || strange+=" $n137 SIGKILL deaths for $uav_kills kills"
+if [ "$late_uavs" = - ] && [ -z "$end_killed" ] && [ -z "$strange" ]; then
+  check ok "UAVs stop by themselves: $alive_at_kills UAV processes alive at $kills_seen kills of a flying mission all stopped within 20 s; $uav_exits UAV exits (status:count$exit_codes), $uav_kills killed by the schedule, 0 killed at the end"
 else
-  check FAIL "UAVs did not stop by themselves: late after a mission kill: $late_uavs; killed at the end:${end_killed:- none}"
+  check FAIL "UAVs did not stop by themselves: late after a mission kill: $late_uavs; killed at the end:${end_killed:- none}; other exits:${strange:- none}"
 fi
 logs=0 replayed=0 cut=0 eps=0 complete=0 survivors=0 bad=""
 for f in "$out"/missions/m*.jsonl; do
