@@ -278,11 +278,23 @@ fi
 # A UAV alive when its flying mission was killed has heard it (a mission
 # flies once every UAV joined; one restarted since hears it at once): it
 # must stop by itself within 20 s (docs/missions.md: after its silence
-# limit). Flying: the mission's log is not empty; a UAV started in the last
-# 2 s may not have heard it yet and is left out.
-gone=$(python3 - "$out" <<'EOF'
+# limit). Flying: the mission's log is not empty. Left out, as they may not
+# have heard it: a UAV started in the last 3 s, or whose host's or h1's link
+# was down at some time since it started (it waits for its first state).
+gone=$(python3 - "$out" "$uav_hosts" <<'EOF'
 import os, re, sys
-out = sys.argv[1]
+out, uav_hosts = sys.argv[1], int(sys.argv[2])
+down, cuts = {}, []  # host -> since; (host, from, to)
+for line in open(f"{out}/chaos.tsv"):
+    m = re.match(r"(\d+)\tlink_(down|up) h(\d+)", line)
+    if m and m.group(2) == "down":
+        down[int(m.group(3))] = int(m.group(1))
+    elif m:
+        cuts.append((int(m.group(3)), down.pop(int(m.group(3)), 0), int(m.group(1))))
+cuts += [(h, since, 10**9) for h, since in down.items()]
+def cut_since(proc, start, t):
+    host = 2 + int(proc[3:]) % uav_hosts
+    return any(h in (1, host) and a <= t and b >= start for h, a, b in cuts)
 events = [l.rstrip("\n").split("\t") for l in open(f"{out}/events.tsv")][1:]
 kills = []
 for line in open(f"{out}/chaos.tsv"):
@@ -295,7 +307,8 @@ for t in kills:
     for ts, proc, ev in events:
         if int(ts) <= t and proc.startswith("uav"):
             last[proc] = (int(ts), ev)
-    alive = [p for p, (ts, ev) in last.items() if ev == "started" and ts <= t - 2]
+    alive = [p for p, (ts, ev) in last.items()
+             if ev == "started" and ts <= t - 3 and not cut_since(p, ts, t)]
     alive_total += len(alive)
     for p in alive:
         ended = [int(ts) for ts, proc, ev in events if proc == p and ev.startswith("exited") and t <= int(ts)]
