@@ -4,7 +4,11 @@
 
 #include <gtest/gtest.h>
 
+#include <cstdlib>
 #include <deque>
+#include <optional>
+#include <string>
+#include <vector>
 
 namespace swarmrl::transport {
 namespace {
@@ -33,7 +37,28 @@ std::unique_ptr<Transport> on_network(FakeNetwork& net, const TransportOptions& 
       });
 }
 
-TEST(MakeTransportOnNetwork, MadeOnceWhenTheLinkStaysUp) {
+// ctest runs every test with SWARMRL_LOOPBACK_ONLY=1 (cmake/swarmrl_test.cmake),
+// which skips the wait: unset it, and the vendor profiles, for a test.
+class MakeTransportOnNetwork : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    for (const char* name : kNames) {
+      const char* v = std::getenv(name);
+      saved_.push_back(v ? std::optional<std::string>(v) : std::nullopt);
+      ::unsetenv(name);
+    }
+  }
+  void TearDown() override {
+    for (std::size_t i = 0; i < saved_.size(); ++i) {
+      if (saved_[i]) ::setenv(kNames[i], saved_[i]->c_str(), 1);
+    }
+  }
+  static constexpr const char* kNames[] = {"SWARMRL_LOOPBACK_ONLY", "FASTDDS_DEFAULT_PROFILES_FILE",
+                                           "FASTRTPS_DEFAULT_PROFILES_FILE", "CYCLONEDDS_URI"};
+  std::vector<std::optional<std::string>> saved_;
+};
+
+TEST_F(MakeTransportOnNetwork, MadeOnceWhenTheLinkStaysUp) {
   FakeNetwork net{{true}};
   on_network(net, {});
   EXPECT_EQ(net.made, 1);
@@ -42,19 +67,23 @@ TEST(MakeTransportOnNetwork, MadeOnceWhenTheLinkStaysUp) {
 
 // The soak's fault: up at the wait, down by the time the participant chose
 // its interfaces; it waits for the link and makes a new one.
-TEST(MakeTransportOnNetwork, MadeAgainWhenTheLinkWentDownWhileMaking) {
+TEST_F(MakeTransportOnNetwork, MadeAgainWhenTheLinkWentDownWhileMaking) {
   FakeNetwork net{{true, false, false, true, true}};
   on_network(net, {});
   EXPECT_EQ(net.made, 2);
   EXPECT_EQ(net.asked, 5);
 }
 
-TEST(MakeTransportOnNetwork, LoopbackOnlyNeitherWaitsNorChecks) {
+TEST_F(MakeTransportOnNetwork, LoopbackOnlyNeitherWaitsNorChecks) {
   FakeNetwork net{{false}};
   TransportOptions options;
   options.loopback_only = true;
   on_network(net, options);
   EXPECT_EQ(net.made, 1);
+  EXPECT_EQ(net.asked, 0);
+  ::setenv("SWARMRL_LOOPBACK_ONLY", "1", 1);
+  on_network(net, {});
+  EXPECT_EQ(net.made, 2);
   EXPECT_EQ(net.asked, 0);
 }
 
