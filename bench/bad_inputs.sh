@@ -115,6 +115,10 @@ for n in 0 1 $((lsize / 3)) $((lsize - 2)); do
   try "episode log cut to $n of $lsize bytes (render)" -- render --log "$work/cut.jsonl" --out "$work/cut.png"
 done
 try "episode log: episode 5 of a 1-episode log" -- render --log "$work/log.jsonl" --episode 5 --out "$work/e.png"
+head -c $((lsize / 3)) "$work/log.jsonl" >"$work/cut.jsonl"
+try "episode log cut to $((lsize / 3)) of $lsize bytes (replay)" -- replay --config "$config" --log "$work/cut.jsonl"
+sed 's/"coverage":[0-9.]*/"coverage":0.5/' "$work/log.jsonl" >"$work/changed.jsonl"
+try "episode log with its coverage changed (replay)" -- replay --config "$config" --log "$work/changed.jsonl"
 
 # --- DDS-Security files
 "$swarmrl" security init --dir "$work/sec" --actors 1 >/dev/null 2>&1
