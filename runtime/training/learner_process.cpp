@@ -125,7 +125,7 @@ class LearnerLoop {
         roster_(*statuses_, identity_, resolved.actor().num_envs()),
         should_stop_(*control_, identity_.run_id, stop, [id = learner_id_] { return id; }),
         ledger_(StepLedger::resumed(session_.resumed_step_ledger())),
-        ledger_path_(session_options(settings).run_dir + "/step_ledger.csv") {}
+        ledger_path_(session_.run_dir().path() + "/step_ledger.csv") {}
 
   int run() {
     std::fprintf(stderr, "swarmrl learner: learner id %s\n", hex_id(learner_id_).c_str());

@@ -307,18 +307,27 @@ TEST_F(RunDirTest, AResumeTrimsTheRowsWrittenAfterItsCheckpoint) {
 
 // A session of a 4-unit network, three iterations of one epoch, writing
 // RUN_DIR/<name>: for the tests of its per-iteration statistics.
-TrainingSession three_iteration_session(const fs::path& root, const std::string& name) {
+// The config of a 4-unit network trained one epoch per iteration, and the
+// options of a quiet session in RUN_DIR/<name>.
+pb::Config toy_session_config(int iterations) {
   pb::Config config;
   config::resolve_defaults(config);
   config.mutable_model()->clear_hidden_sizes();
   config.mutable_model()->add_hidden_sizes(4);
-  config.mutable_trainer()->set_iterations(3);
+  config.mutable_trainer()->set_iterations(iterations);
   config.mutable_ppo()->set_minibatch_size(2);
   config.mutable_ppo()->set_num_epochs(1);
+  return config;
+}
+SessionOptions quiet_session(const fs::path& root, const std::string& name) {
   SessionOptions opts;
   opts.run_dir = (root / name).string();
   opts.progress = false;
-  return TrainingSession(config, toy_spec(), opts);
+  return opts;
+}
+
+TrainingSession three_iteration_session(const fs::path& root, const std::string& name) {
+  return TrainingSession(toy_session_config(3), toy_spec(), quiet_session(root, name));
 }
 
 // Issue 30 (found by bench/soak.sh): a run whose last iterations met a full
@@ -330,16 +339,8 @@ TEST_F(RunDirTest, ARunThatEndsOnAFullDiskWaitsForItAndLosesNoRow) {
   const fs::path small = root_ / "end";
   const SmallDisk disk(small);
   ASSERT_TRUE(disk.mounted()) << "mounting a tmpfs needs root: " << disk.error();
-  pb::Config config;
-  config::resolve_defaults(config);
-  config.mutable_model()->clear_hidden_sizes();
-  config.mutable_model()->add_hidden_sizes(4);
-  config.mutable_trainer()->set_iterations(0);
-  config.mutable_ppo()->set_minibatch_size(2);
-  config.mutable_ppo()->set_num_epochs(1);
-  SessionOptions opts;
-  opts.run_dir = (small / "r").string();
-  opts.progress = false;
+  const pb::Config config = toy_session_config(0);
+  SessionOptions opts = quiet_session(small, "r");
   const auto iterate = [&](TrainingSession& s) {
     s.train_iteration({testing::learner_fragment({.obs_size = 3, .num_actions = 4}, 2)},
                       std::nullopt, {});
