@@ -33,10 +33,9 @@ StepLedger::Sender& StepLedger::sender(std::uint64_t incarnation, int actor_id) 
   auto it = senders_.find(incarnation);
   if (it == senders_.end()) {
     if (senders_.size() >= kMaxSenders) {
-      const auto oldest = std::min_element(senders_.begin(), senders_.end(),
-                                           [](const auto& a, const auto& b) {
-                                             return a.second.last_heard < b.second.last_heard;
-                                           });
+      const auto oldest = std::min_element(
+          senders_.begin(), senders_.end(),
+          [](const auto& a, const auto& b) { return a.second.last_heard < b.second.last_heard; });
       senders_.erase(oldest);
       ++counts_.senders_forgotten;
     }

@@ -47,8 +47,8 @@ class StepLedger {
   struct Sender {
     int actor_id = 0;
     std::int64_t heard_until = 0;
-    std::uint64_t last_heard = 0;   // ledger clock, for forgetting the oldest
-    bool heard_by_this = false;     // by this learner process (else restored)
+    std::uint64_t last_heard = 0;  // ledger clock, for forgetting the oldest
+    bool heard_by_this = false;    // by this learner process (else restored)
   };
   Sender& sender(std::uint64_t incarnation, int actor_id);
 
