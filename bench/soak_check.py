@@ -127,15 +127,17 @@ def step_accounting(out, progress):
     strangers = sorted(set(heard) - set(actors))
     if strangers:
         problems.append(f"{len(strangers)} ledger sender(s) none of the actors")
-    over = [i for i in heard if i in actors and heard[i] > actors[i][1]]
+    over = [i for i in heard if i in actors and heard[i] > actors[i][0] - actors[i][2]]
     if over:
         problems.append(f"{len(over)} sender(s) accounted beyond what they published")
     sampled = sum(a[0] for a in actors.values())
-    published = sum(a[1] for a in actors.values())
     abandoned = sum(a[2] for a in actors.values())
-    if sampled != published + abandoned:
-        problems.append(f"sampled {sampled} != published {published} + abandoned {abandoned}")
-    undelivered = sum(a[1] - heard.get(i, 0) for i, a in actors.items())
+    if any(a[0] < a[1] + a[2] for a in actors.values()):
+        problems.append("an actor counted more published and abandoned than sampled")
+    # Written before each fragment goes out and after: what a killed actor
+    # had in flight counts as published (the learner may have heard it).
+    published = sampled - abandoned
+    undelivered = sum(a[0] - a[2] - heard.get(i, 0) for i, a in actors.items())
     reasons = {
         "trained": last["steps_trained"],
         "stale": last["steps_dropped_stale"],

@@ -143,6 +143,9 @@ int run_actor(const pb::Config& resolved, const ActorSettings& settings,
     status.steps_total += static_cast<std::uint64_t>(fragment.env_steps);
     const auto fragment_steps = static_cast<std::int64_t>(fragment.size());
     steps.sampled += fragment_steps;
+    // Before the write: killed after it, the file still covers what the
+    // learner may have heard (sampled - published - abandoned is in flight).
+    step_file.write(steps);
     auto message = to_message(fragment, identity);
     message.learner_id = follower.followed();
     message.incarnation = incarnation;

@@ -13,7 +13,7 @@ namespace swarmrl::process {
 
 struct ActorStepCounts {
   std::int64_t sampled = 0;
-  std::int64_t published = 0;  // sampled = published + abandoned
+  std::int64_t published = 0;  // sampled = published + abandoned + the fragment in flight
   std::int64_t abandoned = 0;  // newer work order, or stopped, before it went out
 };
 

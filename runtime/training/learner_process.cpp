@@ -252,11 +252,12 @@ class LearnerLoop {
 
   // The ledger's senders, for bench/soak.sh's accounting: what a sender
   // published beyond heard_until never reached a learner. Written when the
-  // learner ends (its counts are in progress.csv's last row and the checkpoint).
+  // learner ends: the senders as of the last row, whose counts are
+  // progress.csv's (what came after it was never recorded, so it counts as
+  // in flight when the learner went away).
   bool write_ledger() const {
     std::string text = "incarnation,actor_id,heard_until\n";
-    const pb::StepLedger saved = ledger_.to_proto();  // outlives the loop
-    for (const auto& s : saved.senders()) {
+    for (const auto& s : recorded_.senders()) {
       char line[96];
       std::snprintf(line, sizeof line, "%016llx,%d,%lld\n",
                     static_cast<unsigned long long>(s.incarnation()), s.actor_id(),
@@ -374,8 +375,8 @@ class LearnerLoop {
     // iteration's learn time stands in for it (the progress message is exact).
     t.transport_wait_share = wait_s / (iteration_s + last_learn_s_);
     t.steps = ledger_.counts();
-    const pb::StepLedger saved = ledger_.to_proto();
-    const auto row = session_.train_iteration(batch, t, {}, &saved);
+    recorded_ = ledger_.to_proto();
+    const auto row = session_.train_iteration(batch, t, {}, &recorded_);
     last_learn_s_ = row.training.learn_time_s;
     publish_progress(transport::LearnerState::training, &row.training, diff,
                      wait_s / std::max(seconds_since(iteration_start), 1e-9));
@@ -456,6 +457,7 @@ class LearnerLoop {
   StopRule should_stop_;
   DropCounts drops_;
   StepLedger ledger_;
+  pb::StepLedger recorded_;  // the ledger as of the last row written
   const std::string ledger_path_;
   // Learner ids of this run heard besides this one (at most kMaxOtherLearners
   // are kept: progress.csv's other_learners says "at least").

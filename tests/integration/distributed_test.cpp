@@ -105,8 +105,11 @@ class DistributedTest : public ::testing::TestWithParam<std::string> {
       std::string incarnation;
       std::int64_t actor = 0, sampled = 0, sent = 0, abandoned = 0;
       ASSERT_TRUE(in >> incarnation >> actor >> sampled >> sent >> abandoned) << e.path();
-      EXPECT_EQ(sampled, sent + abandoned) << e.path();
-      published[incarnation] = sent;
+      // The file is written before each fragment goes out and after: a
+      // killed actor may leave one fragment in flight, which the learner
+      // may have heard.
+      EXPECT_GE(sampled, sent + abandoned) << e.path();
+      published[incarnation] = sampled - abandoned;
     }
     ASSERT_FALSE(published.empty());
     std::istringstream ledger(testing::slurp((runs_dir_ / run / "step_ledger.csv").string()));
