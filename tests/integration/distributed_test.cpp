@@ -101,6 +101,8 @@ class DistributedTest : public ::testing::TestWithParam<std::string> {
   void expect_steps_accounted(const std::string& run) const {
     std::map<std::string, std::int64_t> published;  // incarnation -> steps
     for (const auto& e : std::filesystem::directory_iterator(step_counts(run))) {
+      // A killed actor may leave its half-written next count beside the whole one.
+      if (e.path().extension() != ".steps") continue;
       std::istringstream in(testing::slurp(e.path().string()));
       std::string incarnation;
       std::int64_t actor = 0, sampled = 0, sent = 0, abandoned = 0;
