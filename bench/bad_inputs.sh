@@ -87,6 +87,8 @@ try "\`--transport nope\`" -- monitor --run x --transport nope --once
 try "\`--run 'a*b'\` (a DDS partition wildcard)" -- monitor --run 'a*b' --once --duration 1
 try "\`flood --rate 0\`" -- flood --run x --rate 0 --seconds 1
 try "\`flood --garbage-to not-an-ip\`" -- flood --run x --seconds 1 --garbage-to not-an-ip
+try "\`actor --actor-id 4096\` (past the ids a reader keeps apart)" -- actor --config "$config" --run x \
+  --actor-id 4096
 try "\`actor --step-counts\` a missing directory" -- actor --config "$config" --run x --actor-id 0 \
   --step-counts "$work/no/such/dir"
 

@@ -23,7 +23,9 @@ add_library(swarmrl_cyclonedds_config STATIC domain_config.cpp)
 target_link_libraries(swarmrl_cyclonedds_config PUBLIC swarmrl_transport_api PRIVATE swarmrl_warnings)
 
 add_library(swarmrl_transport_cyclonedds STATIC
+  admission_filter.cpp
   entity.cpp
+  senders.cpp
   domain.cpp
   qos.cpp
   convert.cpp
@@ -33,7 +35,7 @@ add_library(swarmrl_transport_cyclonedds STATIC
 target_include_directories(swarmrl_transport_cyclonedds SYSTEM PRIVATE ${CMAKE_BINARY_DIR})
 target_link_libraries(swarmrl_transport_cyclonedds
   PUBLIC swarmrl_transport_api
-  PRIVATE swarmrl_cyclonedds_config swarmrl_cyclonedds_types swarmrl_security swarmrl_vendor_log CycloneDDS::ddsc Threads::Threads
+  PRIVATE swarmrl_admission swarmrl_cyclonedds_config swarmrl_cyclonedds_types swarmrl_security swarmrl_vendor_log CycloneDDS::ddsc Threads::Threads
     swarmrl_warnings)
 
 swarmrl_add_transport_backend(VENDOR cyclonedds FACTORY make_cyclonedds_transport

@@ -94,26 +94,29 @@ dds_entity_t CycloneTransport::group(transport::Endpoint side, const std::string
   return handle;
 }
 
-dds_entity_t CycloneTransport::topic(TopicKind kind, const dds_topic_descriptor_t* descriptor) {
+CycloneTransport::Topic CycloneTransport::topic(TopicKind kind,
+                                                const dds_topic_descriptor_t* descriptor,
+                                                dds_topic_filter_sample_fn admission) {
   std::lock_guard lock(mutex_);
   auto it = topics_.find(kind);
-  if (it != topics_.end()) return it->second.get();
-  const char* name = transport::topic_name(kind);
-  Entity created(
-      check_entity(dds_create_topic(participant_.get(), descriptor, name, nullptr, nullptr),
-                   std::string("creating topic ") + name));
-  const dds_entity_t handle = created.get();
-  topics_.emplace(kind, std::move(created));
-  return handle;
+  if (it == topics_.end()) {
+    const char* name = transport::topic_name(kind);
+    Entity created(
+        check_entity(dds_create_topic(participant_.get(), descriptor, name, nullptr, nullptr),
+                     std::string("creating topic ") + name));
+    if (admission) set_admission_filter(created.get(), admission);
+    it = topics_.emplace(kind, std::move(created)).first;
+  }
+  return {kind, it->second.get()};
 }
 
-Entity CycloneTransport::make_endpoint(transport::Endpoint side, TopicKind kind,
-                                       const dds_topic_descriptor_t* descriptor,
+Entity CycloneTransport::make_endpoint(transport::Endpoint side, const Topic& topic,
                                        const std::string& partition) {
   const bool writer = side == transport::Endpoint::writer;
+  const TopicKind kind = topic.kind;
+  const dds_entity_t t = topic.handle;
   Qos qos;
   (writer ? writer_qos : reader_qos)(kind, options_, qos);
-  const dds_entity_t t = topic(kind, descriptor);
   const dds_entity_t in = group(side, partition);
   const dds_entity_t created = writer ? dds_create_writer(in, t, qos.get(), nullptr)
                                       : dds_create_reader(in, t, qos.get(), nullptr);

@@ -57,7 +57,18 @@ void writer_qos(TopicKind kind, const transport::TransportOptions& options, Qos&
 }
 
 void reader_qos(TopicKind kind, const transport::TransportOptions& options, Qos& qos) {
-  common(transport::topic_qos(kind, transport::Endpoint::reader, options), options, qos.get());
+  const auto topic = transport::topic_qos(kind, transport::Endpoint::reader, options);
+  common(topic, options, qos.get());
+  if (topic.max_instances > 0) {
+    // No instance limit at a reader of a keyed topic: Cyclone DDS 0.10 turns
+    // a sample refused by it into a stall of the whole participant (its
+    // receive thread retries the sample every millisecond, issue #1912). The
+    // admission filter (admission_filter.h) bounds what may make an instance
+    // instead: member ids to the limit's count, learners to valid weights and
+    // known commands.
+    dds_qset_resource_limits(qos.get(), DDS_LENGTH_UNLIMITED, DDS_LENGTH_UNLIMITED,
+                             topic.keep_last);
+  }
 }
 
 void partition_qos(const std::string& partition, Qos& qos) {

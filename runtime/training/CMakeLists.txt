@@ -10,7 +10,7 @@ add_library(swarmrl_training_core STATIC
   weights_subscription.cpp
 )
 target_link_libraries(swarmrl_training_core
-  PUBLIC swarmrl_process swarmrl_learner
+  PUBLIC swarmrl_process swarmrl_learner swarmrl_admission
   PRIVATE swarmrl_warnings)
 
 add_library(swarmrl_training STATIC learner_process.cpp actor_process.cpp)

@@ -20,7 +20,9 @@
 #include "runtime/training/fragment_codec.h"
 #include "runtime/training/learner_follower.h"
 #include "runtime/training/weights_subscription.h"
+#include "runtime/transport/admission.h"
 #include "runtime/transport/network_wait.h"
+#include "runtime/transport/topics.h"
 
 namespace swarmrl::process {
 
@@ -39,9 +41,12 @@ std::string host_name() {
 
 int run_actor(const pb::Config& resolved, const ActorSettings& settings,
               const std::atomic<bool>& stop) {
-  if (settings.actor_id < 0) {
+  // Readers keep this many actor ids apart and admit no other
+  // (runtime/transport/admission.h).
+  if (!transport::member_id(settings.actor_id)) {
     throw std::invalid_argument("--actor-id " + std::to_string(settings.actor_id) +
-                                ": expected >= 0");
+                                ": expected 0 to " +
+                                std::to_string(transport::kMaxKeyedMembers - 1));
   }
   const env::Scenario scenario = env::Scenario::from_config(resolved.env());
   const auto spec = learner::ModelSpec::from_config(resolved);

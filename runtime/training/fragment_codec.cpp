@@ -154,15 +154,4 @@ FragmentFault FragmentValidator::check(const transport::TrajectoryFragment& m) c
   return FragmentFault::none;
 }
 
-std::uint64_t weights_checksum(const std::vector<float>& params) {
-  std::uint64_t h = 1469598103934665603ULL;
-  const auto* bytes = reinterpret_cast<const unsigned char*>(params.data());
-  const std::size_t size = params.size() * sizeof(float);
-  for (std::size_t i = 0; i < size; ++i) {
-    h ^= bytes[i];
-    h *= 1099511628211ULL;
-  }
-  return h;
-}
-
 }  // namespace swarmrl::process

@@ -12,6 +12,7 @@
 #include "learner/fragment.h"
 #include "learner/metrics_row.h"
 #include "runtime/transport/messages.h"
+#include "runtime/transport/weights_checksum.h"
 
 namespace swarmrl::process {
 
@@ -51,8 +52,6 @@ class FragmentValidator {
   int num_actions_;
 };
 
-// 64-bit FNV-1a over the bytes of the floats: the weights checksum carried
-// in PolicyWeights and written to progress.csv.
-std::uint64_t weights_checksum(const std::vector<float>& params);
+using transport::weights_checksum;  // the weights checksum of the wire contract
 
 }  // namespace swarmrl::process

@@ -10,6 +10,11 @@ target_link_libraries(swarmrl_transport_api INTERFACE swarmrl_include)
 add_library(swarmrl_vendor_log STATIC vendor_log.cpp)
 target_link_libraries(swarmrl_vendor_log PUBLIC swarmrl_transport_api PRIVATE swarmrl_warnings)
 
+# The wire contract's rules over samples: the weights checksum and what a
+# reader admits (admission.h), which the backends apply inside DDS.
+add_library(swarmrl_admission STATIC admission.cpp weights_checksum.cpp)
+target_link_libraries(swarmrl_admission PUBLIC swarmrl_transport_api PRIVATE swarmrl_warnings)
+
 set(SWARMRL_TRANSPORT_DIR ${CMAKE_CURRENT_SOURCE_DIR} CACHE INTERNAL "")
 
 # swarmrl_add_transport_backend(VENDOR name FACTORY function TARGET library)

@@ -127,6 +127,10 @@ class Reader {
   // False on timeout (out untouched). Samples that fail to deserialize are
   // dropped by the backend and counted in undecodable().
   virtual bool take(T& out, std::chrono::milliseconds timeout) = 0;
+  // Writers currently matched. On a weights reader over Cyclone DDS, which
+  // admits no malformed weights (admission.h), only those whose weights it
+  // took: a writer of only malformed ones is no learner (LearnerFollower
+  // counts such writers out where it sees their weights).
   virtual int matched() const = 0;
   virtual bool wait_for_matched(int count, std::chrono::milliseconds timeout) const {
     return detail::poll_matched(*this, count, timeout);

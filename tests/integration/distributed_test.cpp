@@ -122,8 +122,8 @@ class DistributedTest : public ::testing::TestWithParam<std::string> {
     while (std::getline(ledger, line)) {
       const std::string incarnation = line.substr(0, line.find(','));
       const std::int64_t until = std::stoll(line.substr(line.rfind(',') + 1));
-      ASSERT_TRUE(published.count(incarnation)) << "ledger sender " << incarnation
-                                                << " is none of the run's actors";
+      ASSERT_TRUE(published.count(incarnation))
+          << "ledger sender " << incarnation << " is none of the run's actors";
       EXPECT_LE(until, published[incarnation]) << incarnation;
       heard += until;
     }
@@ -336,11 +336,12 @@ TEST_P(DistributedTest, BadFragmentsAreDroppedAndCounted) {
 // while the learner is killed and resumed. Nothing of it is trained on or
 // counted as an actor, the resumed learner is still heard by its actors
 // (the flood's ever new learner ids fill at most a writer's share of their
-// readers), and the log says each kind of drop a bounded number of times.
-// Fast DDS only: over Cyclone DDS such a flood of fragments still starves the
-// run's actors (docs/results.md, "Faults survived"; not fixed yet).
-class FastDdsFloodTest : public DistributedTest {};
-TEST_P(FastDdsFloodTest, AFloodOfWrongSamplesIsDroppedWhileTheLearnerRestarts) {
+// readers on Fast DDS, and are never admitted on Cyclone DDS, whose readers
+// stalled on them: runtime/transport/admission.h), and the log says each kind
+// of drop a bounded number of times. Every vendor pairing, the flood on the
+// actors' vendor.
+class FloodTest : public DistributedTest {};
+TEST_P(FloodTest, AFloodOfWrongSamplesIsDroppedWhileTheLearnerRestarts) {
   const std::vector<std::string> sets{"trainer.iterations=30"};
   auto flood_args = common("flood", 184, sets, testing::actor_vendor(GetParam()));
   flood_args.insert(flood_args.begin(), "flood");
@@ -559,7 +560,7 @@ TEST(DistributedTrain, EvaluatesEvenWhenTheBinaryIsReplacedMidRun) {
   std::filesystem::remove_all(dir);
 }
 
-INSTANTIATE_TEST_SUITE_P(Vendors, FastDdsFloodTest, ::testing::Values(std::string("fastdds")),
+INSTANTIATE_TEST_SUITE_P(Vendors, FloodTest, ::testing::ValuesIn(testing::pairings()),
                          [](const auto& info) { return testing::pairing_name(info.param); });
 INSTANTIATE_TEST_SUITE_P(Vendors, DistributedTest, ::testing::ValuesIn(testing::pairings()),
                          [](const auto& info) { return testing::pairing_name(info.param); });

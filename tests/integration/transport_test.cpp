@@ -13,6 +13,7 @@
 #include <thread>
 
 #include "runtime/process/memory_policy.h"
+#include "runtime/transport/topics.h"
 #include "runtime/transport/transport.h"
 #include "tests/integration/dds_test_util.h"
 #include "tests/integration/wire_samples.h"
@@ -346,6 +347,7 @@ TEST_P(TransportTest, LateControlReaderGetsTheLastCommand) {
   auto writer = cli->make_control_writer();
   transport::Control c;
   c.run_id = options.partition;
+  c.learner_id = 0x5EC0DULL;
   c.seq = 1;
   c.command = transport::ControlCommand::stop;
   ASSERT_TRUE(writer->write(c));
@@ -355,6 +357,40 @@ TEST_P(TransportTest, LateControlReaderGetsTheLastCommand) {
   ASSERT_TRUE(reader->take(got, 5s));
   EXPECT_EQ(got.command, transport::ControlCommand::stop);
   EXPECT_EQ(got.seq, 1u);
+}
+
+// A rogue writing malformed weights under ever new learner ids, more than a
+// reader has instances (issue 30's flood): a learner's weights written after
+// it still arrive. Cyclone DDS stalled the whole participant on the refused
+// instance until its reader admitted only well-formed weights (admission.h);
+// there the rogue's writer is also not counted as a matched learner.
+TEST_P(TransportTest, MalformedWeightsUnderEverNewIdsDoNotKeepALearnerOut) {
+  auto options = test_options(GetParam(), 168, "rogue_ids");
+  auto actor = make_transport(options);
+  auto reader = actor->make_weights_reader();
+  auto rogue = make_transport(options);
+  auto rogue_writer = rogue->make_weights_writer();
+  ASSERT_TRUE(rogue_writer->wait_for_matched(1, 5s));
+  auto bad = testing::sample_weights(10, 1, options.partition);
+  bad.checksum ^= 1u;
+  for (std::uint64_t id = 1; id <= 3 * transport::kMaxKeyedLearners; ++id) {
+    bad.learner_id = 0xBAD00000ULL + id;
+    (void)rogue_writer->write(bad);  // Fast DDS refuses past the writer's 8 instances
+  }
+  auto learner = make_transport(options);
+  auto writer = learner->make_weights_writer();
+  ASSERT_TRUE(writer->wait_for_matched(1, 5s));
+  const auto good = testing::sample_weights(10, 2, options.partition);
+  ASSERT_TRUE(writer->write(good));
+  transport::PolicyWeights got;
+  bool arrived = false;
+  const auto deadline = std::chrono::steady_clock::now() + 5s;
+  while (!arrived && std::chrono::steady_clock::now() < deadline) {
+    arrived = reader->take(got, 100ms) && got.learner_id == good.learner_id;
+  }
+  ASSERT_TRUE(arrived);
+  EXPECT_EQ(got.params, good.params);
+  if (GetParam() == "cyclonedds") EXPECT_EQ(reader->matched(), 1);  // the learner only
 }
 
 INSTANTIATE_TEST_SUITE_P(Vendors, TransportTest, ::testing::ValuesIn(testing::vendors()),

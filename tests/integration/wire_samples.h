@@ -14,6 +14,7 @@
 
 #include "runtime/transport/messages.h"
 #include "runtime/transport/transport.h"
+#include "runtime/transport/weights_checksum.h"
 
 namespace swarmrl::testing {
 
@@ -25,12 +26,12 @@ inline transport::PolicyWeights sample_weights(std::size_t count, std::uint64_t 
                              .config_hash = 0xC0FFEE0123456789ULL,
                              .policy_version = version,
                              .learner_id = 0x5EC0DULL,
-                             .checksum = count * 31 + version,
                              .iteration = version + 1};
   w.params.resize(count);
   for (std::size_t i = 0; i < count; ++i) {
     w.params[i] = static_cast<float>(std::sin(0.001 * double(i)) * double(version + 1));
   }
+  w.checksum = transport::weights_checksum(w.params);  // else not admitted (admission.h)
   return w;
 }
 

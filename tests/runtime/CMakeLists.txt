@@ -1,4 +1,6 @@
 swarmrl_add_test(factory_test SOURCES factory_test.cpp LIBS swarmrl_transport LABELS unit)
+# What a reader admits on the keyed topics (runtime/transport/admission.h).
+swarmrl_add_test(admission_test SOURCES admission_test.cpp LIBS swarmrl_admission LABELS unit)
 swarmrl_add_test(network_wait_test SOURCES network_wait_test.cpp LIBS swarmrl_transport LABELS unit)
 if(SWARMRL_WITH_FASTDDS)
   target_compile_definitions(factory_test PRIVATE SWARMRL_HAVE_FASTDDS)

@@ -10,6 +10,7 @@
 #include <optional>
 #include <string>
 
+#include "runtime/cyclonedds/internal/admission_filter.h"
 #include "runtime/cyclonedds/internal/domain.h"
 #include "runtime/cyclonedds/internal/endpoints.h"
 #include "runtime/cyclonedds/internal/log_sink.h"
@@ -28,28 +29,39 @@ class CycloneTransport final : public transport::TypedTransport<CycloneTransport
 
   template <class Msg>
   std::unique_ptr<transport::Writer<Msg>> writer(const std::string& partition) {
-    return std::make_unique<CycloneWriter<Msg>>(make_endpoint(
-        transport::Endpoint::writer, transport::kTopicOf<Msg>, descriptor(Wire<Msg>{}), partition));
+    return std::make_unique<CycloneWriter<Msg>>(
+        make_endpoint(transport::Endpoint::writer, topic_of<Msg>(), partition));
   }
   template <class Msg>
   std::unique_ptr<transport::Reader<Msg>> reader(const std::string& partition) {
+    const Topic t = topic_of<Msg>();
     return std::make_unique<CycloneReader<Msg>>(
-        participant_.get(), make_endpoint(transport::Endpoint::reader, transport::kTopicOf<Msg>,
-                                          descriptor(Wire<Msg>{}), partition));
+        participant_.get(), make_endpoint(transport::Endpoint::reader, t, partition));
   }
   template <class Msg, class Base>
   std::unique_ptr<Base> liveliness_reader(const std::string& partition) {
+    const Topic t = topic_of<Msg>();
     return std::make_unique<CycloneLivelinessReader<Msg, Base>>(
-        participant_.get(), make_endpoint(transport::Endpoint::reader, transport::kTopicOf<Msg>,
-                                          descriptor(Wire<Msg>{}), partition));
+        participant_.get(), make_endpoint(transport::Endpoint::reader, t, partition));
   }
 
  private:
-  dds_entity_t topic(TopicKind kind, const dds_topic_descriptor_t* descriptor);
+  struct Topic {
+    TopicKind kind;
+    dds_entity_t handle;
+  };
+  // Msg's topic of this participant, created on first use, with the
+  // admission filter of the keyed topics (admission_filter.h) set before any
+  // reader exists: Cyclone's filters are not safe to change under traffic.
+  template <class Msg>
+  Topic topic_of() {
+    return topic(transport::kTopicOf<Msg>, descriptor(Wire<Msg>{}), admission_function<Msg>());
+  }
+  Topic topic(TopicKind kind, const dds_topic_descriptor_t* descriptor,
+              dds_topic_filter_sample_fn admission);
   // A writer (in the publisher of `partition`, empty: the run's) or reader
   // (subscriber) of the topic.
-  Entity make_endpoint(transport::Endpoint side, TopicKind kind,
-                       const dds_topic_descriptor_t* descriptor, const std::string& partition);
+  Entity make_endpoint(transport::Endpoint side, const Topic& topic, const std::string& partition);
   // The publisher or subscriber of `partition`, created on first use.
   dds_entity_t group(transport::Endpoint side, const std::string& partition);
 

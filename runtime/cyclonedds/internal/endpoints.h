@@ -7,10 +7,12 @@
 #include <chrono>
 #include <cstdint>
 #include <set>
+#include <type_traits>
 #include <vector>
 
 #include "runtime/cyclonedds/internal/convert.h"
 #include "runtime/cyclonedds/internal/entity.h"
+#include "runtime/cyclonedds/internal/senders.h"
 
 namespace swarmrl::cyclonedds {
 
@@ -77,10 +79,15 @@ class CycloneReader : public Base {
     }
   }
 
+  // Weights: the matched writers whose weights it took (transport.h).
   int matched() const override {
-    dds_subscription_matched_status_t status{};
-    if (dds_get_subscription_matched_status(reader_.get(), &status) != DDS_RETCODE_OK) return 0;
-    return static_cast<int>(status.current_count);
+    if constexpr (std::is_same_v<Msg, transport::PolicyWeights>) {
+      return senders_.matched(reader_.get());
+    } else {
+      dds_subscription_matched_status_t status{};
+      if (dds_get_subscription_matched_status(reader_.get(), &status) != DDS_RETCODE_OK) return 0;
+      return static_cast<int>(status.current_count);
+    }
   }
 
  protected:
@@ -104,6 +111,9 @@ class CycloneReader : public Base {
       if (n <= 0) return false;
       observe(infos[0], *scratch_.get());
       if (infos[0].valid_data) {
+        if constexpr (std::is_same_v<Msg, transport::PolicyWeights>) {
+          senders_.heard(infos[0].publication_handle);
+        }
         from_wire(*scratch_.get(), out);
         return true;
       }
@@ -115,6 +125,7 @@ class CycloneReader : public Base {
   Entity condition_;
   Entity waitset_;
   ScratchSample<Wire<Msg>> scratch_;
+  mutable Senders senders_;  // weights only
 };
 
 // A keyed liveliness topic (actor_status, uav_health): an instance (id) whose

@@ -1,5 +1,5 @@
 // Mixed-vendor interop at the transport level: a writer of one vendor and a
-// reader of another in one process, on their own domain id and partition,
+// reader of another in one process, on their own domain id,
 // for every topic type (incl. 0.8 MB and 8 MB weights), TRANSIENT_LOCAL late
 // joiners, partition isolation, lost actors and a stream of fragments.
 #include <gtest/gtest.h>
@@ -46,7 +46,9 @@ class VendorInterop : public ::testing::TestWithParam<int> {
     TransportOptions o;
     o.vendor = vendor;
     o.domain = 200 + GetParam() * kSlotsPerPair + slot;
-    o.partition = partition.empty() ? "interop_" + std::to_string(o.domain) : partition;
+    // The samples' run (wire_samples.h): a reader admits only its run's
+    // (runtime/transport/admission.h); the domain keeps the tests apart.
+    o.partition = partition.empty() ? swarmrl::testing::kSampleRun : partition;
     o.participant_name = std::string("interop_") + vendor;
     o.liveliness_lease_s = 2.0;
     return o;
@@ -109,9 +111,9 @@ TEST_P(VendorInterop, EveryTopicTypeArrivesIntact) {
   ASSERT_TRUE(tr->wait_for_matched(1, 15s));
   ASSERT_TRUE(sr->wait_for_matched(1, 15s));
   settle_volatile();
-  EXPECT_EQ(wr->matched(), 1);
 
   expect_arrives(*ww, *wr, sample_weights(1000, 3));
+  EXPECT_EQ(wr->matched(), 1);  // its learner (over Cyclone DDS: once heard, transport.h)
   expect_arrives(*tw, *tr, sample_fragment(11, 64));
   expect_arrives(*sw, *sr, sample_status(5));
   expect_arrives(*pw, *pr, sample_progress(4));
@@ -175,8 +177,8 @@ TEST_P(VendorInterop, PartitionsDoNotMix) {
   auto writer = a->make_weights_writer();
   auto foreign = b->make_weights_reader();
   auto own = b_same->make_weights_reader();
-  ASSERT_TRUE(own->wait_for_matched(1, 15s));
-  ASSERT_TRUE(writer->write(sample_weights(100, 1)));
+  ASSERT_TRUE(writer->wait_for_matched(1, 15s));  // `own` only
+  ASSERT_TRUE(writer->write(sample_weights(100, 1, "run-a")));
   PolicyWeights in;
   ASSERT_TRUE(own->take(in, 10s));
   EXPECT_EQ(in.policy_version, 1u);
