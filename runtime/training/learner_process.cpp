@@ -42,11 +42,13 @@ std::string hex_id(std::uint64_t id) {
 
 // Which actors are alive: seen on actor_status, not reported lost since.
 // Only a status that could be an actor's counts (its state one of
-// ActorState's, its num_envs the config's, a pid), and only actors that have
-// delivered a valid fragment to this learner are waited for, except in its
-// first batch: a participant announcing actors that never deliver (a broken
-// or hostile one) cannot keep a batch from completing (docs/design.md,
-// "Error policy").
+// ActorState's, its num_envs the config's, a pid), only the process that
+// announced an actor can stop it (a `stopping` status with another pid is a
+// rogue's or a stale one: `swarmrl flood` sends them), and only actors that
+// have delivered a valid fragment to this learner are waited for, except in
+// its first batch: a participant announcing actors that never deliver (a
+// broken or hostile one) cannot keep a batch from completing
+// (docs/design.md, "Error policy").
 class ActorRoster {
  public:
   ActorRoster(transport::ActorStatusReader& reader, const RunIdentity& identity, int num_envs)
@@ -59,14 +61,17 @@ class ActorRoster {
     while (reader_.take(s, 0ms)) {
       if (s.run_id != identity_.run_id || s.config_hash != identity_.config_hash) continue;
       if (s.state == transport::ActorState::stopping) {
-        if (alive_.erase(s.actor_id)) on_lost(s.actor_id);
+        const auto it = alive_.find(s.actor_id);
+        if (it == alive_.end() || it->second != s.pid) continue;
+        alive_.erase(it);
+        on_lost(s.actor_id);
         continue;
       }
       if (static_cast<int>(s.state) > static_cast<int>(transport::ActorState::stopping) ||
           s.num_envs != num_envs_ || s.pid <= 0 || s.actor_id < 0) {
         continue;  // not a status an actor of this config sends
       }
-      alive_.insert(s.actor_id);
+      alive_[s.actor_id] = s.pid;
     }
     for (const int id : reader_.take_lost_actors()) {
       if (alive_.erase(id)) on_lost(id);
@@ -78,10 +83,9 @@ class ActorRoster {
   // The actors a batch waits for: the alive ones that have delivered before
   // (every alive one while none has).
   std::set<int> expected() const {
-    if (delivered_.empty()) return alive_;
     std::set<int> out;
-    for (const int id : alive_) {
-      if (delivered_.count(id)) out.insert(id);
+    for (const auto& [id, pid] : alive_) {
+      if (delivered_.empty() || delivered_.count(id)) out.insert(id);
     }
     return out;
   }
@@ -91,8 +95,8 @@ class ActorRoster {
   transport::ActorStatusReader& reader_;
   RunIdentity identity_;
   int num_envs_;
-  std::set<int> alive_;
-  std::set<int> delivered_;  // real actors only: at most the run's
+  std::map<int, std::int32_t> alive_;  // actor id -> the pid that announced it
+  std::set<int> delivered_;            // real actors only: at most the run's
 };
 
 // One distributed learner: its session, its DDS endpoints, and the stages
@@ -143,7 +147,7 @@ class LearnerLoop {
       train(iteration_start, wait_s);
     }
     const bool recorded = session_.finish();  // waits a while for a full disk
-    watchdog_.arm(10s, 0, "learner");  // training is recorded: never hang from here on
+    watchdog_.arm(10s, 0, "learner");         // training is recorded: never hang from here on
     const bool ledger_written = write_ledger();
     if (session_.done()) end_run();
     return recorded && ledger_written ? 0 : 1;
