@@ -77,12 +77,13 @@ dds::DataReaderQos reader_qos(TopicKind kind, const transport::TransportOptions&
   common(qos, topic, options);
   if (topic.keep_last == 0)
     qos.resource_limits().allocated_samples = std::min(topic.max_samples, 8);
-  if (kind == TopicKind::trajectories) {
-    // Fragments are large (about 1 MB for the quickstart) and come in bursts
-    // (a resumed learner meets its actors' queued fragments): a payload per
-    // sample, freed when taken, so the learner's memory follows what it
-    // holds rather than the largest burst it ever met (docs/results.md,
-    // "Faults survived").
+  if (kind == TopicKind::trajectories || kind == TopicKind::weights) {
+    // Fragments and weights are large (about 1 MB and 0.4 MB for the
+    // quickstart) and come in bursts (a resumed learner meets its actors'
+    // queued fragments; an actor's reader holds a sample per learner id, up
+    // to 64): a payload per sample, freed when taken, so memory follows what
+    // a reader holds rather than every size it ever met (docs/results.md,
+    // "Faults survived": a soak's actors grew 15-19% in 2 hours).
     qos.endpoint().history_memory_policy = eprosima::fastrtps::rtps::DYNAMIC_RESERVE_MEMORY_MODE;
   }
   if (topic.max_instances > 0) {

@@ -233,6 +233,48 @@ TEST_P(TransportTest, AReaderThatHeldABurstOfFragmentsReturnsTheirMemory) {
                                    << before << ", holding " << held << ", after " << after << ")";
 }
 
+// The same for weights: an actor's reader holds a sample per learner id (40
+// here, 1 MB each, from 5 participants of 8 ids: a writer keys at most 8) and
+// gives their memory back once it took them and the learners are gone.
+TEST_P(TransportTest, AWeightsReaderThatHeldManyLearnersReturnsTheirMemory) {
+  process::return_large_blocks_when_freed();
+  auto options = test_options(GetParam(), 172, "many_learners");
+  auto actor = make_transport(options);
+  auto reader = actor->make_weights_reader();
+  auto w = testing::sample_weights(250'000, 1, options.partition);
+  transport::PolicyWeights got;
+  auto first = make_transport(options);
+  auto first_writer = first->make_weights_writer();
+  ASSERT_TRUE(first_writer->write(w));  // one first: what an actor holds at steady state
+  ASSERT_TRUE(reader->take(got, 5s));
+  const long before = rss_anon_kb();
+  std::vector<std::unique_ptr<transport::Transport>> learners;
+  std::vector<std::unique_ptr<transport::Writer<transport::PolicyWeights>>> writers;
+  constexpr int kParticipants = 5, kIdsEach = 8;
+  for (int p = 0; p < kParticipants; ++p) {
+    learners.push_back(make_transport(options));
+    writers.push_back(learners.back()->make_weights_writer());
+    ASSERT_TRUE(writers.back()->wait_for_matched(1, 5s));
+    for (int k = 0; k < kIdsEach; ++k) {
+      w.learner_id = 0xA000ULL + static_cast<std::uint64_t>(p * kIdsEach + k);
+      ASSERT_TRUE(writers.back()->write(w)) << "learner " << p << "/" << k;
+    }
+  }
+  std::this_thread::sleep_for(500ms);  // all delivered into the reader
+  const long held = rss_anon_kb();
+  int taken = 0;
+  while (taken < kParticipants * kIdsEach && reader->take(got, 2s)) ++taken;
+  ASSERT_EQ(taken, kParticipants * kIdsEach);
+  got = {};
+  writers.clear();  // the learners' own histories hold their samples too
+  learners.clear();
+  std::this_thread::sleep_for(500ms);
+  const long after = rss_anon_kb();
+  EXPECT_GT(held - before, 20'000) << "the samples were not held (kB)";
+  EXPECT_LT(after - before, 8'000) << "kB still resident after the samples were taken (before "
+                                   << before << ", holding " << held << ", after " << after << ")";
+}
+
 // The keyed liveliness reader reports `id` lost once (within 10 s), then
 // not again.
 template <class Msg>
