@@ -8,6 +8,7 @@
 #include <fstream>
 
 #include "runtime/transport/transport.h"
+#include "runtime/transport/weights_checksum.h"
 
 namespace swarmrl::transport {
 namespace {
@@ -35,6 +36,8 @@ TEST(CycloneProfile, DeployFileCarriesLargeWeights) {
   w.policy_version = 1;
   w.params.assign(2'000'000, 0.25f);
   w.params.back() = -1.0f;
+  w.learner_id = 1;  // a learner's id and checksum: else not admitted (admission.h)
+  w.checksum = weights_checksum(w.params);
   ASSERT_TRUE(writer->write(w));
   PolicyWeights got;
   ASSERT_TRUE(reader->take(got, 10s));
