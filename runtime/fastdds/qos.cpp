@@ -83,7 +83,7 @@ dds::DataReaderQos reader_qos(TopicKind kind, const transport::TransportOptions&
     // queued fragments; an actor's reader holds a sample per learner id, up
     // to 64): a payload per sample, freed when taken, so memory follows what
     // a reader holds rather than every size it ever met (docs/results.md,
-    // "Faults survived": a soak's actors grew 15-19% in 2 hours).
+    // "Faults survived": a soak's actors grew 28% in 2 hours).
     qos.endpoint().history_memory_policy = eprosima::fastrtps::rtps::DYNAMIC_RESERVE_MEMORY_MODE;
   }
   if (topic.max_instances > 0) {
