@@ -432,7 +432,9 @@ TEST_P(TransportTest, MalformedWeightsUnderEverNewIdsDoNotKeepALearnerOut) {
   }
   ASSERT_TRUE(arrived);
   EXPECT_EQ(got.params, good.params);
-  if (GetParam() == "cyclonedds") EXPECT_EQ(reader->matched(), 1);  // the learner only
+  if (GetParam() == "cyclonedds") {
+    EXPECT_EQ(reader->matched(), 1);  // the learner only
+  }
 }
 
 INSTANTIATE_TEST_SUITE_P(Vendors, TransportTest, ::testing::ValuesIn(testing::vendors()),
