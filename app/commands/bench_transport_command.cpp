@@ -15,8 +15,8 @@
 
 #include <algorithm>
 #include <chrono>
-#include <cstdio>
 #include <filesystem>
+#include <cstdio>
 #include <memory>
 #include <stdexcept>
 #include <thread>
@@ -25,9 +25,9 @@
 #include "app/commands.h"
 #include "app/percentile.h"
 #include "app/transport_flags.h"
+#include "runtime/training/distributed_train.h"
 #include "runtime/security/documents.h"
 #include "runtime/security/security_dir.h"
-#include "runtime/training/distributed_train.h"
 #include "runtime/transport/transport.h"
 #include "runtime/transport/weights_checksum.h"
 
@@ -108,20 +108,9 @@ int run_echo(const BenchOptions& o) {
 class EchoChild {
  public:
   EchoChild(const BenchOptions& o, const std::string& mode) {
-    std::vector<std::string> args{process::self_executable(),
-                                  "bench",
-                                  "transport",
-                                  "--echo",
-                                  "--mode",
-                                  mode,
-                                  "--link",
-                                  o.link,
-                                  "--transport",
-                                  o.vendor,
-                                  "--domain",
-                                  std::to_string(o.domain),
-                                  "--run",
-                                  o.run};
+    std::vector<std::string> args{process::self_executable(), "bench", "transport", "--echo",
+                                  "--mode", mode, "--link", o.link, "--transport", o.vendor,
+                                  "--domain", std::to_string(o.domain), "--run", o.run};
     if (!o.security_dir.empty()) {
       args.insert(args.end(), {"--security-dir", o.security_dir, "--identity", "bench-b"});
     }
@@ -149,8 +138,7 @@ class EchoChild {
   pid_t pid_ = -1;
 };
 
-bool wait_ack(transport::Reader<transport::Control>& acks, std::uint64_t seq,
-              std::chrono::milliseconds timeout) {
+bool wait_ack(transport::Reader<transport::Control>& acks, std::uint64_t seq, std::chrono::milliseconds timeout) {
   const auto deadline = Clock::now() + timeout;
   transport::Control c;
   while (Clock::now() < deadline) {
@@ -200,17 +188,14 @@ void bench_weights(BenchOptions o, std::size_t floats, const char* label) {
     w.checksum = transport::weights_checksum(w.params);  // a learner's, before the clock starts
     const auto t0 = Clock::now();
     if (!writer->write(w) || !wait_ack(*end.acks, w.policy_version, 20s)) {
-      throw std::runtime_error(std::string("bench transport: weights ") + label +
-                               " not acknowledged");
+      throw std::runtime_error(std::string("bench transport: weights ") + label + " not acknowledged");
     }
     if (i > 2) ms.push_back(std::chrono::duration<double, std::milli>(Clock::now() - t0).count());
   }
   w.iteration = 0;  // end marker
   writer->write(w);
-  std::printf("%sweights_latency_%s_%s_p50_ms: %.2f\n", prefix(o), label, o.link.c_str(),
-              percentile(ms, 0.5));
-  std::printf("%sweights_latency_%s_%s_p99_ms: %.2f\n", prefix(o), label, o.link.c_str(),
-              percentile(ms, 0.99));
+  std::printf("%sweights_latency_%s_%s_p50_ms: %.2f\n", prefix(o), label, o.link.c_str(), percentile(ms, 0.5));
+  std::printf("%sweights_latency_%s_%s_p99_ms: %.2f\n", prefix(o), label, o.link.c_str(), percentile(ms, 0.99));
   std::fflush(stdout);
 }
 
@@ -254,27 +239,21 @@ void bench_trajectories(BenchOptions o) {
 
 Command add_bench_transport_command(CLI::App& bench) {
   auto o = std::make_shared<BenchOptions>();
-  Command command = make_command(
-      bench, "transport", "DDS weights latency (0.8/8 MB, SHM/UDP) and trajectory throughput");
+  Command command = make_command(bench, "transport", "DDS weights latency (0.8/8 MB, SHM/UDP) and trajectory throughput");
   CLI::App& app = *command.app;
-  app.add_option("--transport", o->vendor, "DDS vendor")
-      ->check(CLI::IsMember({"fastdds", "cyclonedds"}));
+  app.add_option("--transport", o->vendor, "DDS vendor")->check(CLI::IsMember({"fastdds", "cyclonedds"}));
   CLI::Option* domain =
-      app.add_option("--domain", o->domain, "DDS domain id (a quiet one; 229 with --security)")
-          ->check(CLI::Range(0, 232));
+      app.add_option("--domain", o->domain, "DDS domain id (a quiet one; 229 with --security)")->check(CLI::Range(0, 232));
   app.add_option("--samples", o->samples, "Weights samples per case")->check(CLI::Range(3, 10000));
-  app.add_option("--seconds", o->seconds, "Seconds of trajectory streaming per link")
-      ->check(CLI::PositiveNumber);
+  app.add_option("--seconds", o->seconds, "Seconds of trajectory streaming per link")->check(CLI::PositiveNumber);
   app.add_flag("--echo", o->echo, "(internal) run as the echo process");
   app.add_option("--mode", o->mode, "(internal) echo: weights | trajectories")
       ->check(CLI::IsMember({"weights", "trajectories"}));
-  app.add_option("--link", o->link, "(internal) echo: shm | udp")
-      ->check(CLI::IsMember({"shm", "udp"}));
+  app.add_option("--link", o->link, "(internal) echo: shm | udp")->check(CLI::IsMember({"shm", "udp"}));
   app.add_option("--run", o->run, "(internal) echo: partition");
   app.add_flag("--security", o->compare_security,
                "Run every case again with DDS-Security on (a swarm directory made for the bench)");
-  app.add_option("--protection", o->protection,
-                 "With --security: the governance's protection (data | full)")
+  app.add_option("--protection", o->protection, "With --security: the governance's protection (data | full)")
       ->check(CLI::IsMember({"data", "full"}));
   app.add_option("--security-dir", o->security_dir, "(internal) echo: security directory");
   app.add_option("--identity", o->identity, "(internal) echo: identity in it");
@@ -285,13 +264,11 @@ Command add_bench_transport_command(CLI::App& bench) {
     std::vector<std::string> dirs{""};
     if (o->compare_security) {
       if (o->domain > security::kMaxSecureDomain) {
-        throw std::invalid_argument("bench transport --security: --domain " +
-                                    std::to_string(o->domain) + "; expected 0.." +
-                                    std::to_string(security::kMaxSecureDomain));
+        throw std::invalid_argument("bench transport --security: --domain " + std::to_string(o->domain) +
+                                    "; expected 0.." + std::to_string(security::kMaxSecureDomain));
       }
       security::InitOptions init;
-      init.dir = std::filesystem::temp_directory_path() /
-                 ("swarmrl_bench_security_" + std::to_string(::getpid()));
+      init.dir = std::filesystem::temp_directory_path() / ("swarmrl_bench_security_" + std::to_string(::getpid()));
       init.actors = 0;
       init.protection = security::parse_protection(o->protection);
       init.extra_identities = {"bench-a", "bench-b"};
