@@ -40,14 +40,8 @@
 #   completed (COMPLETE), and of them with at least one UAV lost (completed
 #   by survivors). Last line `mission-soak: PASS ...` or `FAIL ...`; exit 0 on PASS.
 set -uo pipefail
-here="$(cd "$(dirname "$0")" && pwd)"
-root="$(dirname "$here")"
-swarmrl="${SWARMRL:-$root/build/release/bin/swarmrl}"
-# shellcheck source=../tests/system/netns.sh
-source "$root/tests/system/netns.sh"
-
-usage() { sed -n '2,41p' "$0" | sed 's/^# \{0,1\}//' >&2; exit 2; }
-die() { echo "mission_soak.sh: $*" >&2; exit 2; }
+# shellcheck source=soak_lib.sh
+source "$(dirname "$0")/soak_lib.sh" 41
 
 minutes=60 uavs=16 transport=fastdds checkpoint="" config="$root/configs/swarm.pbtxt"
 seed=1 episodes=20 out="" pace=1

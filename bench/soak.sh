@@ -43,14 +43,8 @@
 # rogue's was trained on (dropped_config_hash counts it); every process ended
 # by itself. The last line says PASS or FAIL with the figures; exit 0 on PASS.
 set -uo pipefail
-here="$(cd "$(dirname "$0")" && pwd)"
-root="$(dirname "$here")"
-swarmrl="${SWARMRL:-$root/build/release/bin/swarmrl}"
-# shellcheck source=../tests/system/netns.sh
-source "$root/tests/system/netns.sh"
-
-usage() { sed -n '2,40p' "$0" | sed 's/^# \{0,1\}//' >&2; exit 2; }
-die() { echo "soak.sh: $*" >&2; exit 2; }
+# shellcheck source=soak_lib.sh
+source "$(dirname "$0")/soak_lib.sh" 40
 
 minutes=120 transport=fastdds actor_transport="" security=0 config="$root/configs/quickstart.pbtxt"
 seed=1 out="" reference="" faults=1 pace=1
